@@ -1,0 +1,137 @@
+// dcquad — command-line client.
+//   dcquad remesh IN OUT [--target-quads N] [--threads T] [--seed S] [--report R.json]
+//   dcquad metrics MESH [--ref INPUT] [--json]
+// Exit codes: 0 success, 1 usage error, 2 invalid input, 3 topology refused, 4 resource limit,
+// 5 internal or solver failure, 6 cancelled, 7 I/O error.
+
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "core/error.h"
+#include "core/mesh/io.h"
+#include "core/metrics/quality.h"
+#include "core/metrics/quality_json.h"
+#include "core/pipeline/remesh.h"
+
+namespace {
+
+int exit_code(dcquad::ErrorKind kind) {
+  switch (kind) {
+    case dcquad::ErrorKind::kInvalidInput: return 2;
+    case dcquad::ErrorKind::kTopology: return 3;
+    case dcquad::ErrorKind::kResourceExhausted: return 4;
+    case dcquad::ErrorKind::kSolver:
+    case dcquad::ErrorKind::kInternal: return 5;
+    case dcquad::ErrorKind::kCancelled: return 6;
+    case dcquad::ErrorKind::kIo: return 7;
+  }
+  return 5;
+}
+
+void write_json_file(const std::string& path, const nlohmann::json& j) {
+  std::ofstream out(path);
+  if (!out) throw dcquad::Error(dcquad::ErrorKind::kIo, "cannot open " + path + " for writing");
+  out << j.dump(2) << '\n';
+  if (!out) throw dcquad::Error(dcquad::ErrorKind::kIo, "cannot write " + path);
+}
+
+int run_remesh(const std::string& in, const std::string& out, const dcquad::RemeshOptions& options,
+               const std::optional<std::string>& report_path, bool quiet) {
+  auto logger = spdlog::stderr_color_mt("dcquad");
+  logger->set_pattern("%^[%l]%$ %v");
+  dcquad::RunContext context;
+  context.log = [logger](dcquad::LogLevel level, const std::string& text) {
+    logger->log(level == dcquad::LogLevel::kWarning ? spdlog::level::warn
+                : level == dcquad::LogLevel::kInfo  ? spdlog::level::info
+                                                    : spdlog::level::debug,
+                text);
+  };
+  if (quiet) logger->set_level(spdlog::level::warn);
+  const dcquad::RemeshResult result = dcquad::remesh_file(in, out, options, context);
+  const auto& r = result.report;
+  for (const auto& s : r.submeshes)
+    if (s.fallback) logger->warn("submesh {}: {}", s.id, *s.fallback);
+  if (report_path) write_json_file(*report_path, dcquad::report_to_json(r));
+  std::cout << "input:   " << r.input_vertices << " vertices, " << r.input_faces << " faces";
+  for (const auto& rep : r.repairs) std::cout << "; repaired " << rep.kind << ": " << rep.count;
+  std::cout << "\nsplit:   " << r.submeshes.size() << " submeshes, " << r.curves.size() << " curves, "
+            << r.threads << " threads\n";
+  std::cout << "time:    " << r.timings_ms.total << " ms (segment " << r.timings_ms.segment << ", stitch "
+            << r.timings_ms.stitch << ", quadrangulate " << r.timings_ms.quadrangulate << ", merge "
+            << r.timings_ms.merge << ", smooth " << r.timings_ms.smooth << ")\n";
+  std::cout << "output:  " << out << "\n";
+  if (r.quality) std::cout << dcquad::quality_to_text(*r.quality);
+  return 0;
+}
+
+int run_metrics(const std::string& path, const std::optional<std::string>& ref, bool json) {
+  const dcquad::IndexedMesh mesh = dcquad::read_mesh(path);
+  std::optional<dcquad::IndexedMesh> reference;
+  if (ref) reference = dcquad::read_mesh(*ref);
+  const auto q = dcquad::compute_quality(mesh, reference ? &*reference : nullptr);
+  if (json)
+    std::cout << dcquad::quality_to_json(q).dump(2) << '\n';
+  else
+    std::cout << dcquad::quality_to_text(q);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"dcquad: divide-and-conquer quad remeshing"};
+  app.set_version_flag("--version", std::string("dcquad ") + DCQUAD_VERSION);
+  app.require_subcommand(1);
+
+  dcquad::RemeshOptions options;
+  std::string in, out, metrics_path;
+  std::optional<std::string> report_path, ref_path;
+  std::optional<std::size_t> target_quads;
+  std::optional<unsigned> threads;
+  bool quiet = false, json = false;
+
+  auto* remesh = app.add_subcommand("remesh", "remesh a triangle mesh into an all-quad mesh");
+  remesh->add_option("input", in, "input triangle mesh (.obj .off .ply .stl)")->required();
+  remesh->add_option("output", out, "output quad mesh (.obj .off .ply .msh)")->required();
+  remesh->add_option("--target-quads", target_quads, "wanted number of output quads (default: from input size)")
+      ->check(CLI::PositiveNumber);
+  remesh->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::PositiveNumber);
+  remesh->add_option("--seed", options.seed, "seed of every random choice")->capture_default_str();
+  remesh->add_option("--feature-angle", options.feature_angle_deg, "dihedral angle of sharp edges, degrees")
+      ->check(CLI::Range(0.0, 180.0))
+      ->capture_default_str();
+  remesh->add_option("--report", report_path, "write the job report (JSON) here");
+  remesh->add_flag("--quiet", quiet, "only warnings and errors on stderr");
+
+  auto* metrics = app.add_subcommand("metrics", "print quality metrics of a mesh");
+  metrics->add_option("mesh", metrics_path, "mesh file")->required();
+  metrics->add_option("--ref", ref_path, "reference surface for Hausdorff distances");
+  metrics->add_flag("--json", json, "print JSON (the names of the job report's quality)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  try {
+    if (*remesh) {
+      options.target_quads = target_quads;
+      options.threads = threads;
+      return run_remesh(in, out, options, report_path, quiet);
+    }
+    return run_metrics(metrics_path, ref_path, json);
+  } catch (const dcquad::Error& e) {
+    std::cerr << "dcquad: error (" << dcquad::error_kind_name(e.kind()) << "): " << e.what() << '\n';
+    return exit_code(e.kind());
+  } catch (const std::exception& e) {
+    std::cerr << "dcquad: internal error: " << e.what() << '\n';
+    return 5;
+  }
+}

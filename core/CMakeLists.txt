@@ -1,0 +1,31 @@
+# dcquad::core — the geometry library: mesh core and I/O, validation, spatial queries, fields,
+# stitching, quadrangulators, merge, smoothing and metrics. No gRPC, no segmentation, no printing.
+# (core/pipeline is a separate target: the driver that also calls segmentation/.)
+add_library(dcquad_core STATIC
+  error.cpp
+  mesh/convert.cpp
+  mesh/partition.cpp
+  mesh/io.cpp
+  mesh/io_obj.cpp
+  mesh/io_off.cpp
+  mesh/io_ply.cpp
+  mesh/io_stl.cpp
+  mesh/io_msh.cpp
+  mesh/repair.cpp
+  geometry/triangle_bvh.cpp
+  metrics/quality.cpp
+  fields/size_field.cpp
+  stitching/stitching.cpp
+  quad/isotropic_remesh.cpp
+  quad/blossom_quad.cpp
+  quad/refine_to_quads.cpp
+  quad/quadrangulate_submesh.cpp
+  merge/merge.cpp
+  merge/smooth.cpp
+  metrics/quality_json.cpp
+)
+add_library(dcquad::core ALIAS dcquad_core)
+target_include_directories(dcquad_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dcquad_core
+  PUBLIC OpenMeshCore Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE dcquad_warnings dcquad_lemon)

@@ -1,0 +1,24 @@
+#pragma once
+// Merge (Zhang et al., step 5): the per-submesh quad meshes become one conforming mesh by
+// identifying their shared curve points (global ids). Since both sides of every curve use the
+// same points, the result has no T-junction and no duplicate vertex; this is checked, not assumed:
+// every undirected edge must be used by at most two faces, in opposite directions.
+// Thread-safety: re-entrant; no global state.
+
+#include <vector>
+
+#include "core/mesh/indexed_mesh.h"
+#include "core/quad/submesh_task.h"
+
+namespace dcquad {
+
+struct MergedMesh {
+  IndexedMesh mesh;               // shared points first (by global id), then each part's own points
+  std::vector<int> vertex_owner;  // #V: submesh index owning the vertex, or -1 for shared points
+};
+
+// `shared_points[g]` is the position of global id g; parts in submesh order.
+// \throw Error(kInternal) if a part names an unknown global id or the result does not conform.
+MergedMesh merge_submeshes(const std::vector<Vec3>& shared_points, const std::vector<SubmeshQuads>& parts);
+
+}  // namespace dcquad

@@ -1,0 +1,86 @@
+#include "core/merge/smooth.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "core/error.h"
+
+namespace dcquad {
+
+double quad_scaled_jacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const Vec3 p[4] = {a, b, c, d};
+  Vec3 n = (c - a).cross(d - b);
+  const double nn = n.norm();
+  if (nn == 0) return -1;
+  n /= nn;
+  double sj = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 4; ++k) {
+    const Vec3 e_next = p[(k + 1) % 4] - p[k], e_prev = p[(k + 3) % 4] - p[k];
+    const double l = e_next.norm() * e_prev.norm();
+    sj = std::min(sj, l > 0 ? e_next.cross(e_prev).dot(n) / l : -1.0);
+  }
+  return sj;
+}
+
+SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& vertex_owner,
+                              const std::vector<const TriangleBVH*>& surfaces, const SmoothOptions& options) {
+  if (vertex_owner.size() != mesh.num_vertices())
+    throw Error(ErrorKind::kInvalidInput, "smooth: one owner per vertex expected");
+  SmoothResult result;
+  result.mesh = mesh;
+  auto& pts = result.mesh.points;
+  const std::size_t nv = mesh.num_vertices(), nf = mesh.num_faces();
+  // Vertex -> incident faces and neighbours (CSR).
+  std::vector<std::uint32_t> vf_off(nv + 1, 0), vf;
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (mesh.face_degree(f) != 4) throw Error(ErrorKind::kInvalidInput, "smooth: the mesh must be all-quad");
+    for (int k = 0; k < 4; ++k) ++vf_off[mesh.face_begin(f)[k] + 1];
+  }
+  for (std::size_t v = 0; v < nv; ++v) vf_off[v + 1] += vf_off[v];
+  vf.resize(vf_off[nv]);
+  {
+    std::vector<std::uint32_t> fill(vf_off.begin(), vf_off.end() - 1);
+    for (std::size_t f = 0; f < nf; ++f)
+      for (int k = 0; k < 4; ++k) vf[fill[mesh.face_begin(f)[k]]++] = static_cast<std::uint32_t>(f);
+  }
+  auto face_sj = [&](std::uint32_t f) {
+    const auto* q = result.mesh.face_begin(f);
+    return quad_scaled_jacobian(pts[q[0]], pts[q[1]], pts[q[2]], pts[q[3]]);
+  };
+  auto min_sj_around = [&](std::size_t v) {
+    double m = std::numeric_limits<double>::infinity();
+    for (auto i = vf_off[v]; i < vf_off[v + 1]; ++i) m = std::min(m, face_sj(vf[i]));
+    return m;
+  };
+  for (int it = 0; it < options.iterations; ++it) {
+    for (std::size_t v = 0; v < nv; ++v) {
+      const int owner = vertex_owner[v];
+      if (owner < 0 || vf_off[v] == vf_off[v + 1]) continue;
+      // Centroid of the edge neighbours (each appears in two incident quads).
+      Vec3 c = Vec3::Zero();
+      int count = 0;
+      for (auto i = vf_off[v]; i < vf_off[v + 1]; ++i) {
+        const auto* q = result.mesh.face_begin(vf[i]);
+        for (int k = 0; k < 4; ++k)
+          if (q[k] == v) {
+            c += pts[q[(k + 1) % 4]] + pts[q[(k + 3) % 4]];
+            count += 2;
+          }
+      }
+      const Vec3 old = pts[v];
+      const double before = min_sj_around(v);
+      const Vec3 target = old + options.lambda * (c / count - old);
+      pts[v] = surfaces[owner]->closest_point(target).point;
+      const double after = min_sj_around(v);
+      if (after < std::min(before, options.min_scaled_jacobian)) {
+        pts[v] = old;
+        ++result.rejected;
+      } else {
+        ++result.moves;
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace dcquad

@@ -1,0 +1,35 @@
+#pragma once
+// Smoothing of the merged quad mesh: Laplacian relaxation of the vertices that belong to one
+// submesh (curve points stay where stitching put them, so features and boundaries are kept),
+// each move projected back onto that submesh's input surface, and refused if it would push the
+// minimum scaled Jacobian of an incident quad below min(its value before, min_scaled_jacobian).
+// Gauss-Seidel in vertex order: deterministic. Thread-safety: re-entrant; no global state.
+
+#include <vector>
+
+#include "core/geometry/triangle_bvh.h"
+#include "core/mesh/indexed_mesh.h"
+
+namespace dcquad {
+
+struct SmoothOptions {
+  int iterations = 5;                // relaxation sweeps (0 disables smoothing)
+  double lambda = 0.6;               // step towards the neighbours' centroid, in (0, 1]
+  double min_scaled_jacobian = 0.3;  // a move may not push an incident quad below this
+};
+
+struct SmoothResult {
+  IndexedMesh mesh;
+  std::size_t moves = 0;      // accepted vertex moves over all sweeps
+  std::size_t rejected = 0;   // moves refused by the quality guard
+};
+
+// `vertex_owner[v]` indexes `surfaces` (the submesh's input surface) or is -1 (fixed vertex).
+// \pre mesh is all-quad.
+SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& vertex_owner,
+                              const std::vector<const TriangleBVH*>& surfaces, const SmoothOptions& options = {});
+
+// Scaled Jacobian of a quad as defined in core/metrics/quality.h.
+double quad_scaled_jacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
+}  // namespace dcquad

@@ -1,0 +1,344 @@
+#include "core/pipeline/remesh.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <thread>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "core/error.h"
+#include "core/geometry/triangle_bvh.h"
+#include "core/merge/merge.h"
+#include "core/mesh/io.h"
+#include "core/mesh/mesh_types.h"
+#include "core/mesh/partition.h"
+#include "core/stitching/stitching.h"
+#include "segmentation/feature_segmentation.h"
+
+namespace dcquad {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void check_cancelled(const RunContext& context) {
+  if (context.cancelled()) throw Error(ErrorKind::kCancelled, "remesh cancelled");
+}
+
+// Where the k-th of kappa equal-arc points of a curve lies: segment j, parameter t, position.
+struct CurvePoint {
+  std::uint32_t global_id;
+  std::size_t segment;
+  double t;
+};
+
+// The stitched discretisation of every curve: kappa + 1 points each (closed curves repeat the
+// first at the end), and the positions of all global ids.
+struct CurveNetwork {
+  std::vector<std::vector<CurvePoint>> points;  // per curve
+  std::vector<Vec3> shared_points;              // by global id
+};
+
+CurveNetwork discretise_curves(const TriMesh& mesh, const Partition& partition, const std::vector<int>& kappa) {
+  CurveNetwork net;
+  std::map<std::uint32_t, std::uint32_t> node_id;  // input vertex -> global id
+  auto node = [&](std::uint32_t v) {
+    auto [it, inserted] = node_id.emplace(v, static_cast<std::uint32_t>(net.shared_points.size()));
+    if (inserted) net.shared_points.push_back(to_eigen(mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)))));
+    return it->second;
+  };
+  net.points.resize(partition.curves.size());
+  for (std::size_t c = 0; c < partition.curves.size(); ++c) {
+    const auto& curve = partition.curves[c];
+    const auto& vs = curve.vertices;
+    std::vector<Vec3> p(vs.size());
+    std::vector<double> cum(vs.size(), 0);
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      p[i] = to_eigen(mesh.point(OpenMesh::VertexHandle(static_cast<int>(vs[i]))));
+      if (i > 0) cum[i] = cum[i - 1] + (p[i] - p[i - 1]).norm();
+    }
+    const int k_max = kappa[c];
+    auto& out = net.points[c];
+    out.push_back({node(vs.front()), 0, 0});
+    std::size_t j = 0;
+    for (int k = 1; k < k_max; ++k) {
+      const double s = cum.back() * k / k_max;
+      while (j + 2 < vs.size() && cum[j + 1] <= s) ++j;
+      const double len = cum[j + 1] - cum[j];
+      double t = len > 0 ? (s - cum[j]) / len : 0;
+      t = std::clamp(t, 0.0, 1.0);
+      if (t < 1e-12) t = 0;
+      if (t > 1 - 1e-12 && j + 2 < vs.size()) {
+        ++j;
+        t = 0;
+      }
+      const Vec3 pos = t == 0 ? p[j] : ((1 - t) * p[j] + t * p[j + 1]);
+      out.push_back({static_cast<std::uint32_t>(net.shared_points.size()), j, t});
+      net.shared_points.push_back(pos);
+    }
+    out.push_back({node(vs.back()), vs.size() - 1, 0});
+  }
+  return net;
+}
+
+// The self-contained task of one submesh: its triangles in local ids and its boundary samples.
+SubmeshTask make_task(const TriMesh& mesh, const Partition& partition, const CurveNetwork& net, int s, double h,
+                      std::vector<std::int64_t>& local_of) {
+  SubmeshTask task;
+  task.id = static_cast<std::uint32_t>(s);
+  task.edge_length = h;
+  const auto& info = partition.submeshes[s];
+  std::vector<std::uint32_t> touched;
+  for (auto fi : info.faces) {
+    std::uint32_t tri[3];
+    int k = 0;
+    for (auto v : mesh.fv_range(OpenMesh::FaceHandle(static_cast<int>(fi)))) {
+      if (local_of[v.idx()] < 0) {
+        local_of[v.idx()] = static_cast<std::int64_t>(task.surface.points.size());
+        task.surface.points.push_back(to_eigen(mesh.point(v)));
+        touched.push_back(v.idx());
+      }
+      tri[k++] = static_cast<std::uint32_t>(local_of[v.idx()]);
+    }
+    task.surface.add_face({tri[0], tri[1], tri[2]});
+  }
+  auto local = [&](std::uint32_t v) {
+    if (local_of[v] < 0) throw Error(ErrorKind::kInternal, "remesh: curve vertex outside its submesh");
+    return static_cast<std::uint32_t>(local_of[v]);
+  };
+  for (const auto& loop : info.loops) {
+    std::vector<BoundarySample> samples;
+    std::vector<SharedPoint> mids;
+    for (const auto& use : loop) {
+      const auto& vs = partition.curves[use.curve].vertices;
+      const auto& pts = net.points[use.curve];
+      const int kappa = static_cast<int>(pts.size()) - 1;
+      for (int i = 0; i < kappa; i += 2) {
+        // Walk forward (k = i) or backward (k = kappa - i) along the curve.
+        const int k = use.reversed ? kappa - i : i;
+        const int k_mid = use.reversed ? k - 1 : k + 1;
+        const CurvePoint& cp = pts[k];
+        BoundarySample sample;
+        sample.point = {net.shared_points[cp.global_id], cp.global_id};
+        if (!use.reversed) {
+          sample.from = local(vs[cp.segment]);
+          sample.to = local(vs[cp.segment + 1]);
+          sample.t = cp.t;
+        } else if (cp.t == 0) {  // at vertex `segment`: the reversed edge leaving it
+          sample.from = local(vs[cp.segment]);
+          sample.to = local(vs[cp.segment - 1]);
+          sample.t = 0;
+        } else {  // inside forward segment (j, j+1): reversed edge (j+1, j)
+          sample.from = local(vs[cp.segment + 1]);
+          sample.to = local(vs[cp.segment]);
+          sample.t = 1 - cp.t;
+        }
+        samples.push_back(sample);
+        const CurvePoint& mp = pts[k_mid];
+        mids.push_back({net.shared_points[mp.global_id], mp.global_id});
+      }
+    }
+    task.loops.push_back(std::move(samples));
+    task.midpoints.push_back(std::move(mids));
+  }
+  for (auto v : touched) local_of[v] = -1;
+  return task;
+}
+
+}  // namespace
+
+RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, const RunContext& context) {
+  const auto t_total = Clock::now();
+  RemeshResult result;
+  RemeshReport& report = result.report;
+  const unsigned threads = std::max(1u, options.threads.value_or(std::max(1u, std::thread::hardware_concurrency())));
+  report.threads = threads;
+  tbb::task_arena arena(static_cast<int>(threads));
+
+  // Validate and repair; segment.
+  auto t0 = Clock::now();
+  context.report("segment", 0);
+  RepairResult repaired = repair_mesh(input, options.repair);
+  report.input_vertices = input.num_vertices();
+  report.input_faces = input.num_faces();
+  report.repairs = repaired.repairs;
+  const TriMesh mesh = to_trimesh(repaired.mesh);
+  double area = 0;
+  for (auto f : mesh.faces()) area += mesh.calc_face_area(f);
+  check_cancelled(context);
+  const auto t_fields = Clock::now();
+  SizeFieldOptions size_options;
+  size_options.target_quads = options.target_quads;
+  const SizeField size = compute_uniform_size_field(area, mesh.n_faces(), size_options);
+  const double h = size.edge_length;
+  // Half the edge of the coarse triangles: isotropic triangles of side 2 h_half, paired into
+  // quads and split 1:4, give quads of area h^2 (2 (sqrt(3)/4) (2 h_half)^2 / 4 = h^2).
+  const double h_half = h * std::sqrt(2.0 / std::sqrt(3.0));
+  report.target_edge_length = h;
+  report.target_quads = size.target_quads;
+  report.timings_ms.fields = ms_since(t_fields);
+
+  FeatureSegmentationOptions seg_options;
+  seg_options.feature_angle_deg = options.feature_angle_deg;
+  seg_options.min_region_area = options.min_region_quads * h * h;
+  seg_options.max_submesh_faces = options.max_submesh_faces;
+  seg_options.max_submesh_area = options.max_submesh_quads * h * h;
+  SegmentationResult segmentation = segment_by_features(mesh, seg_options);
+  PartitionOptions part_options;
+  part_options.feature_angle_deg = options.feature_angle_deg;
+  part_options.corner_angle_deg = options.corner_angle_deg;
+  const Partition partition = build_partition(mesh, std::move(segmentation.face_label), part_options);
+  for (std::size_t s = 0; s < partition.submeshes.size(); ++s)
+    if (partition.submeshes[s].loops.size() != 1)
+      throw Error(ErrorKind::kInternal, "segmentation: submesh " + std::to_string(s) + " is not a disc");
+  report.timings_ms.segment = ms_since(t0) - report.timings_ms.fields;
+  context.message(LogLevel::kInfo, std::to_string(partition.submeshes.size()) + " submeshes, " +
+                                       std::to_string(partition.curves.size()) + " curves");
+  check_cancelled(context);
+
+  // Stitching: kappa per curve.
+  t0 = Clock::now();
+  context.report("stitch", 0);
+  StitchingInput stitch_input;
+  stitch_input.edge_length = h_half;
+  for (const auto& c : partition.curves) {
+    stitch_input.curve_lengths.push_back(c.length);
+    stitch_input.curve_closed.push_back(c.closed);
+  }
+  for (const auto& s : partition.submeshes)
+    for (const auto& loop : s.loops) {
+      StitchingLoop l;
+      for (const auto& use : loop) l.curves.push_back(use.curve);
+      stitch_input.loops.push_back(std::move(l));
+    }
+  const StitchingResult stitching = solve_stitching(stitch_input);
+  report.stitching = {stitching.solver, stitching.n_integer_vars, stitching.objective, ms_since(t0), 0};
+  const CurveNetwork net = discretise_curves(mesh, partition, stitching.kappa);
+  report.timings_ms.stitch = ms_since(t0);
+  check_cancelled(context);
+
+  // Quadrangulate every submesh in the worker pool.
+  t0 = Clock::now();
+  context.report("quadrangulate", 0);
+  const std::size_t n_sub = partition.submeshes.size();
+  std::vector<SubmeshTask> tasks;
+  tasks.reserve(n_sub);
+  {
+    std::vector<std::int64_t> local_of(mesh.n_vertices(), -1);
+    for (std::size_t s = 0; s < n_sub; ++s) tasks.push_back(make_task(mesh, partition, net, static_cast<int>(s), h_half, local_of));
+  }
+  std::vector<SubmeshQuads> parts(n_sub);
+  std::vector<std::string> errors(n_sub);
+  report.submeshes.resize(n_sub);
+  std::atomic<std::size_t> done{0};
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_sub, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+      for (std::size_t s = range.begin(); s != range.end(); ++s) {
+        if (context.cancelled()) return;
+        const auto start = Clock::now();
+        SubmeshReport& sr = report.submeshes[s];
+        sr.id = static_cast<int>(s);
+        sr.faces = partition.submeshes[s].faces.size();
+        try {
+          parts[s] = quadrangulate_submesh(tasks[s], options.quad);
+        } catch (const Error& first) {
+          // Fallback: the same method with twice the remeshing rounds; reported per submesh.
+          sr.fallback = std::string("blossom retried with more remeshing rounds: ") + first.what();
+          SubmeshQuadOptions retry = options.quad;
+          retry.remesh_iterations *= 2;
+          try {
+            parts[s] = quadrangulate_submesh(tasks[s], retry);
+          } catch (const Error& second) {
+            errors[s] = second.what();
+          }
+        }
+        sr.method = parts[s].method;
+        sr.quads = parts[s].quads.size();
+        sr.ms = ms_since(start);
+        context.report("quadrangulate", static_cast<double>(++done) / static_cast<double>(n_sub));
+      }
+    });
+  });
+  check_cancelled(context);
+  for (std::size_t s = 0; s < n_sub; ++s)
+    if (!errors[s].empty())
+      throw Error(ErrorKind::kInternal, "submesh " + std::to_string(s) + " could not be quadrangulated: " + errors[s]);
+  report.timings_ms.quadrangulate = ms_since(t0);
+
+  // Merge, and count the output edges along every curve.
+  t0 = Clock::now();
+  context.report("merge", 0);
+  MergedMesh merged = merge_submeshes(net.shared_points, parts);
+  {
+    std::vector<std::uint64_t> edges;
+    for (std::size_t f = 0; f < merged.mesh.num_faces(); ++f) {
+      const auto* v = merged.mesh.face_begin(f);
+      for (int k = 0; k < 4; ++k) {
+        const std::uint64_t a = v[k], b = v[(k + 1) % 4];
+        edges.push_back((std::min(a, b) << 32) | std::max(a, b));
+      }
+    }
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t c = 0; c < partition.curves.size(); ++c) {
+      CurveReport cr;
+      cr.id = static_cast<int>(c);
+      cr.submeshes = partition.curves[c].submeshes;
+      cr.kappa = stitching.kappa[c];
+      const auto& pts = net.points[c];
+      for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+        const std::uint64_t a = pts[k].global_id, b = pts[k + 1].global_id;
+        cr.output_edges += std::binary_search(edges.begin(), edges.end(), (std::min(a, b) << 32) | std::max(a, b));
+      }
+      report.curves.push_back(cr);
+    }
+  }
+  parts.clear();
+  report.timings_ms.merge = ms_since(t0);
+  check_cancelled(context);
+
+  // Smooth, projecting each vertex onto its own submesh's input surface.
+  t0 = Clock::now();
+  context.report("smooth", 0);
+  std::vector<TriangleBVH> surfaces(n_sub);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, n_sub, [&](std::size_t s) { surfaces[s] = TriangleBVH(tasks[s].surface); });
+  });
+  std::vector<const TriangleBVH*> surface_ptrs;
+  for (const auto& s : surfaces) surface_ptrs.push_back(&s);
+  SmoothResult smoothed = smooth_quad_mesh(merged.mesh, merged.vertex_owner, surface_ptrs, options.smooth);
+  result.mesh = std::move(smoothed.mesh);
+  report.timings_ms.smooth = ms_since(t0);
+
+  if (options.compute_quality) {
+    context.report("quality", 0);
+    report.quality = compute_quality(result.mesh, &repaired.mesh, options.quality);
+  }
+  report.timings_ms.total = ms_since(t_total);
+  context.report("done", 1);
+  return result;
+}
+
+RemeshResult remesh_file(const std::string& input_path, const std::string& output_path, const RemeshOptions& options,
+                         const RunContext& context) {
+  const auto start = Clock::now();
+  auto t0 = Clock::now();
+  const IndexedMesh input = read_mesh(input_path);
+  const double load_ms = ms_since(t0);
+  RemeshResult result = remesh(input, options, context);
+  t0 = Clock::now();
+  write_mesh(output_path, result.mesh);
+  result.report.timings_ms.load = load_ms;
+  result.report.timings_ms.write = ms_since(t0);
+  result.report.timings_ms.total = ms_since(start);
+  return result;
+}
+
+}  // namespace dcquad

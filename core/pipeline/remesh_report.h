@@ -1,0 +1,63 @@
+#pragma once
+// The job report: what `dcquad remesh --report R.json` writes and the service returns.
+// The JSON names are a schema later stages extend; keep them.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "core/mesh/repair.h"
+#include "core/metrics/quality.h"
+
+namespace dcquad {
+
+struct SubmeshReport {
+  int id = 0;
+  std::size_t faces = 0;                // input faces
+  std::string cls = "misc";             // matched | repeated | misc
+  std::optional<std::string> tmpl;      // rectangle | disc | cylinder
+  std::string method = "blossom";       // template | wave | blossom | transfer
+  std::optional<std::string> fallback;  // why the first method was abandoned
+  std::size_t quads = 0;
+  double ms = 0;
+};
+
+struct CurveReport {
+  int id = 0;
+  std::array<int, 2> submeshes{};  // -1 for the open boundary
+  int kappa = 0;
+  int output_edges = 0;            // edges of the output along the curve (== kappa when stitched)
+};
+
+struct StitchingReport {
+  std::string solver;
+  std::size_t n_integer_vars = 0;
+  double objective = 0;
+  double solve_ms = 0;
+  std::size_t demoted = 0;
+};
+
+struct StageTimings {
+  double load = 0, segment = 0, fields = 0, stitch = 0, quadrangulate = 0, merge = 0, smooth = 0,
+         write = 0, total = 0;
+};
+
+struct RemeshReport {
+  std::size_t input_vertices = 0, input_faces = 0;
+  std::vector<Repair> repairs;
+  std::vector<SubmeshReport> submeshes;
+  std::vector<CurveReport> curves;
+  StitchingReport stitching;
+  StageTimings timings_ms;
+  unsigned threads = 1;
+  double target_edge_length = 0;
+  std::size_t target_quads = 0;
+  std::optional<QualityReport> quality;
+};
+
+nlohmann::json report_to_json(const RemeshReport& report);
+
+}  // namespace dcquad

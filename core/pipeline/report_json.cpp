@@ -1,0 +1,52 @@
+#include <nlohmann/json.hpp>
+
+#include "core/metrics/quality_json.h"
+#include "core/pipeline/remesh_report.h"
+
+namespace dcquad {
+namespace {
+
+template <class T>
+nlohmann::json optional_json(const std::optional<T>& value) {
+  return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+nlohmann::json report_to_json(const RemeshReport& r) {
+  nlohmann::json j;
+  nlohmann::json repairs = nlohmann::json::array();
+  for (const auto& rep : r.repairs) repairs.push_back({{"kind", rep.kind}, {"count", rep.count}});
+  j["input"] = {{"vertices", r.input_vertices}, {"faces", r.input_faces}, {"repairs", repairs}};
+  j["target"] = {{"quads", r.target_quads}, {"edge_length", r.target_edge_length}};
+  nlohmann::json subs = nlohmann::json::array();
+  for (const auto& s : r.submeshes)
+    subs.push_back({{"id", s.id},
+                    {"faces", s.faces},
+                    {"class", s.cls},
+                    {"template", optional_json(s.tmpl)},
+                    {"method", s.method},
+                    {"fallback", optional_json(s.fallback)},
+                    {"quads", s.quads},
+                    {"ms", s.ms}});
+  j["submeshes"] = subs;
+  nlohmann::json curves = nlohmann::json::array();
+  for (const auto& c : r.curves)
+    curves.push_back({{"id", c.id}, {"submeshes", c.submeshes}, {"kappa", c.kappa}, {"output_edges", c.output_edges}});
+  j["curves"] = curves;
+  j["stitching"] = {{"solver", r.stitching.solver},
+                    {"n_integer_vars", r.stitching.n_integer_vars},
+                    {"objective", r.stitching.objective},
+                    {"solve_ms", r.stitching.solve_ms},
+                    {"demoted", r.stitching.demoted}};
+  const auto& t = r.timings_ms;
+  j["timings_ms"] = {{"load", t.load},     {"segment", t.segment}, {"fields", t.fields},
+                     {"stitch", t.stitch}, {"quadrangulate", t.quadrangulate},
+                     {"merge", t.merge},   {"smooth", t.smooth},   {"write", t.write},
+                     {"total", t.total}};
+  j["threads"] = r.threads;
+  j["quality"] = r.quality ? quality_to_json(*r.quality) : nlohmann::json(nullptr);
+  return j;
+}
+
+}  // namespace dcquad

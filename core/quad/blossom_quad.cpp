@@ -1,0 +1,87 @@
+#include "core/quad/blossom_quad.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <lemon/list_graph.h>
+#include <lemon/matching.h>
+
+namespace dcquad {
+
+double quad_quality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  constexpr double kHalfPi = 1.57079632679489661923;
+  const Vec3 p[4] = {a, b, c, d};
+  const Vec3 normal = (c - a).cross(d - b);
+  if (normal.squaredNorm() == 0) return 0;
+  double worst = 0;
+  for (int k = 0; k < 4; ++k) {
+    const Vec3 e_next = p[(k + 1) % 4] - p[k], e_prev = p[(k + 3) % 4] - p[k];
+    const double ln = e_next.norm(), lp = e_prev.norm();
+    if (ln == 0 || lp == 0) return 0;
+    if (e_next.cross(e_prev).dot(normal) <= 0) return 0;  // reflex or flat corner
+    const double angle = std::acos(std::clamp(e_next.dot(e_prev) / (ln * lp), -1.0, 1.0));
+    worst = std::max(worst, std::abs(kHalfPi - angle));
+  }
+  return std::max(0.0, 1.0 - worst / kHalfPi);
+}
+
+BlossomQuadResult blossom_quad(const TriMesh& mesh, const BlossomQuadOptions& options) {
+  lemon::ListGraph graph;
+  std::vector<lemon::ListGraph::Node> node(mesh.n_faces());
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f) node[f] = graph.addNode();
+  lemon::ListGraph::EdgeMap<long long> weight(graph);
+  std::vector<double> quality_of_edge;  // by LEMON edge id
+  // Candidate pairs: every interior edge whose quad is convex.
+  for (auto e : mesh.edges()) {
+    if (mesh.is_boundary(e)) continue;
+    const auto h0 = mesh.halfedge_handle(e, 0), h1 = mesh.halfedge_handle(e, 1);
+    const Vec3 a = to_eigen(mesh.point(mesh.to_vertex_handle(h1)));  // from(h0)
+    const Vec3 b = to_eigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h1))));
+    const Vec3 c = to_eigen(mesh.point(mesh.to_vertex_handle(h0)));
+    const Vec3 d = to_eigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h0))));
+    const double eta = quad_quality(a, b, c, d);
+    if (eta <= 0) continue;
+    const auto ge = graph.addEdge(node[mesh.face_handle(h0).idx()], node[mesh.face_handle(h1).idx()]);
+    weight[ge] = options.pair_weight + std::llround(options.quality_weight * eta);
+    if (static_cast<std::size_t>(graph.id(ge)) >= quality_of_edge.size()) quality_of_edge.resize(graph.id(ge) + 1);
+    quality_of_edge[graph.id(ge)] = eta;
+  }
+  lemon::MaxWeightedMatching<lemon::ListGraph, lemon::ListGraph::EdgeMap<long long>> matching(graph, weight);
+  matching.run();
+
+  BlossomQuadResult result;
+  std::vector<char> done(mesh.n_faces(), 0);
+  double quality_sum = 0;
+  for (auto f : mesh.faces()) {
+    if (done[f.idx()]) continue;
+    const auto mate = matching.mate(node[f.idx()]);
+    if (mate == lemon::INVALID) continue;
+    const int g = graph.id(mate);
+    // The shared edge: the halfedge of f whose opposite face is g.
+    for (auto h : mesh.fh_range(f)) {
+      const auto opp_face = mesh.opposite_face_handle(h);
+      if (!opp_face.is_valid() || opp_face.idx() != g) continue;
+      // f = (u, w, x) with h: u -> w; g contributes y opposite to h. Quad (u, y, w, x).
+      const auto u = mesh.from_vertex_handle(h), w = mesh.to_vertex_handle(h);
+      const auto x = mesh.to_vertex_handle(mesh.next_halfedge_handle(h));
+      const auto y = mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h)));
+      result.polygons.push_back({static_cast<std::uint32_t>(u.idx()), static_cast<std::uint32_t>(y.idx()),
+                                 static_cast<std::uint32_t>(w.idx()), static_cast<std::uint32_t>(x.idx())});
+      quality_sum += quality_of_edge[graph.id(matching.matching(node[f.idx()]))];
+      break;
+    }
+    done[f.idx()] = done[g] = 1;
+    ++result.quads;
+  }
+  for (auto f : mesh.faces()) {
+    if (done[f.idx()]) continue;
+    std::vector<std::uint32_t> tri;
+    for (auto v : mesh.fv_range(f)) tri.push_back(static_cast<std::uint32_t>(v.idx()));
+    result.polygons.push_back(std::move(tri));
+    ++result.triangles;
+  }
+  result.mean_quad_quality = result.quads ? quality_sum / static_cast<double>(result.quads) : 0;
+  return result;
+}
+
+}  // namespace dcquad

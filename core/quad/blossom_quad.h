@@ -1,0 +1,37 @@
+#pragma once
+// Blossom-Quad recombination (Remacle et al., "Blossom-Quad: a non-uniform quadrilateral mesh
+// generator using a minimum-cost perfect-matching algorithm", IJNME 2012): triangles sharing an
+// interior edge are paired by a maximum-weight matching on the triangle adjacency graph (LEMON's
+// MaxWeightedMatching, exact). The weight of a pair favours pairing (a base term) and the quality
+// of the quad it makes: eta = max(0, 1 - (2/pi) max_k |pi/2 - alpha_k|), alpha_k its corner angles;
+// non-convex pairs are not candidates. Unpaired triangles are returned as triangles.
+// Thread-safety: re-entrant; no global state.
+
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh/mesh_types.h"
+
+namespace dcquad {
+
+struct BlossomQuadOptions {
+  int pair_weight = 1000;     // weight of any pairing, so that more pairs win over fewer
+  int quality_weight = 1000;  // added weight x eta of the quad
+};
+
+struct BlossomQuadResult {
+  // Polygons over the input mesh's vertex indices, oriented as the input: quads, then the
+  // unpaired triangles, each in the order of their (lowest) face index.
+  std::vector<std::vector<std::uint32_t>> polygons;
+  std::size_t quads = 0;
+  std::size_t triangles = 0;
+  double mean_quad_quality = 0;
+};
+
+// Quality eta in [0, 1] of the quad (a, b, c, d); 0 for a non-convex or degenerate quad.
+double quad_quality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
+// \pre mesh is a triangle mesh without deleted elements.
+BlossomQuadResult blossom_quad(const TriMesh& mesh, const BlossomQuadOptions& options = {});
+
+}  // namespace dcquad

@@ -1,0 +1,279 @@
+#include "core/quad/isotropic_remesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "core/error.h"
+
+namespace dcquad {
+namespace {
+
+using OpenMesh::EdgeHandle;
+using OpenMesh::FaceHandle;
+using OpenMesh::HalfedgeHandle;
+using OpenMesh::VertexHandle;
+using Point = TriMesh::Point;
+
+class Remesher {
+ public:
+  Remesher(const SubmeshTask& task, const TriangleBVH& surface, const FixedBoundaryRemeshOptions& options)
+      : task_(task), surface_(surface), options_(options) {}
+
+  FixedBoundaryRemeshResult run() {
+    if (!(options_.target_edge_length > 0))
+      throw Error(ErrorKind::kInvalidInput, "remesh: target edge length must be positive");
+    mesh_ = to_trimesh(task_.surface);
+    mesh_.add_property(gid_);
+    mesh_.request_face_normals();
+    mesh_.request_vertex_normals();
+    for (auto v : mesh_.vertices()) mesh_.property(gid_, v) = -1;
+    insert_samples();
+    const double l = options_.target_edge_length;
+    high_ = 4.0 / 3.0 * l;
+    low_ = 4.0 / 5.0 * l;
+    for (int it = 0; it < options_.iterations; ++it) {
+      split_long_edges();
+      collapse_short_edges();
+      eliminate_boundary_vertices(/*min_normal_dot=*/0.0);
+      flip_edges();
+      smooth(/*lambda=*/0.5);
+    }
+    if (pending_boundary_vertices() > 0) {
+      eliminate_boundary_vertices(-0.9);
+      flip_edges();
+      smooth(0.5);
+    }
+    mesh_.garbage_collection();
+    check_boundary();
+    FixedBoundaryRemeshResult result;
+    result.vertex_global_id.reserve(mesh_.n_vertices());
+    for (auto v : mesh_.vertices()) result.vertex_global_id.push_back(mesh_.property(gid_, v));
+    mesh_.remove_property(gid_);
+    result.mesh = std::move(mesh_);
+    return result;
+  }
+
+ private:
+  bool locked(VertexHandle v) const { return mesh_.property(gid_, v) >= 0; }
+
+  void insert_samples() {
+    // Group the samples by boundary edge, in increasing t.
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<const BoundarySample*>> by_edge;
+    for (const auto& loop : task_.loops)
+      for (const auto& s : loop) by_edge[{s.from, s.to}].push_back(&s);
+    for (auto& [edge, samples] : by_edge) {
+      std::sort(samples.begin(), samples.end(), [](auto* a, auto* b) { return a->t < b->t; });
+      VertexHandle from(static_cast<int>(edge.first));
+      const VertexHandle to(static_cast<int>(edge.second));
+      for (const BoundarySample* s : samples) {
+        const Point p = to_om(s->point.position);
+        if (s->t <= 1e-9) {
+          if (locked(from)) throw Error(ErrorKind::kInternal, "remesh: two samples on one vertex");
+          mesh_.set_point(from, p);
+          mesh_.property(gid_, from) = s->point.global_id;
+          continue;
+        }
+        const HalfedgeHandle h = mesh_.find_halfedge(from, to);
+        if (!h.is_valid() || !mesh_.is_boundary(mesh_.edge_handle(h)))
+          throw Error(ErrorKind::kInternal, "remesh: sample not on a boundary edge of submesh " +
+                                                std::to_string(task_.id));
+        const VertexHandle v = mesh_.split(mesh_.edge_handle(h), p);
+        mesh_.property(gid_, v) = s->point.global_id;
+        from = v;
+      }
+    }
+  }
+
+  Point project(const Point& p) const { return to_om(surface_.closest_point(to_eigen(p)).point); }
+
+  void split_long_edges() {
+    const std::size_t n = mesh_.n_edges();
+    for (std::size_t i = 0; i < n; ++i) {
+      const EdgeHandle e(static_cast<int>(i));
+      if (mesh_.status(e).deleted() || mesh_.is_boundary(e)) continue;
+      if (mesh_.calc_edge_length(e) <= high_) continue;
+      const auto h = mesh_.halfedge_handle(e, 0);
+      const Point mid = (mesh_.point(mesh_.from_vertex_handle(h)) + mesh_.point(mesh_.to_vertex_handle(h))) * 0.5;
+      const VertexHandle v = mesh_.split(e, project(mid));
+      mesh_.property(gid_, v) = -1;
+    }
+  }
+
+  // Would moving from(h) onto to(h) keep every surviving face around from(h) unflipped?
+  bool collapse_keeps_orientation(HalfedgeHandle h, double min_normal_dot) const {
+    const VertexHandle v0 = mesh_.from_vertex_handle(h), v1 = mesh_.to_vertex_handle(h);
+    const Point p0 = mesh_.point(v0), p1 = mesh_.point(v1);
+    for (auto f : mesh_.vf_range(v0)) {
+      bool has_v1 = false;
+      Point q[3];
+      int k = 0;
+      for (auto v : mesh_.fv_range(f)) {
+        has_v1 = has_v1 || v == v1;
+        q[k++] = mesh_.point(v);
+      }
+      if (has_v1) continue;
+      Point r[3] = {q[0], q[1], q[2]};
+      for (auto& x : r)
+        if (x == p0) x = p1;
+      const Point n_old = OpenMesh::cross(q[1] - q[0], q[2] - q[0]);
+      const Point n_new = OpenMesh::cross(r[1] - r[0], r[2] - r[0]);
+      const double lo = n_old.norm(), ln = n_new.norm();
+      if (ln <= 1e-14 * high_ * high_) return false;
+      if (lo > 0 && OpenMesh::dot(n_old, n_new) / (lo * ln) < min_normal_dot) return false;
+    }
+    return true;
+  }
+
+  bool collapse_keeps_short(HalfedgeHandle h) const {
+    const VertexHandle v0 = mesh_.from_vertex_handle(h), v1 = mesh_.to_vertex_handle(h);
+    const Point p1 = mesh_.point(v1);
+    for (auto w : mesh_.vv_range(v0))
+      if ((mesh_.point(w) - p1).norm() > high_) return false;
+    return true;
+  }
+
+  void collapse_short_edges() {
+    const std::size_t n = mesh_.n_edges();
+    for (std::size_t i = 0; i < n; ++i) {
+      const EdgeHandle e(static_cast<int>(i));
+      if (mesh_.status(e).deleted() || mesh_.is_boundary(e)) continue;
+      if (mesh_.calc_edge_length(e) >= low_) continue;
+      HalfedgeHandle h = mesh_.halfedge_handle(e, 0);
+      // Remove an interior vertex; prefer keeping the boundary (or locked) endpoint.
+      auto removable = [&](VertexHandle v) { return !locked(v) && !mesh_.is_boundary(v); };
+      HalfedgeHandle candidates[2] = {h, mesh_.opposite_halfedge_handle(h)};
+      if (!removable(mesh_.from_vertex_handle(candidates[0]))) std::swap(candidates[0], candidates[1]);
+      for (auto c : candidates) {
+        if (!removable(mesh_.from_vertex_handle(c))) continue;
+        if (!mesh_.is_collapse_ok(c) || !collapse_keeps_short(c) || !collapse_keeps_orientation(c, 0.5)) continue;
+        mesh_.collapse(c);
+        break;
+      }
+    }
+  }
+
+  std::size_t pending_boundary_vertices() const {
+    std::size_t n = 0;
+    for (auto v : mesh_.vertices())
+      if (mesh_.is_boundary(v) && !locked(v)) ++n;
+    return n;
+  }
+
+  void eliminate_boundary_vertices(double min_normal_dot) {
+    const std::size_t n = mesh_.n_vertices();
+    for (std::size_t i = 0; i < n; ++i) {
+      const VertexHandle v(static_cast<int>(i));
+      if (mesh_.status(v).deleted() || !mesh_.is_boundary(v) || locked(v)) continue;
+      HalfedgeHandle out = mesh_.halfedge_handle(v);  // boundary halfedge leaving v
+      if (!mesh_.is_boundary(out))
+        for (auto h : mesh_.voh_range(v))
+          if (mesh_.is_boundary(h)) out = h;
+      const HalfedgeHandle back = mesh_.opposite_halfedge_handle(mesh_.prev_halfedge_handle(out));
+      HalfedgeHandle candidates[2] = {out, back};
+      if (mesh_.calc_edge_length(mesh_.edge_handle(back)) < mesh_.calc_edge_length(mesh_.edge_handle(out)))
+        std::swap(candidates[0], candidates[1]);
+      for (auto c : candidates) {
+        if (!mesh_.is_collapse_ok(c) || !collapse_keeps_orientation(c, min_normal_dot)) continue;
+        mesh_.collapse(c);
+        break;
+      }
+    }
+  }
+
+  int target_valence(VertexHandle v) const { return mesh_.is_boundary(v) ? 4 : 6; }
+
+  void flip_edges() {
+    for (auto e : mesh_.edges()) {
+      if (mesh_.status(e).deleted() || mesh_.is_boundary(e) || !mesh_.is_flip_ok(e)) continue;
+      const auto h0 = mesh_.halfedge_handle(e, 0), h1 = mesh_.halfedge_handle(e, 1);
+      const VertexHandle a = mesh_.to_vertex_handle(h0), b = mesh_.to_vertex_handle(h1);
+      const VertexHandle c = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(h0));
+      const VertexHandle d = mesh_.to_vertex_handle(mesh_.next_halfedge_handle(h1));
+      auto dev = [&](VertexHandle v, int delta) {
+        return std::abs(static_cast<int>(mesh_.valence(v)) + delta - target_valence(v));
+      };
+      const int before = dev(a, 0) + dev(b, 0) + dev(c, 0) + dev(d, 0);
+      const int after = dev(a, -1) + dev(b, -1) + dev(c, 1) + dev(d, 1);
+      if (after >= before) continue;
+      // The new triangles (c, d, b)... must keep the orientation of the old pair.
+      const Point pa = mesh_.point(a), pb = mesh_.point(b), pc = mesh_.point(c), pd = mesh_.point(d);
+      const Point n_old = OpenMesh::cross(pa - pb, pc - pb) + OpenMesh::cross(pb - pa, pd - pa);
+      const Point n1 = OpenMesh::cross(pd - pc, pa - pc), n2 = OpenMesh::cross(pc - pd, pb - pd);
+      if (OpenMesh::dot(n1, n_old) <= 0 || OpenMesh::dot(n2, n_old) <= 0) continue;
+      const double min_area = 1e-3 * low_ * low_;
+      if (n1.norm() < min_area || n2.norm() < min_area) continue;
+      mesh_.flip(e);
+    }
+  }
+
+  void smooth(double lambda) {
+    mesh_.update_face_normals();
+    mesh_.update_vertex_normals();
+    std::vector<Point> target(mesh_.n_vertices());
+    for (auto v : mesh_.vertices()) {
+      if (mesh_.status(v).deleted() || mesh_.is_boundary(v) || locked(v)) continue;
+      Point c(0, 0, 0);
+      double w_sum = 0;
+      for (auto w : mesh_.vv_range(v)) {
+        c += mesh_.point(w);
+        w_sum += 1;
+      }
+      if (w_sum == 0) continue;
+      c /= w_sum;
+      const Point p = mesh_.point(v);
+      const Point n = mesh_.normal(v);
+      Point d = c - p;
+      d -= n * OpenMesh::dot(n, d);
+      target[v.idx()] = p + d * lambda;
+    }
+    for (auto v : mesh_.vertices()) {
+      if (mesh_.status(v).deleted() || mesh_.is_boundary(v) || locked(v)) continue;
+      const Point old = mesh_.point(v);
+      mesh_.set_point(v, project(target[v.idx()]));
+      // Undo a move that folds an incident triangle.
+      bool folded = false;
+      for (auto f : mesh_.vf_range(v)) {
+        if (OpenMesh::dot(mesh_.calc_face_normal(f), mesh_.normal(f)) <= 0.0) {
+          folded = true;
+          break;
+        }
+      }
+      if (folded) mesh_.set_point(v, old);
+    }
+  }
+
+  void check_boundary() const {
+    std::size_t samples = 0;
+    for (const auto& loop : task_.loops) samples += loop.size();
+    std::size_t boundary = 0;
+    for (auto v : mesh_.vertices()) {
+      if (!mesh_.is_boundary(v)) continue;
+      ++boundary;
+      if (!locked(v))
+        throw Error(ErrorKind::kInternal, "remesh: submesh " + std::to_string(task_.id) +
+                                              ": an input boundary vertex could not be removed");
+    }
+    if (boundary != samples)
+      throw Error(ErrorKind::kInternal, "remesh: submesh " + std::to_string(task_.id) + " has " +
+                                            std::to_string(boundary) + " boundary vertices, expected " +
+                                            std::to_string(samples));
+  }
+
+  const SubmeshTask& task_;
+  const TriangleBVH& surface_;
+  FixedBoundaryRemeshOptions options_;
+  TriMesh mesh_;
+  OpenMesh::VPropHandleT<std::int64_t> gid_;
+  double high_ = 0, low_ = 0;
+};
+
+}  // namespace
+
+FixedBoundaryRemeshResult remesh_with_fixed_boundary(const SubmeshTask& task, const TriangleBVH& surface,
+                                                     const FixedBoundaryRemeshOptions& options) {
+  return Remesher(task, surface, options).run();
+}
+
+}  // namespace dcquad

@@ -1,0 +1,53 @@
+#pragma once
+// SubmeshTask: everything one submesh's quadrangulation needs, self-contained, so that the local
+// worker pool (and later remote workers, and the result cache) run a pure function of it:
+// same task, same result, wherever and whenever it runs.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/mesh/indexed_mesh.h"
+
+namespace dcquad {
+
+// A point shared with the neighbouring submesh: on a curve, identified by a global id.
+struct SharedPoint {
+  Vec3 position;
+  std::uint32_t global_id;
+};
+
+// A coarse boundary sample and where it lies on the submesh's input boundary polyline: on the
+// boundary edge from local vertex `from` to local vertex `to`, at parameter t in [0, 1).
+struct BoundarySample {
+  SharedPoint point;
+  std::uint32_t from;
+  std::uint32_t to;
+  double t;
+};
+
+struct SubmeshTask {
+  std::uint32_t id = 0;
+  IndexedMesh surface;  // the submesh's input triangles in local vertex ids; a disc
+  // Per boundary loop, the coarse samples in loop order (submesh on the left), and the point
+  // between sample k and sample k+1 (cyclically): the output has exactly 2 edges per sample gap.
+  std::vector<std::vector<BoundarySample>> loops;
+  std::vector<std::vector<SharedPoint>> midpoints;
+  double edge_length = 0;  // target output quad edge length h (input units)
+};
+
+// The submesh's all-quad result. Points with a global id are shared curve points; the others
+// belong to this submesh only.
+struct SubmeshQuads {
+  std::vector<Vec3> points;
+  std::vector<std::int64_t> global_id;  // per point: shared id, or -1
+  std::vector<std::array<std::uint32_t, 4>> quads;
+  // What happened, for the job report.
+  std::string method = "blossom";
+  std::size_t coarse_triangles = 0;
+  std::size_t matched_pairs = 0;
+  std::size_t unmatched_triangles = 0;
+};
+
+}  // namespace dcquad
