@@ -107,6 +107,9 @@ int main(int argc, char** argv) {
   remesh->add_option("--feature-angle", options.feature_angle_deg, "dihedral angle of sharp edges, degrees")
       ->check(CLI::Range(0.0, 180.0))
       ->capture_default_str();
+  remesh->add_option("--smooth-iterations", options.smooth.iterations, "smoothing sweeps after merging (0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   remesh->add_option("--report", report_path, "write the job report (JSON) here");
   remesh->add_flag("--quiet", quiet, "only warnings and errors on stderr");
 

@@ -16,6 +16,7 @@ add_library(dcquad_core STATIC
   metrics/quality.cpp
   fields/size_field.cpp
   stitching/stitching.cpp
+  stitching/curve_sampling.cpp
   quad/isotropic_remesh.cpp
   quad/blossom_quad.cpp
   quad/refine_to_quads.cpp

@@ -18,7 +18,7 @@ function(dcquad_add_test name)
   target_compile_definitions(${name} PRIVATE
     DCQUAD_MESH_DIR="${DCQUAD_MESH_DIR}" DCQUAD_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
     DCQUAD_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endfunction()
 
 foreach(module io repair metrics)  # BOOTSTRAP-GUARD

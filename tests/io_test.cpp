@@ -4,6 +4,7 @@
 #include "core/mesh/io.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,8 +16,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "core/error.h"
 #include "tests/test_util.h"
@@ -71,7 +70,8 @@ void expect_same_mesh(const IndexedMesh& a, const IndexedMesh& b) {
     for (int k = 0; k < 3; ++k) {
       // Bit-identical, so that -0.0 and NaN payloads count too.
       double x = a.points[i][k], y = b.points[i][k];
-      EXPECT_EQ(std::memcmp(&x, &y, sizeof(double)), 0) << "vertex " << i << ": " << x << " vs " << y;
+      EXPECT_EQ(std::memcmp(&x, &y, sizeof(double)), 0)
+          << "vertex " << i << ": " << x << " vs " << y;
     }
   EXPECT_EQ(a.face_offsets, b.face_offsets);
   EXPECT_EQ(a.face_vertices, b.face_vertices);
@@ -80,8 +80,9 @@ void expect_same_mesh(const IndexedMesh& a, const IndexedMesh& b) {
 // A mesh of polygons of degree 3 to 6 with awkward coordinates.
 IndexedMesh make_polygons() {
   IndexedMesh m;
-  const double values[] = {1.0 / 3.0, -0.0, 1e-300, 1e300, 0.1, -2.5e-7, 123456789.123456789,
-                           std::nextafter(1.0, 2.0), 5e-324, -7.0};
+  const double values[] = {
+      1.0 / 3.0, -0.0, 1e-300, 1e300, 0.1, -2.5e-7, 123456789.123456789, std::nextafter(1.0, 2.0),
+      5e-324,    -7.0};
   for (int i = 0; i < 12; ++i)
     m.points.emplace_back(values[i % 10], values[(i * 3 + 1) % 10], values[(i * 7 + 2) % 10]);
   m.add_face({0, 1, 2});
@@ -147,8 +148,8 @@ TEST(IoRoundTrip, EveryWritableFormatKeepsMeshesExactly) {
 }
 
 TEST(IoRoundTrip, ThroughFiles) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("dcquad_io_test_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("dcquad_io_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const IndexedMesh mesh = make_cube(3);
   for (const char* ext : {".obj", ".off", ".ply", ".OBJ"}) {
@@ -240,8 +241,7 @@ TEST(IoMsh, QuadAndTriangleMeshesRoundTrip) {
     EXPECT_CONTAINS(text, "$EndElements\n");
     const IndexedMesh back = parse_msh(text);
     ASSERT_EQ(back.num_vertices(), mesh.num_vertices());
-    for (std::size_t i = 0; i < mesh.num_vertices(); ++i)
-      EXPECT_EQ(back.points[i], mesh.points[i]);
+    for (std::size_t i = 0; i < mesh.num_vertices(); ++i) EXPECT_EQ(back.points[i], mesh.points[i]);
     EXPECT_EQ(back.face_vertices, mesh.face_vertices);
   }
 }
@@ -253,7 +253,7 @@ TEST(IoMsh, PolygonsAreFanTriangulatedAndQuadsFollowTriangles) {
   EXPECT_CONTAINS(text, "2 1 3 1\n");  // 1 quad
   const IndexedMesh back = parse_msh(text);
   ASSERT_EQ(back.num_faces(), 9u);
-  const std::vector<std::uint32_t> expected = {0, 1, 2, 4, 3, 5, 4, 5, 6, 4, 6, 7, 7, 6,
+  const std::vector<std::uint32_t> expected = {0, 1, 2, 4, 3, 5, 4,  5, 6,  4,  6, 7, 7, 6,
                                                8, 7, 8, 9, 7, 9, 10, 7, 10, 11, 2, 1, 3, 4};
   EXPECT_EQ(back.face_vertices, expected);
 }
@@ -331,13 +331,15 @@ const RealMesh kRealMeshes[] = {
     {"rocker-arm.obj", 10044, 20088, {-0.1517, -0.2575, -0.5}, {0.1517, 0.2575, 0.5}},
     {"t13_data.stl", 788, 1580, {-45.0, -37.807, -209.841}, {45.0, 32.0, -141.941}},
     {"cheese.off", 8629, 17786, {-0.05, -0.05, -0.05}, {0.05, 0.05, 0.05}},
-    {"counter.unitsmm.STL", 41837, 83750, {-111.4899, 5.7792, 255.8602},
+    {"counter.unitsmm.STL",
+     41837,
+     83750,
+     {-111.4899, 5.7792, 255.8602},
      {193.3101, 310.188, 281.6984}},
     {"1002_tray_bottom.STL", 2216, 4520, {0.0, 0.0, -355.6}, {355.6, 3.175, 0.0}},
     {"flange.stl", 3228, 6468, {-0.026, -0.0275, -0.0238}, {0.026, 0.0225, 0.0023}},
     {"face.obj", 25905, 51712, {-12.1265, 147.778, -15.0857}, {12.1265, 181.968, 11.2667}},
-    {"aneurysm_data.stl", 10204, 20294, {-18.5442, -26.1402, -15.0592},
-     {36.111, 25.2013, 43.9261}},
+    {"aneurysm_data.stl", 10204, 20294, {-18.5442, -26.1402, -15.0592}, {36.111, 25.2013, 43.9261}},
     {"teapot.obj", 3644, 6320, {-3.0, 0.0, -2.0}, {3.434, 3.15, 2.0}},
     {"cycloidal.ply", 21384, 43368, {0.2395, -0.3386, 0.8106}, {2.1145, 1.536, 1.9176}},
 };
@@ -390,8 +392,8 @@ TEST(IoObj, AllFaceFormsRelativeIndicesCommentsAndCrlf) {
 }
 
 TEST(IoObj, ForwardReferencesAndNanAreAccepted) {
-  const IndexedMesh m = read_string("f 1 2 3\nv nan 0 0\nv 1 +2 3e0\nv inf -inf 1e-5\n",
-                                    MeshFormat::kObj);
+  const IndexedMesh m =
+      read_string("f 1 2 3\nv nan 0 0\nv 1 +2 3e0\nv inf -inf 1e-5\n", MeshFormat::kObj);
   ASSERT_EQ(m.num_faces(), 1u);
   EXPECT_TRUE(std::isnan(m.points[0].x()));
   EXPECT_EQ(m.points[1], Vec3(1, 2, 3));
@@ -435,14 +437,14 @@ TEST(IoOff, VariantsCommentsAndColours) {
   const IndexedMesh c =
       read_string("4OFF\n3 1\n0 0 0 2\n2 0 0 2\n0 4 0 2\n3 0 1 2\n", MeshFormat::kOff);
   EXPECT_EQ(c.points[2], Vec3(0, 2, 0));
-  const IndexedMesh d = read_string("OFF\r\n3 1 3\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n4 0 1 2 1\r\n",
-                                    MeshFormat::kOff);
+  const IndexedMesh d =
+      read_string("OFF\r\n3 1 3\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n4 0 1 2 1\r\n", MeshFormat::kOff);
   EXPECT_EQ(d.face_degree(0), 4u);
 }
 
 TEST(IoOff, MalformedInputs) {
-  std::string e = read_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", MeshFormat::kOff,
-                             "bad.off");
+  std::string e =
+      read_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", MeshFormat::kOff, "bad.off");
   EXPECT_CONTAINS(e, "bad.off, line 6");
   EXPECT_CONTAINS(e, "references vertex 3");
   EXPECT_CONTAINS(read_error("OFX\n3 1 0\n", MeshFormat::kOff), "OFF header");
@@ -474,7 +476,10 @@ std::string binary_off(bool big, bool colour_count) {
   for (float x : xyz) b.put(x);
   b.put<std::int32_t>(3).put<std::int32_t>(0).put<std::int32_t>(1).put<std::int32_t>(2);
   if (colour_count) b.put<std::int32_t>(3).put(1.0f).put(0.0f).put(0.0f);
-  b.put<std::int32_t>(4).put<std::int32_t>(0).put<std::int32_t>(1).put<std::int32_t>(2)
+  b.put<std::int32_t>(4)
+      .put<std::int32_t>(0)
+      .put<std::int32_t>(1)
+      .put<std::int32_t>(2)
       .put<std::int32_t>(3);
   if (colour_count) b.put<std::int32_t>(0);
   return b.s;
@@ -601,9 +606,9 @@ TEST(IoPly, MalformedInputs) {
                              "property float y\nend_header\n0 0\n",
                              MeshFormat::kPly),
                   "no property 'z'");
-  EXPECT_CONTAINS(read_error("ply\nformat ascii 1.0\nelement vertex 1\nproperty quux x\n",
-                             MeshFormat::kPly),
-                  "unknown property type");
+  EXPECT_CONTAINS(
+      read_error("ply\nformat ascii 1.0\nelement vertex 1\nproperty quux x\n", MeshFormat::kPly),
+      "unknown property type");
   const std::string header =
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
@@ -680,9 +685,9 @@ TEST(IoStl, MalformedInputs) {
   EXPECT_CONTAINS(read_error("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 zz\n",
                              MeshFormat::kStl, "a.stl"),
                   "a.stl, line 4: expected a number for vertex z");
-  EXPECT_CONTAINS(read_error("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n",
-                             MeshFormat::kStl),
-                  "unexpected end of file");
+  EXPECT_CONTAINS(
+      read_error("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n", MeshFormat::kStl),
+      "unexpected end of file");
   EXPECT_CONTAINS(read_error("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nendloop\n"
                              "endfacet\nendsolid\n",
                              MeshFormat::kStl),

@@ -148,6 +148,33 @@ TEST(TriangleBvh, RejectsOutOfRangeIndices) {
   EXPECT_THROW(TriangleBVH(mesh.points, {0, 1}), Error);
 }
 
+TEST(TriangleBvh, FarQueryIsNearlyExact) {
+  const IndexedMesh sphere = make_icosphere(4);
+  const TriangleBVH tree(sphere);
+  const Vec3 q(1e21, 3e20, 0);
+  const ClosestPoint cp = tree.closest_point(q);
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t f = 0; f < sphere.num_faces(); ++f) {
+    const std::uint32_t* v = sphere.face_begin(f);
+    best = std::min(best, closest_point_on_triangle(q, sphere.points[v[0]], sphere.points[v[1]],
+                                                    sphere.points[v[2]])
+                              .squared_distance);
+  }
+  EXPECT_LE(cp.squared_distance, best * (1 + 1e-9));
+  EXPECT_EQ(tree.closest_point(q, 17u).triangle, cp.triangle);  // the hint is ignored
+}
+
+// A stray vertex at 1e21 (as in broken Gmsh outputs) must not make the distance pass crawl.
+TEST(Quality, RegressionStrayVertexFarAwayIsFast) {
+  const IndexedMesh reference = make_icosphere(5);
+  IndexedMesh mesh = reference;
+  mesh.points.emplace_back(1e21, 0, 0);
+  mesh.add_face({0, 1, static_cast<std::uint32_t>(mesh.points.size() - 1)});
+  const QualityReport r = compute_quality(mesh, &reference, fast_options());
+  ASSERT_TRUE(r.hausdorff.has_value());
+  EXPECT_NEAR(*r.hausdorff * bbox_diagonal(reference) / 1e21, 1.0, 1e-6);
+}
+
 // ---- compute_quality: known answers ------------------------------------------------------------
 
 TEST(Quality, GridIsRegular) {
@@ -348,6 +375,18 @@ TEST(Quality, CountsDegenerateFaces) {
   EXPECT_EQ(r.degenerate_faces, 3u);
   EXPECT_EQ(r.other_polygons, 1u);
   EXPECT_EQ(r.quads, 2u);
+}
+
+TEST(Quality, EmptyMeshGivesZerosAndNoDistance) {
+  const IndexedMesh empty;
+  const QualityReport r = compute_quality(empty);
+  EXPECT_EQ(r.faces, 0u);
+  EXPECT_EQ(r.components, 0u);
+  EXPECT_EQ(r.euler_characteristic, 0);
+  EXPECT_FALSE(is_closed(r));
+  const IndexedMesh sphere = make_icosphere(1);
+  EXPECT_FALSE(compute_quality(empty, &sphere, fast_options()).hausdorff.has_value());
+  EXPECT_FALSE(compute_quality(sphere, &empty, fast_options()).hausdorff.has_value());
 }
 
 TEST(Quality, RejectsOutOfRangeIndex) {

@@ -19,6 +19,9 @@ constexpr int kBins = 64;  // centroid bins used to find a near-median split
 // log_{4/3}(2^32) + 1 < 79 and a traversal stack of this size (one pending sibling per level)
 // can never overflow.
 constexpr int kStackSize = 96;
+// Queries farther than 1e6 x the tree's diagonal from its box are "far" (see closest_point).
+constexpr double kFarRatioSquared = 1e12;
+constexpr double kFarSlack = 1e-9;
 
 // A triangle during the build: its centroid (float is enough to choose splits; the node boxes
 // are refitted exactly from the corners afterwards) and its build-list index.
@@ -317,8 +320,14 @@ ClosestPoint TriangleBVH::closest_point(const Vec3& query,
       best.triangle = original;
     }
   };
-  // The hint only tightens the initial bound; the result is the same as without it.
-  if (hint && *hint < slot_of_original_.size()) consider(slot_of_original_[*hint]);
+  // A query far from the tree sees all of it at (numerically) one distance: exact pruning would
+  // visit every node, so there a node is pruned unless it may be closer by a relative kFarSlack.
+  const double root_d2 = box_squared_distance(query, nodes_[0].lo, nodes_[0].hi);
+  const bool far = root_d2 > kFarRatioSquared * (nodes_[0].hi - nodes_[0].lo).squaredNorm();
+  const double shrink = far ? 1.0 - kFarSlack : 1.0;
+  // The hint only tightens the initial bound; the result is the same as without it (ignored for
+  // far queries, whose answer would depend on it).
+  if (!far && hint && *hint < slot_of_original_.size()) consider(slot_of_original_[*hint]);
 
   struct Entry {
     std::uint32_t node;
@@ -327,9 +336,9 @@ ClosestPoint TriangleBVH::closest_point(const Vec3& query,
   std::array<Entry, kStackSize> stack;
   int top = 0;
   std::uint32_t node = 0;
-  double node_d2 = box_squared_distance(query, nodes_[0].lo, nodes_[0].hi);
+  double node_d2 = root_d2;
   for (;;) {
-    if (node_d2 <= best.squared_distance) {
+    if (node_d2 <= best.squared_distance * shrink) {
       const Node& n = nodes_[node];
       if (n.count > 0) {
         for (std::uint32_t t = n.first; t < n.first + n.count; ++t) consider(t);
@@ -341,7 +350,7 @@ ClosestPoint TriangleBVH::closest_point(const Vec3& query,
         const std::uint32_t far_node = left_first ? n.right : n.first;
         const double near_d2 = left_first ? dl : dr;
         const double far_d2 = left_first ? dr : dl;
-        if (far_d2 <= best.squared_distance) stack[top++] = Entry{far_node, far_d2};
+        if (far_d2 <= best.squared_distance * shrink) stack[top++] = Entry{far_node, far_d2};
         node = near_node;
         node_d2 = near_d2;
         continue;

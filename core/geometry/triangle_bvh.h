@@ -1,8 +1,13 @@
 #pragma once
 // TriangleBVH: a static bounding-volume hierarchy over triangles for exact closest-point queries
 // (projection onto the input surface, Hausdorff distances). Build is O(n log n); a query is
-// O(log n) on typical meshes. The tree is immutable after construction: concurrent queries from
-// many threads are safe. Results are deterministic (ties broken by the lower triangle index).
+// O(log n) on typical meshes (queries near the surface; a query deep inside a closed concave
+// region, e.g. near the centre of a sphere, may visit most of the tree). The tree is immutable
+// after construction: concurrent queries from many threads are safe. Results are exact and
+// deterministic (ties broken by the lower triangle index) and do not depend on query order or
+// hints. Exception: a query farther than 1e6 x the tree's bounding-box diagonal from the box
+// (e.g. a stray vertex at 1e21) gets a triangle whose squared distance is within a relative
+// 1e-9 of the minimum, found without visiting the whole tree; still deterministic.
 
 #include <cstdint>
 #include <optional>
@@ -37,7 +42,8 @@ class TriangleBVH {
   ClosestPoint closest_point(const Vec3& query) const;
   // The same query, seeded with the distance to `hint_triangle` (a build-list index, e.g. the
   // previous query's result) as the initial bound: faster for spatially coherent queries, and the
-  // result is identical to closest_point(query). An out-of-range hint is ignored.
+  // result is identical to closest_point(query). An out-of-range hint is ignored, and so is any
+  // hint for a far query (see above).
   ClosestPoint closest_point(const Vec3& query, std::optional<std::uint32_t> hint_triangle) const;
   // Face of the soup a triangle came from (identity when built from a triangle list).
   std::uint32_t triangle_to_face(std::uint32_t triangle) const;
@@ -61,7 +67,9 @@ class TriangleBVH {
   std::size_t triangle_count_ = 0;
 };
 
-// Closest point on triangle (a,b,c) to p, with barycentric coordinates (Ericson, RTCD 5.1.5).
+// Closest point on triangle (a,b,c) to p, with barycentric coordinates (Ericson, RTCD 5.1.5);
+// `triangle` is set to 0. A (numerically) collinear or collapsed triangle is treated as its
+// three edges.
 ClosestPoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 
 }  // namespace dcquad

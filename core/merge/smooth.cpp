@@ -52,6 +52,19 @@ SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& v
     for (auto i = vf_off[v]; i < vf_off[v + 1]; ++i) m = std::min(m, face_sj(vf[i]));
     return m;
   };
+  const std::vector<Vec3> original = mesh.points;
+  // Distance from the vertex's original position to its incident quads (two triangles each).
+  auto original_distance = [&](std::size_t v) {
+    double best = std::numeric_limits<double>::infinity();
+    for (auto i = vf_off[v]; i < vf_off[v + 1]; ++i) {
+      const auto* q = result.mesh.face_begin(vf[i]);
+      for (int t = 0; t < 2; ++t) {
+        const auto c = closest_point_on_triangle(original[v], pts[q[0]], pts[q[1 + t]], pts[q[2 + t]]);
+        best = std::min(best, c.squared_distance);
+      }
+    }
+    return std::sqrt(best);
+  };
   for (int it = 0; it < options.iterations; ++it) {
     for (std::size_t v = 0; v < nv; ++v) {
       const int owner = vertex_owner[v];
@@ -72,7 +85,8 @@ SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& v
       const Vec3 target = old + options.lambda * (c / count - old);
       pts[v] = surfaces[owner]->closest_point(target).point;
       const double after = min_sj_around(v);
-      if (after < std::min(before, options.min_scaled_jacobian)) {
+      if (after < std::min(before, options.min_scaled_jacobian) ||
+          (options.max_deviation > 0 && original_distance(v) > options.max_deviation)) {
         pts[v] = old;
         ++result.rejected;
       } else {

@@ -2,7 +2,9 @@
 // Smoothing of the merged quad mesh: Laplacian relaxation of the vertices that belong to one
 // submesh (curve points stay where stitching put them, so features and boundaries are kept),
 // each move projected back onto that submesh's input surface, and refused if it would push the
-// minimum scaled Jacobian of an incident quad below min(its value before, min_scaled_jacobian).
+// minimum scaled Jacobian of an incident quad below min(its value before, min_scaled_jacobian), or
+// if the vertex's position before smoothing would end farther than max_deviation from its quads
+// (so tips and thin features are not smoothed away).
 // Gauss-Seidel in vertex order: deterministic. Thread-safety: re-entrant; no global state.
 
 #include <vector>
@@ -16,6 +18,7 @@ struct SmoothOptions {
   int iterations = 5;                // relaxation sweeps (0 disables smoothing)
   double lambda = 0.6;               // step towards the neighbours' centroid, in (0, 1]
   double min_scaled_jacobian = 0.3;  // a move may not push an incident quad below this
+  double max_deviation = 0;          // input units; 0: none (remesh() uses half its own bound)
 };
 
 struct SmoothResult {

@@ -200,8 +200,9 @@ void write_mesh(const std::string& path, const IndexedMesh& mesh) {
   const MeshFormat format = format_from_path(path);
   if (format == MeshFormat::kStl)
     throw Error(ErrorKind::kInvalidInput,
-                path + ": STL is not a supported output format (polygons would need "
-                       "triangulating); write .obj, .off, .ply or .msh");
+                path +
+                    ": STL is not a supported output format (polygons would need "
+                    "triangulating); write .obj, .off, .ply or .msh");
   check_mesh_for_writing(mesh);  // before truncating an existing file
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out)
@@ -215,8 +216,8 @@ void write_mesh(const std::string& path, const IndexedMesh& mesh) {
     out.close();
     std::remove(path.c_str());  // leave no partial file behind
     if (e.kind() == ErrorKind::kIo)
-      throw Error(ErrorKind::kIo, "cannot write '" + path + "': " +
-                                      (errno != 0 ? std::strerror(errno) : "write failed"));
+      throw Error(ErrorKind::kIo, "cannot write '" + path +
+                                      "': " + (errno != 0 ? std::strerror(errno) : "write failed"));
     throw;
   }
 }

@@ -55,8 +55,8 @@ class LineReader {
     if (pos_ >= text_.size()) return false;
     const char* begin = text_.data() + pos_;
     const void* nl = std::memchr(begin, '\n', text_.size() - pos_);
-    std::size_t len = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - begin)
-                         : text_.size() - pos_;
+    std::size_t len =
+        nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - begin) : text_.size() - pos_;
     pos_ += len + (nl ? 1 : 0);
     if (len > 0 && begin[len - 1] == '\r') --len;
     line = std::string_view(begin, len);

@@ -19,8 +19,10 @@ void write_msh(std::ostream& out, const IndexedMesh& mesh) {
     if (d < 3)
       throw Error(ErrorKind::kInvalidInput, "cannot write MSH: face " + std::to_string(f) +
                                                 " has " + std::to_string(d) + " vertices");
-    if (d == 4) ++quads;
-    else triangles += d - 2;
+    if (d == 4)
+      ++quads;
+    else
+      triangles += d - 2;
   }
   const std::size_t nv = mesh.num_vertices();
   const std::size_t ne = triangles + quads;

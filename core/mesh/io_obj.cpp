@@ -22,8 +22,9 @@ void parse_vertex(std::string_view s, const std::string& name, std::size_t line,
     if (token.empty())
       fail_at_line(name, line, "expected 3 coordinates after 'v', found " + std::to_string(k));
     if (!parse_double(token, p[k]))
-      fail_at_line(name, line, "expected a number for coordinate " + std::to_string(k + 1) +
-                                   " of 'v', found " + quote(token));
+      fail_at_line(name, line,
+                   "expected a number for coordinate " + std::to_string(k + 1) + " of 'v', found " +
+                       quote(token));
   }
 }
 
@@ -42,14 +43,16 @@ struct ObjParser {
       std::string_view rest = token;
       long long index = 0;
       if (!parse_leading_int(rest, index) || (!rest.empty() && rest[0] != '/'))
-        fail_at_line(name, line, "expected a vertex index (i, i/t, i/t/n or i//n) in 'f', found " +
-                                     quote(token));
+        fail_at_line(
+            name, line,
+            "expected a vertex index (i, i/t, i/t/n or i//n) in 'f', found " + quote(token));
       if (index == 0) fail_at_line(name, line, "vertex index 0 in 'f' (OBJ indices start at 1)");
       if (index < 0) {
         if (-index > nv)
-          fail_at_line(name, line, "relative vertex index " + std::to_string(index) +
-                                       " in 'f' reaches before the first vertex (" +
-                                       std::to_string(nv) + " vertices defined so far)");
+          fail_at_line(name, line,
+                       "relative vertex index " + std::to_string(index) +
+                           " in 'f' reaches before the first vertex (" + std::to_string(nv) +
+                           " vertices defined so far)");
         index += nv;
       } else {
         index -= 1;
@@ -59,8 +62,9 @@ struct ObjParser {
       corners.push_back(static_cast<std::uint32_t>(index));
     }
     if (corners.size() < 3)
-      fail_at_line(name, line, "expected at least 3 vertex indices in 'f', found " +
-                                   std::to_string(corners.size()));
+      fail_at_line(
+          name, line,
+          "expected at least 3 vertex indices in 'f', found " + std::to_string(corners.size()));
     if (mesh.face_vertices.size() + corners.size() > std::numeric_limits<std::uint32_t>::max())
       fail_at_line(name, line, "too many face corners for a 32-bit index");
     mesh.add_face(corners.begin(), corners.end());

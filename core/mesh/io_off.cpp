@@ -27,11 +27,11 @@ constexpr long long kMaxIndexCount = std::numeric_limits<std::uint32_t>::max();
 
 // The flags of the "[ST][C][N][4][n]OFF" keyword.
 struct OffKeyword {
-  bool texture = false;     // ST: 2 texture coordinates per vertex
-  bool colour = false;      // C: a colour per vertex
-  bool normal = false;      // N: a normal per vertex
-  bool homogeneous = false; // 4: a 4th (w) coordinate
-  bool ndim = false;        // n: the dimension is given after the keyword
+  bool texture = false;      // ST: 2 texture coordinates per vertex
+  bool colour = false;       // C: a colour per vertex
+  bool normal = false;       // N: a normal per vertex
+  bool homogeneous = false;  // 4: a 4th (w) coordinate
+  bool ndim = false;         // n: the dimension is given after the keyword
 };
 
 std::optional<OffKeyword> parse_keyword(std::string_view k) {
@@ -71,7 +71,8 @@ class OffText {
   bool next(std::string_view& line) {
     while (lines_.next(line)) {
       if (const void* hash = std::memchr(line.data(), '#', line.size()))
-        line = line.substr(0, static_cast<std::size_t>(static_cast<const char*>(hash) - line.data()));
+        line =
+            line.substr(0, static_cast<std::size_t>(static_cast<const char*>(hash) - line.data()));
       skip_space(line);
       if (!line.empty()) return true;
     }
@@ -235,11 +236,11 @@ std::optional<BinaryFailure> parse_off_binary(std::string_view data, std::size_t
   for (auto& point : mesh.points) {
     float c[4] = {0, 0, 0, 1};
     const std::size_t used = static_cast<std::size_t>(std::min<long long>(dim, 3));
-    for (std::size_t k = 0; k < used; ++k)
-      c[k] = load<float>(p + pos + 4 * k, layout.big_endian);
+    for (std::size_t k = 0; k < used; ++k) c[k] = load<float>(p + pos + 4 * k, layout.big_endian);
     if (kw.homogeneous) {
       const float w = load<float>(p + pos + 4 * static_cast<std::size_t>(dim), layout.big_endian);
-      if (w != 0.0f) c[0] /= w, c[1] /= w, c[2] /= w;
+      if (w != 0.0f)
+        for (float& x : c) x /= w;  // c[3] (= 1) is not used
     }
     point = Vec3(c[0], c[1], c[2]);
     pos += vertex_bytes;
@@ -282,8 +283,8 @@ std::optional<BinaryFailure> parse_off_binary(std::string_view data, std::size_t
   std::size_t end = pos;
   while (end < size && is_space(data[end])) ++end;
   if (end != size)
-    return BinaryFailure{pos, std::to_string(size - pos) +
-                                  " bytes left after the last face (layout mismatch?)"};
+    return BinaryFailure{
+        pos, std::to_string(size - pos) + " bytes left after the last face (layout mismatch?)"};
   return std::nullopt;
 }
 
@@ -298,14 +299,13 @@ IndexedMesh read_off_binary(std::string_view data, std::size_t start, const OffK
     if (!failure) return mesh;
     if (!best || failure->offset > best->offset) {
       best = std::move(failure);
-      best_layout = layout.big_endian ? (layout.colour_count ? "big-endian with colour counts"
-                                                             : "big-endian")
-                                      : (layout.colour_count ? "little-endian with colour counts"
-                                                             : "little-endian");
+      best_layout =
+          layout.big_endian
+              ? (layout.colour_count ? "big-endian with colour counts" : "big-endian")
+              : (layout.colour_count ? "little-endian with colour counts" : "little-endian");
     }
   }
-  fail_at_byte(name, best->offset,
-               "binary OFF: " + best->what + " (read as " + best_layout + ")");
+  fail_at_byte(name, best->offset, "binary OFF: " + best->what + " (read as " + best_layout + ")");
 }
 
 }  // namespace

@@ -19,8 +19,18 @@ namespace dcquad::io_detail {
 
 namespace {
 
-enum class PlyType { kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kInt64, kUint64, kFloat32,
-                     kFloat64 };
+enum class PlyType {
+  kInt8,
+  kUint8,
+  kInt16,
+  kUint16,
+  kInt32,
+  kUint32,
+  kInt64,
+  kUint64,
+  kFloat32,
+  kFloat64
+};
 
 std::optional<PlyType> parse_type(std::string_view t) {
   if (t == "char" || t == "int8") return PlyType::kInt8;
@@ -103,12 +113,17 @@ PlyHeader parse_header(std::string_view data, const std::string& name) {
     if (keyword == "end_header") break;
     if (keyword == "format") {
       const std::string_view enc = next_token(s);
-      if (enc == "ascii") header.encoding = PlyEncoding::kAscii;
-      else if (enc == "binary_little_endian") header.encoding = PlyEncoding::kLittle;
-      else if (enc == "binary_big_endian") header.encoding = PlyEncoding::kBig;
+      if (enc == "ascii")
+        header.encoding = PlyEncoding::kAscii;
+      else if (enc == "binary_little_endian")
+        header.encoding = PlyEncoding::kLittle;
+      else if (enc == "binary_big_endian")
+        header.encoding = PlyEncoding::kBig;
       else
-        fail_at_line(name, n, "expected 'ascii', 'binary_little_endian' or 'binary_big_endian' "
-                              "after 'format', found " + quote(enc));
+        fail_at_line(name, n,
+                     "expected 'ascii', 'binary_little_endian' or 'binary_big_endian' "
+                     "after 'format', found " +
+                         quote(enc));
       have_format = true;
     } else if (keyword == "element") {
       PlyElement element;
@@ -124,8 +139,7 @@ PlyHeader parse_header(std::string_view data, const std::string& name) {
       if (element.name == "tristrips") element.kind = ElementKind::kTristrips;
       header.elements.push_back(std::move(element));
     } else if (keyword == "property") {
-      if (header.elements.empty())
-        fail_at_line(name, n, "'property' before any 'element'");
+      if (header.elements.empty()) fail_at_line(name, n, "'property' before any 'element'");
       PlyProperty prop;
       std::string_view type = next_token(s);
       if (type == "list") {
@@ -173,14 +187,18 @@ PlyHeader parse_header(std::string_view data, const std::string& name) {
       for (Role r : {Role::kX, Role::kY, Role::kZ})
         if (std::none_of(e.properties.begin(), e.properties.end(),
                          [&](const PlyProperty& p) { return p.role == r; }))
-          fail_at_line(name, e.line, std::string("the vertex element has no property '") +
-                                         (r == Role::kX ? "x" : r == Role::kY ? "y" : "z") + "'");
+          fail_at_line(name, e.line,
+                       std::string("the vertex element has no property '") +
+                           (r == Role::kX   ? "x"
+                            : r == Role::kY ? "y"
+                                            : "z") +
+                           "'");
     }
     if ((e.kind == ElementKind::kFace || e.kind == ElementKind::kTristrips) &&
         std::none_of(e.properties.begin(), e.properties.end(),
                      [](const PlyProperty& p) { return p.role == Role::kIndices; }))
-      fail_at_line(name, e.line, "the '" + e.name +
-                                     "' element has no list property 'vertex_indices'");
+      fail_at_line(name, e.line,
+                   "the '" + e.name + "' element has no list property 'vertex_indices'");
   }
   if (!have_vertex) fail(name, "PLY header has no 'vertex' element");
   return header;
@@ -445,8 +463,8 @@ void write_ply(std::ostream& out, const IndexedMesh& mesh) {
   for (std::size_t f = 0; f < mesh.num_faces(); ++f)
     max_degree = std::max(max_degree, mesh.face_degree(f));
   const bool wide_count = max_degree > 255;
-  const bool wide_index = mesh.num_vertices() > static_cast<std::size_t>(
-                                                    std::numeric_limits<std::int32_t>::max());
+  const bool wide_index =
+      mesh.num_vertices() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
   OutBuffer buf(out);
   buf.put("ply\nformat binary_little_endian 1.0\ncomment written by dcquad\nelement vertex ");
   buf.put_uint(mesh.num_vertices());
@@ -461,12 +479,16 @@ void write_ply(std::ostream& out, const IndexedMesh& mesh) {
   }
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
     const std::uint32_t n = mesh.face_degree(f);
-    if (wide_count) buf.put_le(static_cast<std::int32_t>(n));
-    else buf.put_le(static_cast<std::uint8_t>(n));
+    if (wide_count)
+      buf.put_le(static_cast<std::int32_t>(n));
+    else
+      buf.put_le(static_cast<std::uint8_t>(n));
     const std::uint32_t* v = mesh.face_begin(f);
     for (std::uint32_t k = 0; k < n; ++k) {
-      if (wide_index) buf.put_le(v[k]);
-      else buf.put_le(static_cast<std::int32_t>(v[k]));
+      if (wide_index)
+        buf.put_le(v[k]);
+      else
+        buf.put_le(static_cast<std::int32_t>(v[k]));
     }
   }
   buf.flush();

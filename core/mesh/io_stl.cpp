@@ -107,8 +107,7 @@ IndexedMesh read_ascii(std::string_view data, const std::string& name) {
   auto fail_here = [&](const std::string& what) { fail_at_line(name, in.line(), what); };
   auto expect = [&](const char* keyword) {
     const std::string_view token = in.next();
-    if (token.empty())
-      fail_here(std::string("unexpected end of file: expected '") + keyword + "'");
+    if (token.empty()) fail_here(std::string("unexpected end of file: expected '") + keyword + "'");
     if (!iequals(token, keyword))
       fail_here(std::string("expected '") + keyword + "', found " + quote(token));
   };
@@ -177,8 +176,8 @@ bool looks_binary(std::string_view data) {
 
 IndexedMesh read_stl(std::string_view data, const std::string& name) {
   const std::size_t size = data.size();
-  const unsigned long long n = size >= kHeaderBytes ? load<std::uint32_t>(data.data() + 80, false)
-                                                    : 0;
+  const unsigned long long n =
+      size >= kHeaderBytes ? load<std::uint32_t>(data.data() + 80, false) : 0;
   const unsigned long long binary_size = kHeaderBytes + kTriangleBytes * n;
   IndexedMesh mesh;
   if (size >= kHeaderBytes && binary_size == size) {
@@ -190,19 +189,24 @@ IndexedMesh read_stl(std::string_view data, const std::string& name) {
       if (size < kHeaderBytes || !looks_binary(data)) throw;
       throw Error(e.kind(), std::string(e.what()) +
                                 " (the file starts with 'solid' but holds binary data: as a "
-                                "binary STL its header says " + std::to_string(n) +
-                                " triangles, which needs " + std::to_string(binary_size) +
-                                " bytes, but the file has " + std::to_string(size) +
-                                "; truncated?)");
+                                "binary STL its header says " +
+                                std::to_string(n) + " triangles, which needs " +
+                                std::to_string(binary_size) + " bytes, but the file has " +
+                                std::to_string(size) + "; truncated?)");
     }
   } else if (size < kHeaderBytes) {
-    fail(name, "not an STL file: no 'solid' keyword (ASCII) and shorter than the 84-byte "
-               "binary header (" + std::to_string(size) + " bytes)");
+    fail(name,
+         "not an STL file: no 'solid' keyword (ASCII) and shorter than the 84-byte "
+         "binary header (" +
+             std::to_string(size) + " bytes)");
   } else {
-    fail_at_byte(name, 80, "binary STL header says " + std::to_string(n) +
-                               " triangles, which needs exactly " + std::to_string(binary_size) +
-                               " bytes, but the file has " + std::to_string(size) +
-                               (size < binary_size ? " (truncated)" : " (trailing bytes)"));
+    fail_at_byte(name, 80,
+                 "not an ASCII STL (no leading 'solid'), and as a binary STL its "
+                 "header says " +
+                     std::to_string(n) + " triangles, which needs exactly " +
+                     std::to_string(binary_size) + " bytes, but the file has " +
+                     std::to_string(size) +
+                     (size < binary_size ? " (truncated)" : " (trailing bytes)"));
   }
   require_faces(mesh, name);
   return mesh;

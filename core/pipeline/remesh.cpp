@@ -17,6 +17,7 @@
 #include "core/mesh/io.h"
 #include "core/mesh/mesh_types.h"
 #include "core/mesh/partition.h"
+#include "core/stitching/curve_sampling.h"
 #include "core/stitching/stitching.h"
 #include "segmentation/feature_segmentation.h"
 
@@ -47,6 +48,13 @@ struct CurveNetwork {
   std::vector<Vec3> shared_points;              // by global id
 };
 
+std::vector<Vec3> curve_polyline(const TriMesh& mesh, const Curve& curve) {
+  std::vector<Vec3> p;
+  p.reserve(curve.vertices.size());
+  for (auto v : curve.vertices) p.push_back(to_eigen(mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)))));
+  return p;
+}
+
 CurveNetwork discretise_curves(const TriMesh& mesh, const Partition& partition, const std::vector<int>& kappa) {
   CurveNetwork net;
   std::map<std::uint32_t, std::uint32_t> node_id;  // input vertex -> global id
@@ -57,34 +65,21 @@ CurveNetwork discretise_curves(const TriMesh& mesh, const Partition& partition, 
   };
   net.points.resize(partition.curves.size());
   for (std::size_t c = 0; c < partition.curves.size(); ++c) {
-    const auto& curve = partition.curves[c];
-    const auto& vs = curve.vertices;
-    std::vector<Vec3> p(vs.size());
-    std::vector<double> cum(vs.size(), 0);
-    for (std::size_t i = 0; i < vs.size(); ++i) {
-      p[i] = to_eigen(mesh.point(OpenMesh::VertexHandle(static_cast<int>(vs[i]))));
-      if (i > 0) cum[i] = cum[i - 1] + (p[i] - p[i - 1]).norm();
-    }
-    const int k_max = kappa[c];
+    const auto& vs = partition.curves[c].vertices;
+    const std::vector<ArcPoint> arc = sample_equal_arc(curve_polyline(mesh, partition.curves[c]), kappa[c]);
     auto& out = net.points[c];
-    out.push_back({node(vs.front()), 0, 0});
-    std::size_t j = 0;
-    for (int k = 1; k < k_max; ++k) {
-      const double s = cum.back() * k / k_max;
-      while (j + 2 < vs.size() && cum[j + 1] <= s) ++j;
-      const double len = cum[j + 1] - cum[j];
-      double t = len > 0 ? (s - cum[j]) / len : 0;
-      t = std::clamp(t, 0.0, 1.0);
-      if (t < 1e-12) t = 0;
-      if (t > 1 - 1e-12 && j + 2 < vs.size()) {
-        ++j;
-        t = 0;
+    for (std::size_t k = 0; k < arc.size(); ++k) {
+      std::uint32_t id;
+      if (k == 0) {
+        id = node(vs.front());
+      } else if (k + 1 == arc.size()) {
+        id = node(vs.back());
+      } else {
+        id = static_cast<std::uint32_t>(net.shared_points.size());
+        net.shared_points.push_back(arc[k].position);
       }
-      const Vec3 pos = t == 0 ? p[j] : ((1 - t) * p[j] + t * p[j + 1]);
-      out.push_back({static_cast<std::uint32_t>(net.shared_points.size()), j, t});
-      net.shared_points.push_back(pos);
+      out.push_back({id, arc[k].segment, arc[k].t});
     }
-    out.push_back({node(vs.back()), vs.size() - 1, 0});
   }
   return net;
 }
@@ -173,6 +168,12 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   const TriMesh mesh = to_trimesh(repaired.mesh);
   double area = 0;
   for (auto f : mesh.faces()) area += mesh.calc_face_area(f);
+  Vec3 lo = repaired.mesh.points.front(), hi = lo;
+  for (const auto& p : repaired.mesh.points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double diagonal = (hi - lo).norm();
   check_cancelled(context);
   const auto t_fields = Clock::now();
   SizeFieldOptions size_options;
@@ -212,6 +213,9 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   for (const auto& c : partition.curves) {
     stitch_input.curve_lengths.push_back(c.length);
     stitch_input.curve_closed.push_back(c.closed);
+    // Enough segments for the curve's chords to stay within the allowed deviation.
+    const int cap = std::max(1, static_cast<int>(c.vertices.size()));
+    stitch_input.min_segments.push_back(min_segments_within(curve_polyline(mesh, c), options.max_deviation * diagonal, cap));
   }
   for (const auto& s : partition.submeshes)
     for (const auto& loop : s.loops) {
@@ -233,7 +237,10 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   tasks.reserve(n_sub);
   {
     std::vector<std::int64_t> local_of(mesh.n_vertices(), -1);
-    for (std::size_t s = 0; s < n_sub; ++s) tasks.push_back(make_task(mesh, partition, net, static_cast<int>(s), h_half, local_of));
+    for (std::size_t s = 0; s < n_sub; ++s) {
+      tasks.push_back(make_task(mesh, partition, net, static_cast<int>(s), h_half, local_of));
+      tasks.back().max_deviation = options.max_deviation * diagonal;
+    }
   }
   std::vector<SubmeshQuads> parts(n_sub);
   std::vector<std::string> errors(n_sub);
@@ -262,6 +269,11 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
         }
         sr.method = parts[s].method;
         sr.quads = parts[s].quads.size();
+        sr.coarse_triangles = parts[s].coarse_triangles;
+        sr.matched_pairs = parts[s].matched_pairs;
+        sr.unmatched_triangles = parts[s].unmatched_triangles;
+        sr.inserted_for_deviation = parts[s].inserted_for_deviation;
+        sr.forced_collapses = parts[s].forced_collapses;
         sr.ms = ms_since(start);
         context.report("quadrangulate", static_cast<double>(++done) / static_cast<double>(n_sub));
       }
@@ -313,7 +325,9 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   });
   std::vector<const TriangleBVH*> surface_ptrs;
   for (const auto& s : surfaces) surface_ptrs.push_back(&s);
-  SmoothResult smoothed = smooth_quad_mesh(merged.mesh, merged.vertex_owner, surface_ptrs, options.smooth);
+  SmoothOptions smooth_options = options.smooth;
+  if (smooth_options.max_deviation == 0) smooth_options.max_deviation = 0.5 * options.max_deviation * diagonal;
+  SmoothResult smoothed = smooth_quad_mesh(merged.mesh, merged.vertex_owner, surface_ptrs, smooth_options);
   result.mesh = std::move(smoothed.mesh);
   report.timings_ms.smooth = ms_since(t0);
 

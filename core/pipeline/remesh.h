@@ -29,6 +29,7 @@ struct RemeshOptions {
   std::size_t max_submesh_faces = 20000;         // bisect submeshes with more input faces
   double max_submesh_quads = 2500;               // bisect submeshes expected to exceed this many quads
   double min_region_quads = 0.5;                 // merge feature regions smaller than this many quads
+  double max_deviation = 0.005;                  // allowed surface deviation, x bounding-box diagonal
   RepairOptions repair;                          // input validation policy
   SubmeshQuadOptions quad;                       // per-submesh quadrangulation
   SmoothOptions smooth;                          // global smoothing

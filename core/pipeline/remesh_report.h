@@ -23,6 +23,9 @@ struct SubmeshReport {
   std::optional<std::string> fallback;  // why the first method was abandoned
   std::size_t quads = 0;
   double ms = 0;
+  // Details of the blossom path.
+  std::size_t coarse_triangles = 0, matched_pairs = 0, unmatched_triangles = 0;
+  std::size_t inserted_for_deviation = 0, forced_collapses = 0;
 };
 
 struct CurveReport {

@@ -28,7 +28,12 @@ nlohmann::json report_to_json(const RemeshReport& r) {
                     {"method", s.method},
                     {"fallback", optional_json(s.fallback)},
                     {"quads", s.quads},
-                    {"ms", s.ms}});
+                    {"ms", s.ms},
+                    {"coarse_triangles", s.coarse_triangles},
+                    {"matched_pairs", s.matched_pairs},
+                    {"unmatched_triangles", s.unmatched_triangles},
+                    {"inserted_for_deviation", s.inserted_for_deviation},
+                    {"forced_collapses", s.forced_collapses}});
   j["submeshes"] = subs;
   nlohmann::json curves = nlohmann::json::array();
   for (const auto& c : r.curves)

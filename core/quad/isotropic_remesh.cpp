@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -25,6 +26,11 @@ class Remesher {
     if (!(options_.target_edge_length > 0))
       throw Error(ErrorKind::kInvalidInput, "remesh: target edge length must be positive");
     mesh_ = to_trimesh(task_.surface);
+    // Probes of the input surface that the result must come close to: interior vertices (the
+    // boundary is the curves' business) and face centroids (large CAD triangles).
+    for (auto v : mesh_.vertices())
+      if (!mesh_.is_boundary(v)) probes_.push_back(to_eigen(mesh_.point(v)));
+    for (auto f : mesh_.faces()) probes_.push_back(to_eigen(mesh_.calc_face_centroid(f)));
     mesh_.add_property(gid_);
     mesh_.request_face_normals();
     mesh_.request_vertex_normals();
@@ -33,6 +39,7 @@ class Remesher {
     const double l = options_.target_edge_length;
     high_ = 4.0 / 3.0 * l;
     low_ = 4.0 / 5.0 * l;
+    tol_ = options_.max_deviation > 0 ? options_.max_deviation : 0.1 * l;
     for (int it = 0; it < options_.iterations; ++it) {
       split_long_edges();
       collapse_short_edges();
@@ -45,9 +52,18 @@ class Remesher {
       flip_edges();
       smooth(0.5);
     }
+    // Last resort for vertices still in the way: shrink their fan, then collapse regardless of
+    // shape (topology is still checked); the smoothing after merge repairs what it can.
+    if (pending_boundary_vertices() > 0) {
+      for (auto v : mesh_.vertices())
+        if (!mesh_.status(v).deleted() && mesh_.is_boundary(v) && !locked(v)) force_eliminate(v);
+      smooth(0.5);
+    }
+    FixedBoundaryRemeshResult result;
+    result.inserted_for_deviation = insert_far_input_vertices(&result.max_vertex_deviation);
+    result.forced_collapses = forced_;
     mesh_.garbage_collection();
     check_boundary();
-    FixedBoundaryRemeshResult result;
     result.vertex_global_id.reserve(mesh_.n_vertices());
     for (auto v : mesh_.vertices()) result.vertex_global_id.push_back(mesh_.property(gid_, v));
     mesh_.remove_property(gid_);
@@ -126,6 +142,32 @@ class Remesher {
     return true;
   }
 
+  double surface_distance(const Point& p) const {
+    return std::sqrt(surface_.closest_point(to_eigen(p)).squared_distance);
+  }
+
+  // Do the triangles around from(h), once it moves onto to(h), stay within tol_ of the input
+  // surface, and does the removed vertex stay within tol_ of them?
+  bool collapse_keeps_geometry(HalfedgeHandle h) const {
+    const VertexHandle v0 = mesh_.from_vertex_handle(h), v1 = mesh_.to_vertex_handle(h);
+    const Point p0 = mesh_.point(v0), p1 = mesh_.point(v1);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (auto f : mesh_.vf_range(v0)) {
+      Point q[3];
+      int k = 0;
+      bool has_v1 = false;
+      for (auto v : mesh_.fv_range(f)) {
+        has_v1 = has_v1 || v == v1;
+        q[k++] = v == v0 ? p1 : mesh_.point(v);
+      }
+      if (has_v1) continue;
+      if (surface_distance((q[0] + q[1] + q[2]) / 3.0) > tol_) return false;
+      const auto c = closest_point_on_triangle(to_eigen(p0), to_eigen(q[0]), to_eigen(q[1]), to_eigen(q[2]));
+      nearest = std::min(nearest, std::sqrt(c.squared_distance));
+    }
+    return nearest <= tol_;
+  }
+
   bool collapse_keeps_short(HalfedgeHandle h) const {
     const VertexHandle v0 = mesh_.from_vertex_handle(h), v1 = mesh_.to_vertex_handle(h);
     const Point p1 = mesh_.point(v1);
@@ -147,7 +189,12 @@ class Remesher {
       if (!removable(mesh_.from_vertex_handle(candidates[0]))) std::swap(candidates[0], candidates[1]);
       for (auto c : candidates) {
         if (!removable(mesh_.from_vertex_handle(c))) continue;
-        if (!mesh_.is_collapse_ok(c) || !collapse_keeps_short(c) || !collapse_keeps_orientation(c, 0.5)) continue;
+        // Never pile triangles onto a boundary vertex that must itself go.
+        const VertexHandle keep = mesh_.to_vertex_handle(c);
+        if (mesh_.is_boundary(keep) && !locked(keep)) continue;
+        if (!mesh_.is_collapse_ok(c) || !collapse_keeps_short(c) || !collapse_keeps_orientation(c, 0.5) ||
+            !collapse_keeps_geometry(c))
+          continue;
         mesh_.collapse(c);
         break;
       }
@@ -182,6 +229,61 @@ class Remesher {
     }
   }
 
+  // Flips `e` if the two new triangles keep the orientation of the old pair.
+  bool flip_keeps_orientation(EdgeHandle e) const {
+    const auto h0 = mesh_.halfedge_handle(e, 0), h1 = mesh_.halfedge_handle(e, 1);
+    const Point pa = mesh_.point(mesh_.to_vertex_handle(h0)), pb = mesh_.point(mesh_.to_vertex_handle(h1));
+    const Point pc = mesh_.point(mesh_.to_vertex_handle(mesh_.next_halfedge_handle(h0)));
+    const Point pd = mesh_.point(mesh_.to_vertex_handle(mesh_.next_halfedge_handle(h1)));
+    const Point n_old = OpenMesh::cross(pa - pb, pc - pb) + OpenMesh::cross(pb - pa, pd - pa);
+    const Point n1 = OpenMesh::cross(pd - pc, pa - pc), n2 = OpenMesh::cross(pc - pd, pb - pd);
+    const double min_area = 1e-3 * low_ * low_;
+    return OpenMesh::dot(n1, n_old) > 0 && OpenMesh::dot(n2, n_old) > 0 && n1.norm() >= min_area &&
+           n2.norm() >= min_area;
+  }
+
+  // A boundary vertex that no checked collapse removes: shrink its fan by flips (shape kept),
+  // then by pulling interior neighbours in, and collapse it along the boundary.
+  void force_eliminate(VertexHandle v) {
+    for (bool progress = true; progress && mesh_.valence(v) > 3;) {
+      progress = false;
+      for (auto h : mesh_.voh_range(v)) {
+        const EdgeHandle e = mesh_.edge_handle(h);
+        if (mesh_.is_boundary(e) || !mesh_.is_flip_ok(e) || !flip_keeps_orientation(e)) continue;
+        mesh_.flip(e);
+        progress = true;
+        break;
+      }
+    }
+    HalfedgeHandle out = mesh_.halfedge_handle(v);
+    if (!mesh_.is_boundary(out))
+      for (auto h : mesh_.voh_range(v))
+        if (mesh_.is_boundary(h)) out = h;
+    const HalfedgeHandle back = mesh_.opposite_halfedge_handle(mesh_.prev_halfedge_handle(out));
+    for (auto c : {out, back})
+      if (mesh_.is_collapse_ok(c) && collapse_keeps_orientation(c, -0.5)) {
+        mesh_.collapse(c);
+        return;
+      }
+    for (bool progress = true; progress && mesh_.valence(v) > 3;) {
+      progress = false;
+      for (auto h : mesh_.vih_range(v)) {  // h: x -> v
+        const VertexHandle x = mesh_.from_vertex_handle(h);
+        if (locked(x) || mesh_.is_boundary(x) || !mesh_.is_collapse_ok(h)) continue;
+        if (!collapse_keeps_orientation(h, -0.5)) continue;
+        mesh_.collapse(h);
+        progress = true;
+        break;
+      }
+    }
+    for (auto c : {out, back}) {
+      if (!mesh_.is_collapse_ok(c)) continue;
+      mesh_.collapse(c);
+      ++forced_;
+      return;
+    }
+  }
+
   int target_valence(VertexHandle v) const { return mesh_.is_boundary(v) ? 4 : 6; }
 
   void flip_edges() {
@@ -197,13 +299,8 @@ class Remesher {
       const int before = dev(a, 0) + dev(b, 0) + dev(c, 0) + dev(d, 0);
       const int after = dev(a, -1) + dev(b, -1) + dev(c, 1) + dev(d, 1);
       if (after >= before) continue;
-      // The new triangles (c, d, b)... must keep the orientation of the old pair.
-      const Point pa = mesh_.point(a), pb = mesh_.point(b), pc = mesh_.point(c), pd = mesh_.point(d);
-      const Point n_old = OpenMesh::cross(pa - pb, pc - pb) + OpenMesh::cross(pb - pa, pd - pa);
-      const Point n1 = OpenMesh::cross(pd - pc, pa - pc), n2 = OpenMesh::cross(pc - pd, pb - pd);
-      if (OpenMesh::dot(n1, n_old) <= 0 || OpenMesh::dot(n2, n_old) <= 0) continue;
-      const double min_area = 1e-3 * low_ * low_;
-      if (n1.norm() < min_area || n2.norm() < min_area) continue;
+      if (!flip_keeps_orientation(e)) continue;
+      if (surface_distance((mesh_.point(c) + mesh_.point(d)) * 0.5) > tol_) continue;
       mesh_.flip(e);
     }
   }
@@ -224,6 +321,7 @@ class Remesher {
       c /= w_sum;
       const Point p = mesh_.point(v);
       const Point n = mesh_.normal(v);
+      if (!std::isfinite(n[0]) || !std::isfinite(n[1]) || !std::isfinite(n[2])) continue;
       Point d = c - p;
       d -= n * OpenMesh::dot(n, d);
       target[v.idx()] = p + d * lambda;
@@ -244,16 +342,106 @@ class Remesher {
     }
   }
 
-  void check_boundary() const {
+  // Error-driven refinement: input vertices farther than tol_ from the result are inserted (the
+  // farthest per result face each round) by splitting the face, or the edge, nearest to them.
+  std::size_t insert_far_input_vertices(double* max_deviation) {
+    std::size_t inserted = 0;
+    *max_deviation = 0;
+    for (int round = 0; round <= options_.refinement_rounds; ++round) {
+      mesh_.garbage_collection();
+      const IndexedMesh current = to_indexed(mesh_);
+      const TriangleBVH result_bvh(current);
+      std::vector<std::pair<double, std::uint32_t>> far_of_face(mesh_.n_faces(), {0.0, 0});
+      std::vector<Vec3> bary_of_face(mesh_.n_faces());
+      double worst = 0;
+      for (std::uint32_t i = 0; i < probes_.size(); ++i) {
+        const auto c = result_bvh.closest_point(probes_[i]);
+        const double d = std::sqrt(c.squared_distance);
+        worst = std::max(worst, d);
+        const std::uint32_t f = result_bvh.triangle_to_face(c.triangle);
+        if (d > tol_ && d > far_of_face[f].first) {
+          far_of_face[f] = {d, i};
+          bary_of_face[f] = c.barycentric;
+        }
+      }
+      // The other direction: result faces whose centre is off the surface get a surface point.
+      std::vector<Point> face_target(mesh_.n_faces());
+      std::size_t off_faces = 0;
+      std::vector<char> has_target(mesh_.n_faces(), 0);
+      for (auto f : mesh_.faces()) {
+        if (far_of_face[f.idx()].first != 0) continue;
+        const Point c = mesh_.calc_face_centroid(f);
+        const auto cp = surface_.closest_point(to_eigen(c));
+        if (std::sqrt(cp.squared_distance) <= tol_) continue;
+        // Only faces large enough to split, at a point well away from their corners.
+        double shortest = std::numeric_limits<double>::infinity(), nearest_corner = shortest;
+        for (auto h : mesh_.fh_range(f)) shortest = std::min(shortest, mesh_.calc_edge_length(h));
+        for (auto v : mesh_.fv_range(f)) nearest_corner = std::min(nearest_corner, (mesh_.point(v) - to_om(cp.point)).norm());
+        if (shortest < 0.25 * low_ || nearest_corner < 0.3 * shortest) continue;
+        face_target[f.idx()] = to_om(cp.point);
+        has_target[f.idx()] = 1;
+        ++off_faces;
+      }
+      *max_deviation = worst;
+      if ((worst <= tol_ && off_faces == 0) || round == options_.refinement_rounds) break;
+      std::size_t this_round = 0;
+      std::vector<char> touched(far_of_face.size(), 0);  // faces changed by an edge split
+      for (std::size_t f = 0; f < far_of_face.size(); ++f) {
+        const FaceHandle fh(static_cast<int>(f));
+        if (touched[f]) continue;
+        if (far_of_face[f].first == 0) {
+          if (has_target[f]) {
+            const VertexHandle v = mesh_.split(fh, face_target[f]);
+            mesh_.property(gid_, v) = -1;
+            ++this_round;
+          }
+          continue;
+        }
+        const Point p = to_om(probes_[far_of_face[f].second]);
+        // Near an edge of the face: split that edge (unless it is a boundary edge) instead.
+        int corner;
+        const double smallest = bary_of_face[f].minCoeff(&corner);
+        VertexHandle fv[3];
+        int k = 0;
+        for (auto v : mesh_.fv_range(fh)) fv[k++] = v;
+        const HalfedgeHandle opposite = mesh_.find_halfedge(fv[(corner + 1) % 3], fv[(corner + 2) % 3]);
+        VertexHandle v;
+        if (smallest < 0.05 && opposite.is_valid() && !mesh_.is_boundary(mesh_.edge_handle(opposite))) {
+          const int other = mesh_.opposite_face_handle(opposite).idx();
+          if (static_cast<std::size_t>(other) < touched.size()) touched[other] = 1;
+          v = mesh_.split(mesh_.edge_handle(opposite), p);
+        } else
+          v = mesh_.split(fh, p);
+        mesh_.property(gid_, v) = -1;
+        ++this_round;
+      }
+      inserted += this_round;
+      // Repair the shape of the split fans without moving the new vertices off their spots.
+      flip_edges();
+      if (this_round == 0) break;
+    }
+    return inserted;
+  }
+
+  void check_boundary() {
     std::size_t samples = 0;
     for (const auto& loop : task_.loops) samples += loop.size();
     std::size_t boundary = 0;
     for (auto v : mesh_.vertices()) {
       if (!mesh_.is_boundary(v)) continue;
       ++boundary;
-      if (!locked(v))
-        throw Error(ErrorKind::kInternal, "remesh: submesh " + std::to_string(task_.id) +
-                                              ": an input boundary vertex could not be removed");
+      if (!locked(v)) {
+        HalfedgeHandle out = mesh_.halfedge_handle(v);
+        const HalfedgeHandle back = mesh_.opposite_halfedge_handle(mesh_.prev_halfedge_handle(out));
+        const VertexHandle a = mesh_.to_vertex_handle(out), b = mesh_.to_vertex_handle(back);
+        throw Error(ErrorKind::kInternal,
+                    "remesh: submesh " + std::to_string(task_.id) + ": an input boundary vertex could not be removed" +
+                        " (valence " + std::to_string(mesh_.valence(v)) + ", neighbours locked " +
+                        std::to_string(locked(a)) + std::to_string(locked(b)) + ", collapse ok " +
+                        std::to_string(mesh_.is_collapse_ok(out)) + std::to_string(mesh_.is_collapse_ok(back)) +
+                        ", chord " + std::to_string(mesh_.find_halfedge(a, b).is_valid()) + ", faces " +
+                        std::to_string(mesh_.n_faces()) + ")");
+      }
     }
     if (boundary != samples)
       throw Error(ErrorKind::kInternal, "remesh: submesh " + std::to_string(task_.id) + " has " +
@@ -266,7 +454,9 @@ class Remesher {
   FixedBoundaryRemeshOptions options_;
   TriMesh mesh_;
   OpenMesh::VPropHandleT<std::int64_t> gid_;
-  double high_ = 0, low_ = 0;
+  double high_ = 0, low_ = 0, tol_ = 0;
+  std::size_t forced_ = 0;  // boundary vertices removed by force_eliminate
+  std::vector<Vec3> probes_;  // input surface points the result must stay close to
 };
 
 }  // namespace

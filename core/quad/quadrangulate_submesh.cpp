@@ -13,6 +13,7 @@ SubmeshQuads quadrangulate_submesh(const SubmeshTask& task, const SubmeshQuadOpt
   FixedBoundaryRemeshOptions remesh_options;
   remesh_options.target_edge_length = 2 * task.edge_length;
   remesh_options.iterations = options.remesh_iterations;
+  remesh_options.max_deviation = task.max_deviation;
   const auto coarse = remesh_with_fixed_boundary(task, surface, remesh_options);
   const auto recombined = blossom_quad(coarse.mesh, options.blossom);
 
@@ -35,6 +36,8 @@ SubmeshQuads quadrangulate_submesh(const SubmeshTask& task, const SubmeshQuadOpt
   quads.coarse_triangles = coarse.mesh.n_faces();
   quads.matched_pairs = recombined.quads;
   quads.unmatched_triangles = recombined.triangles;
+  quads.inserted_for_deviation = coarse.inserted_for_deviation;
+  quads.forced_collapses = coarse.forced_collapses;
   return quads;
 }
 

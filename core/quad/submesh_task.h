@@ -34,7 +34,8 @@ struct SubmeshTask {
   // between sample k and sample k+1 (cyclically): the output has exactly 2 edges per sample gap.
   std::vector<std::vector<BoundarySample>> loops;
   std::vector<std::vector<SharedPoint>> midpoints;
-  double edge_length = 0;  // target output quad edge length h (input units)
+  double edge_length = 0;    // half the coarse triangle edge (input units): output quad edge
+  double max_deviation = 0;  // allowed distance between the result and the surface (units)
 };
 
 // The submesh's all-quad result. Points with a global id are shared curve points; the others
@@ -48,6 +49,8 @@ struct SubmeshQuads {
   std::size_t coarse_triangles = 0;
   std::size_t matched_pairs = 0;
   std::size_t unmatched_triangles = 0;
+  std::size_t inserted_for_deviation = 0;  // vertices added to keep within max_deviation
+  std::size_t forced_collapses = 0;        // boundary vertices removed without a shape check
 };
 
 }  // namespace dcquad

@@ -9,8 +9,9 @@ namespace dcquad {
 
 StitchingResult solve_stitching(const StitchingInput& input, const StitchingOptions& options) {
   if (!(input.edge_length > 0)) throw Error(ErrorKind::kInvalidInput, "stitching: edge length must be positive");
-  if (input.curve_closed.size() != input.curve_lengths.size())
-    throw Error(ErrorKind::kInvalidInput, "stitching: one closed flag per curve expected");
+  if (input.curve_closed.size() != input.curve_lengths.size() ||
+      (!input.min_segments.empty() && input.min_segments.size() != input.curve_lengths.size()))
+    throw Error(ErrorKind::kInvalidInput, "stitching: one closed flag (and minimum) per curve expected");
   const std::size_t n_curves = input.curve_lengths.size();
   std::vector<double> target(n_curves), weight(n_curves);
   std::vector<int> n(n_curves);
@@ -18,6 +19,7 @@ StitchingResult solve_stitching(const StitchingInput& input, const StitchingOpti
     target[c] = input.curve_lengths[c] / (2 * input.edge_length);
     weight[c] = 1.0 / std::max(1.0, target[c]);
     n[c] = std::max(input.curve_closed[c] ? options.min_loop_segments : 1, static_cast<int>(std::lround(target[c])));
+    if (!input.min_segments.empty()) n[c] = std::max(n[c], input.min_segments[c]);
   }
   for (const auto& loop : input.loops)
     for (auto c : loop.curves)

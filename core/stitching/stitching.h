@@ -4,7 +4,7 @@
 // the foundation: every curve gets kappa = 2 n, n >= 1 coarse segments, so every curve and every
 // submesh boundary is even (the parity condition of eq. 4 holds by construction); n minimises
 // sum_C w_C (n_C - L_C / (2h))^2 (w_C = 1 / max(1, L_C / 2h)) subject to every boundary loop having
-// at least 3 coarse segments. With the separable convex objective, rounding then raising the
+// at least 3 coarse segments and every curve at least its min_segments. With the separable convex objective, rounding then raising the
 // cheapest curve of each deficient loop one step at a time is exact for a single loop; for loops
 // that share curves it is the greedy of the same order (documented in the report as "greedy").
 // Thread-safety: re-entrant; no global state.
@@ -22,6 +22,7 @@ struct StitchingLoop {
 struct StitchingInput {
   std::vector<double> curve_lengths;  // #C lengths (input units)
   std::vector<bool> curve_closed;     // #C: a closed curve needs 3 segments alone
+  std::vector<int> min_segments;      // #C or empty: least coarse segments per curve (geometry)
   std::vector<StitchingLoop> loops;   // all boundary loops of all submeshes
   double edge_length = 0;             // target output quad edge length h
 };
