@@ -1,6 +1,8 @@
 // dcquad — command-line client.
 //   dcquad remesh IN OUT [--target-quads N] [--threads T] [--seed S] [--report R.json]
+//                 [--smooth-iterations K] [--feature-angle D] [--quiet]
 //   dcquad metrics MESH [--ref INPUT] [--json]
+//   dcquad --version
 // Exit codes: 0 success, 1 usage error, 2 invalid input, 3 topology refused, 4 resource limit,
 // 5 internal or solver failure, 6 cancelled, 7 I/O error.
 
@@ -83,9 +85,7 @@ int run_metrics(const std::string& path, const std::optional<std::string>& ref, 
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run_cli(int argc, char** argv) {
   CLI::App app{"dcquad: divide-and-conquer quad remeshing"};
   app.set_version_flag("--version", std::string("dcquad ") + DCQUAD_VERSION);
   app.require_subcommand(1);
@@ -134,6 +134,17 @@ int main(int argc, char** argv) {
     std::cerr << "dcquad: error (" << dcquad::error_kind_name(e.kind()) << "): " << e.what() << '\n';
     return exit_code(e.kind());
   } catch (const std::exception& e) {
+    std::cerr << "dcquad: internal error: " << e.what() << '\n';
+    return 5;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run_cli(argc, argv);
+  } catch (const std::exception& e) {  // anything the set-up itself throws
     std::cerr << "dcquad: internal error: " << e.what() << '\n';
     return 5;
   }

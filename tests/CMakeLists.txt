@@ -21,8 +21,9 @@ function(dcquad_add_test name)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module io repair metrics)  # BOOTSTRAP-GUARD
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}_test.cpp)
-    dcquad_add_test(dcquad_${module}_test SOURCES ${module}_test.cpp LIBS dcquad::core)
-  endif()
+foreach(module io repair metrics stitching quad)
+  dcquad_add_test(dcquad_${module}_test SOURCES ${module}_test.cpp LIBS dcquad::core)
 endforeach()
+dcquad_add_test(dcquad_segmentation_test SOURCES segmentation_test.cpp LIBS dcquad::segmentation)
+dcquad_add_test(dcquad_pipeline_test SOURCES pipeline_test.cpp LIBS dcquad::pipeline)
+add_dependencies(dcquad_pipeline_test dcquad)  # the CLI tests run build/bin/dcquad

@@ -1,8 +1,10 @@
 #pragma once
 // Merge (Zhang et al., step 5): the per-submesh quad meshes become one conforming mesh by
 // identifying their shared curve points (global ids). Since both sides of every curve use the
-// same points, the result has no T-junction and no duplicate vertex; this is checked, not assumed:
-// every undirected edge must be used by at most two faces, in opposite directions.
+// same points, the result has no T-junction and no duplicate vertex. Checked here: no directed
+// edge is used twice (pieces overlapping or oriented against each other). A T-junction would
+// leave boundary edges inside the surface: the driver counts every curve's output edges against
+// kappa and the report's quality counts boundary edges, so it cannot pass unseen.
 // Thread-safety: re-entrant; no global state.
 
 #include <vector>

@@ -83,15 +83,28 @@ SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& v
       const Vec3 old = pts[v];
       const double before = min_sj_around(v);
       const Vec3 target = old + options.lambda * (c / count - old);
+      auto keeps_shape = [&](double floor) {
+        return min_sj_around(v) >= floor &&
+               (options.max_deviation <= 0 || original_distance(v) <= options.max_deviation);
+      };
       pts[v] = surfaces[owner]->closest_point(target).point;
-      const double after = min_sj_around(v);
-      if (after < std::min(before, options.min_scaled_jacobian) ||
-          (options.max_deviation > 0 && original_distance(v) > options.max_deviation)) {
-        pts[v] = old;
-        ++result.rejected;
-      } else {
+      if (keeps_shape(std::min(before, options.min_scaled_jacobian))) {
         ++result.moves;
+        continue;
       }
+      // Untangling: a folded or flat quad whose projected move fails may still improve by the
+      // plain (unprojected) move, if that stays within max_deviation of the surface.
+      pts[v] = target;
+      const bool near_surface = options.max_deviation > 0 &&
+                                surfaces[owner]->closest_point(target).squared_distance <=
+                                    options.max_deviation * options.max_deviation;
+      if (before < options.min_scaled_jacobian && near_surface && keeps_shape(before + 1e-9)) {
+        ++result.moves;
+        ++result.untangled;
+        continue;
+      }
+      pts[v] = old;
+      ++result.rejected;
     }
   }
   return result;

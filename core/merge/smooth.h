@@ -5,6 +5,8 @@
 // minimum scaled Jacobian of an incident quad below min(its value before, min_scaled_jacobian), or
 // if the vertex's position before smoothing would end farther than max_deviation from its quads
 // (so tips and thin features are not smoothed away).
+// A vertex of a folded or flat quad whose projected move is refused may instead take the plain
+// move, off the surface by at most max_deviation, if that improves its quads.
 // Gauss-Seidel in vertex order: deterministic. Thread-safety: re-entrant; no global state.
 
 #include <vector>
@@ -25,6 +27,7 @@ struct SmoothResult {
   IndexedMesh mesh;
   std::size_t moves = 0;      // accepted vertex moves over all sweeps
   std::size_t rejected = 0;   // moves refused by the quality guard
+  std::size_t untangled = 0;  // moves kept off the surface (within max_deviation) to unfold quads
 };
 
 // `vertex_owner[v]` indexes `surfaces` (the submesh's input surface) or is -1 (fixed vertex).

@@ -118,6 +118,11 @@ class PartitionBuilder {
       h = continue_from(w, h);
       if (!h.is_valid()) throw Error(ErrorKind::kInternal, "partition: curve chain broken");
     }
+    // Orient open-boundary curves with their submesh on the left.
+    if (curve.submeshes[0] == kOpenBoundary) {
+      std::reverse(curve.vertices.begin(), curve.vertices.end());
+      std::swap(curve.submeshes[0], curve.submeshes[1]);
+    }
     result_.curves.push_back(std::move(curve));
   }
 

@@ -333,7 +333,11 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
 
   if (options.compute_quality) {
     context.report("quality", 0);
-    report.quality = compute_quality(result.mesh, &repaired.mesh, options.quality);
+    const auto t_quality = Clock::now();
+    QualityOptions quality_options = options.quality;
+    quality_options.seed = options.seed;
+    report.quality = compute_quality(result.mesh, &repaired.mesh, quality_options);
+    report.timings_ms.quality = ms_since(t_quality);
   }
   report.timings_ms.total = ms_since(t_total);
   context.report("done", 1);

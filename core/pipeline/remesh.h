@@ -23,7 +23,7 @@ namespace dcquad {
 struct RemeshOptions {
   std::optional<std::size_t> target_quads;       // output quads wanted; unset: from the input size
   std::optional<unsigned> threads;               // worker threads; unset: all hardware threads
-  std::uint64_t seed = 1;                        // seeds every random choice (quality sampling)
+  std::uint64_t seed = 1;                        // seeds every random choice (overrides quality.seed)
   double feature_angle_deg = 45;                 // dihedral angle of a sharp feature edge (degrees)
   double corner_angle_deg = 40;                  // turn of a sharp curve that makes a corner (degrees)
   std::size_t max_submesh_faces = 20000;         // bisect submeshes with more input faces

@@ -45,7 +45,7 @@ struct StitchingReport {
 
 struct StageTimings {
   double load = 0, segment = 0, fields = 0, stitch = 0, quadrangulate = 0, merge = 0, smooth = 0,
-         write = 0, total = 0;
+         quality = 0, write = 0, total = 0;
 };
 
 struct RemeshReport {

@@ -47,7 +47,8 @@ nlohmann::json report_to_json(const RemeshReport& r) {
   const auto& t = r.timings_ms;
   j["timings_ms"] = {{"load", t.load},     {"segment", t.segment}, {"fields", t.fields},
                      {"stitch", t.stitch}, {"quadrangulate", t.quadrangulate},
-                     {"merge", t.merge},   {"smooth", t.smooth},   {"write", t.write},
+                     {"merge", t.merge},   {"smooth", t.smooth},   {"quality", t.quality},
+                     {"write", t.write},
                      {"total", t.total}};
   j["threads"] = r.threads;
   j["quality"] = r.quality ? quality_to_json(*r.quality) : nlohmann::json(nullptr);

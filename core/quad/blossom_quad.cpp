@@ -67,7 +67,8 @@ BlossomQuadResult blossom_quad(const TriMesh& mesh, const BlossomQuadOptions& op
       const auto y = mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h)));
       result.polygons.push_back({static_cast<std::uint32_t>(u.idx()), static_cast<std::uint32_t>(y.idx()),
                                  static_cast<std::uint32_t>(w.idx()), static_cast<std::uint32_t>(x.idx())});
-      quality_sum += quality_of_edge[graph.id(matching.matching(node[f.idx()]))];
+      const lemon::ListGraph::Edge matched = matching.matching(node[f.idx()]);  // an arc: take its edge
+      quality_sum += quality_of_edge[graph.id(matched)];
       break;
     }
     done[f.idx()] = done[g] = 1;

@@ -45,6 +45,7 @@ class Remesher {
       collapse_short_edges();
       eliminate_boundary_vertices(/*min_normal_dot=*/0.0);
       flip_edges();
+      improve_angles();
       smooth(/*lambda=*/0.5);
     }
     if (pending_boundary_vertices() > 0) {
@@ -61,6 +62,8 @@ class Remesher {
     }
     FixedBoundaryRemeshResult result;
     result.inserted_for_deviation = insert_far_input_vertices(&result.max_vertex_deviation);
+    improve_angles();
+    remove_slivers();
     result.forced_collapses = forced_;
     mesh_.garbage_collection();
     check_boundary();
@@ -302,6 +305,82 @@ class Remesher {
       if (!flip_keeps_orientation(e)) continue;
       if (surface_distance((mesh_.point(c) + mesh_.point(d)) * 0.5) > tol_) continue;
       mesh_.flip(e);
+    }
+  }
+
+  static double min_angle(const Point& a, const Point& b, const Point& c) {
+    auto angle = [](const Point& p, const Point& q, const Point& r) {
+      const Point u = q - p, v = r - p;
+      const double l = u.norm() * v.norm();
+      return l > 0 ? std::acos(std::clamp(OpenMesh::dot(u, v) / l, -1.0, 1.0)) : 0.0;
+    };
+    return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
+  }
+
+  // Flips edges whose two triangles include a needle or a sliver (min angle under 20 degrees)
+  // when the flipped pair has a larger minimum angle and stays on the surface: this removes the
+  // flat "ears" that boundary elimination leaves between three samples of a straight curve.
+  void improve_angles() {
+    const double kBad = 20.0 * 3.14159265358979323846 / 180.0;
+    for (int pass = 0; pass < 3; ++pass) {
+      std::size_t flips = 0;
+      for (auto e : mesh_.edges()) {
+        if (mesh_.status(e).deleted() || mesh_.is_boundary(e) || !mesh_.is_flip_ok(e)) continue;
+        const auto h0 = mesh_.halfedge_handle(e, 0), h1 = mesh_.halfedge_handle(e, 1);
+        const Point pa = mesh_.point(mesh_.to_vertex_handle(h0)), pb = mesh_.point(mesh_.to_vertex_handle(h1));
+        const Point pc = mesh_.point(mesh_.to_vertex_handle(mesh_.next_halfedge_handle(h0)));
+        const Point pd = mesh_.point(mesh_.to_vertex_handle(mesh_.next_halfedge_handle(h1)));
+        const double before = std::min(min_angle(pb, pa, pc), min_angle(pa, pb, pd));
+        if (before >= kBad) continue;
+        const double after = std::min(min_angle(pc, pd, pa), min_angle(pd, pc, pb));
+        if (after <= before * 1.05 + 1e-9) continue;
+        if (!flip_keeps_orientation(e) || surface_distance((pc + pd) * 0.5) > tol_) continue;
+        mesh_.flip(e);
+        ++flips;
+      }
+      if (flips == 0) break;
+    }
+  }
+
+  // Needles and caps that survive (min angle under 2 degrees, e.g. an interior vertex projected
+  // onto the boundary): collapse the shortest edge away from an interior vertex, or flip the
+  // longest edge. Degenerate triangles would become degenerate quads.
+  void remove_slivers() {
+    const double kSliver = 2.0 * 3.14159265358979323846 / 180.0;
+    for (int pass = 0; pass < 4; ++pass) {
+      std::size_t fixed = 0;
+      for (auto f : mesh_.faces()) {
+        if (mesh_.status(f).deleted()) continue;
+        HalfedgeHandle hs[3];
+        Point p[3];
+        int k = 0;
+        for (auto h : mesh_.fh_range(f)) {
+          hs[k] = h;
+          p[k++] = mesh_.point(mesh_.from_vertex_handle(h));
+        }
+        if (min_angle(p[0], p[1], p[2]) >= kSliver) continue;
+        std::sort(hs, hs + 3, [&](HalfedgeHandle a, HalfedgeHandle b) {
+          return mesh_.calc_edge_length(a) < mesh_.calc_edge_length(b);
+        });
+        bool done = false;
+        for (auto h : {hs[0], mesh_.opposite_halfedge_handle(hs[0])}) {
+          const VertexHandle from = mesh_.from_vertex_handle(h);
+          if (locked(from) || mesh_.is_boundary(from) || !mesh_.is_collapse_ok(h)) continue;
+          if (!collapse_keeps_orientation(h, 0.0)) continue;
+          mesh_.collapse(h);
+          done = true;
+          break;
+        }
+        if (!done) {
+          const EdgeHandle longest = mesh_.edge_handle(hs[2]);
+          if (!mesh_.is_boundary(longest) && mesh_.is_flip_ok(longest) && flip_keeps_orientation(longest)) {
+            mesh_.flip(longest);
+            done = true;
+          }
+        }
+        fixed += done;
+      }
+      if (fixed == 0) break;
     }
   }
 

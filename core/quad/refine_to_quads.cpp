@@ -1,6 +1,7 @@
 #include "core/quad/refine_to_quads.h"
 
 #include <algorithm>
+#include <limits>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -37,7 +38,12 @@ SubmeshQuads refine_to_quads(const TriMesh& mesh, const std::vector<std::int64_t
       if (!shared) throw Error(ErrorKind::kInternal, "refine: boundary edge without a shared midpoint");
       m = add_point(shared->position, shared->global_id);
     } else {
-      m = add_point(project(0.5 * (out.points[a] + out.points[b])), -1);
+      const Vec3 plain = 0.5 * (out.points[a] + out.points[b]);
+      Vec3 q = project(plain);
+      // A projection onto an endpoint would make the refined quads degenerate.
+      const double eps = 1e-6 * (out.points[a] - out.points[b]).norm();
+      if ((q - out.points[a]).norm() <= eps || (q - out.points[b]).norm() <= eps) q = plain;
+      m = add_point(q, -1);
     }
     midpoint_of_edge.emplace(key, m);
     return m;
@@ -48,9 +54,18 @@ SubmeshQuads refine_to_quads(const TriMesh& mesh, const std::vector<std::int64_t
     if (n != 3 && n != 4) throw Error(ErrorKind::kInternal, "refine: polygon of degree " + std::to_string(n));
     Vec3 centre = Vec3::Zero();
     for (auto v : poly) centre += out.points[v];
-    const std::uint32_t c = add_point(project(centre / static_cast<double>(n)), -1);
     std::uint32_t mids[4];
     for (std::size_t k = 0; k < n; ++k) mids[k] = midpoint(poly[k], poly[(k + 1) % n]);
+    centre /= static_cast<double>(n);
+    Vec3 projected = project(centre);
+    double shortest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < n; ++k)
+      shortest = std::min(shortest, (out.points[poly[k]] - out.points[poly[(k + 1) % n]]).norm());
+    for (std::size_t k = 0; k < n; ++k)  // keep the centre off the corners and the midpoints
+      if ((projected - out.points[poly[k]]).norm() <= 1e-6 * shortest ||
+          (projected - out.points[mids[k]]).norm() <= 1e-6 * shortest)
+        projected = centre;
+    const std::uint32_t c = add_point(projected, -1);
     for (std::size_t k = 0; k < n; ++k)
       out.quads.push_back({poly[k], mids[k], c, mids[(k + n - 1) % n]});
   }

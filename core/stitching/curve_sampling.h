@@ -23,8 +23,9 @@ std::vector<ArcPoint> sample_equal_arc(const std::vector<Vec3>& polyline, int se
 // Largest distance from a polyline vertex to the polyline through `samples`.
 double sampling_deviation(const std::vector<Vec3>& polyline, const std::vector<ArcPoint>& samples);
 
-// The smallest n >= 1 such that 2n equal-arc segments (the output edges of a curve with n
-// coarse segments) stay within max_deviation of every polyline vertex, capped at max_n.
+// A small n >= 1 such that 2n equal-arc segments (the output edges of a curve with n coarse
+// segments) stay within max_deviation of every polyline vertex: n grows by steps of
+// max(1, n/4) from 1 until it does, so it is at most 25% above the smallest; capped at max_n.
 int min_segments_within(const std::vector<Vec3>& polyline, double max_deviation, int max_n);
 
 }  // namespace dcquad

@@ -6,7 +6,7 @@
 // sum_C w_C (n_C - L_C / (2h))^2 (w_C = 1 / max(1, L_C / 2h)) subject to every boundary loop having
 // at least 3 coarse segments and every curve at least its min_segments. With the separable convex objective, rounding then raising the
 // cheapest curve of each deficient loop one step at a time is exact for a single loop; for loops
-// that share curves it is the greedy of the same order (documented in the report as "greedy").
+// that share curves it is the greedy of the same order (reported as solver "greedy-rounding").
 // Thread-safety: re-entrant; no global state.
 
 #include <cstdint>
@@ -24,7 +24,7 @@ struct StitchingInput {
   std::vector<bool> curve_closed;     // #C: a closed curve needs 3 segments alone
   std::vector<int> min_segments;      // #C or empty: least coarse segments per curve (geometry)
   std::vector<StitchingLoop> loops;   // all boundary loops of all submeshes
-  double edge_length = 0;             // target output quad edge length h
+  double edge_length = 0;             // target length of one output edge along a curve (units)
 };
 
 struct StitchingOptions {
