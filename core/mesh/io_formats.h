@@ -195,6 +195,13 @@ class OutBuffer {
     maybe_flush();
   }
   void put_double(double v);  // shortest representation that reads back to the same double
+  void put_point(const Vec3& p) {  // "x y z" with put_double
+    put_double(p.x());
+    put(' ');
+    put_double(p.y());
+    put(' ');
+    put_double(p.z());
+  }
   void put_uint(std::uint64_t v) {
     char tmp[24];
     auto r = std::to_chars(tmp, tmp + sizeof(tmp), v);

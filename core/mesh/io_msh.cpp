@@ -67,11 +67,7 @@ void write_msh(std::ostream& out, const IndexedMesh& mesh) {
       buf.put('\n');
     }
     for (const Vec3& p : mesh.points) {
-      buf.put_double(p.x());
-      buf.put(' ');
-      buf.put_double(p.y());
-      buf.put(' ');
-      buf.put_double(p.z());
+      buf.put_point(p);
       buf.put('\n');
     }
   }

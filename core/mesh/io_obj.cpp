@@ -145,11 +145,7 @@ void write_obj(std::ostream& out, const IndexedMesh& mesh) {
   buf.put(" faces\n");
   for (const Vec3& p : mesh.points) {
     buf.put("v ");
-    buf.put_double(p.x());
-    buf.put(' ');
-    buf.put_double(p.y());
-    buf.put(' ');
-    buf.put_double(p.z());
+    buf.put_point(p);
     buf.put('\n');
   }
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {

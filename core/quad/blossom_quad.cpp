@@ -40,7 +40,7 @@ BlossomQuadResult blossom_quad(const TriMesh& mesh, const BlossomQuadOptions& op
     const Vec3 c = to_eigen(mesh.point(mesh.to_vertex_handle(h0)));
     const Vec3 d = to_eigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h0))));
     const double eta = quad_quality(a, b, c, d);
-    if (eta <= 0) continue;
+    if (eta <= 0 || eta < options.min_quality) continue;
     const auto ge = graph.addEdge(node[mesh.face_handle(h0).idx()], node[mesh.face_handle(h1).idx()]);
     weight[ge] = options.pair_weight + std::llround(options.quality_weight * eta);
     if (static_cast<std::size_t>(graph.id(ge)) >= quality_of_edge.size()) quality_of_edge.resize(graph.id(ge) + 1);
@@ -49,30 +49,58 @@ BlossomQuadResult blossom_quad(const TriMesh& mesh, const BlossomQuadOptions& op
   lemon::MaxWeightedMatching<lemon::ListGraph, lemon::ListGraph::EdgeMap<long long>> matching(graph, weight);
   matching.run();
 
+  // The matched pairs, as the mesh edges they remove.
+  std::vector<char> removed(mesh.n_edges(), 0);
+  std::vector<double> eta_of_edge(mesh.n_edges(), 0);
+  for (auto e : mesh.edges()) {
+    if (mesh.is_boundary(e)) continue;
+    const auto f0 = mesh.face_handle(mesh.halfedge_handle(e, 0)), f1 = mesh.face_handle(mesh.halfedge_handle(e, 1));
+    const auto mate = matching.mate(node[f0.idx()]);
+    if (mate == lemon::INVALID || graph.id(mate) != f1.idx()) continue;
+    removed[e.idx()] = 1;
+    const lemon::ListGraph::Edge matched = matching.matching(node[f0.idx()]);  // an arc: take its edge
+    eta_of_edge[e.idx()] = quality_of_edge[graph.id(matched)];
+  }
+  // An interior vertex left with two polygons would become a valence-2 vertex, between two flat
+  // quads, after refinement: split back the worst pair at it until every one has three.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (auto v : mesh.vertices()) {
+      if (mesh.is_boundary(v)) continue;
+      int polygons = 0;
+      OpenMesh::EdgeHandle worst;
+      for (auto h : mesh.voh_range(v)) {
+        const auto e = mesh.edge_handle(h);
+        ++polygons;  // one triangle per outgoing halfedge of an interior vertex
+        if (removed[e.idx()]) {
+          --polygons;
+          if (!worst.is_valid() || eta_of_edge[e.idx()] < eta_of_edge[worst.idx()]) worst = e;
+        }
+      }
+      if (polygons >= 3 || !worst.is_valid()) continue;
+      removed[worst.idx()] = 0;
+      changed = true;
+    }
+  }
+
   BlossomQuadResult result;
   std::vector<char> done(mesh.n_faces(), 0);
   double quality_sum = 0;
   for (auto f : mesh.faces()) {
     if (done[f.idx()]) continue;
-    const auto mate = matching.mate(node[f.idx()]);
-    if (mate == lemon::INVALID) continue;
-    const int g = graph.id(mate);
-    // The shared edge: the halfedge of f whose opposite face is g.
     for (auto h : mesh.fh_range(f)) {
-      const auto opp_face = mesh.opposite_face_handle(h);
-      if (!opp_face.is_valid() || opp_face.idx() != g) continue;
-      // f = (u, w, x) with h: u -> w; g contributes y opposite to h. Quad (u, y, w, x).
+      if (!removed[mesh.edge_handle(h).idx()]) continue;
+      // f = (u, w, x) with h: u -> w; the mate contributes y opposite to h. Quad (u, y, w, x).
       const auto u = mesh.from_vertex_handle(h), w = mesh.to_vertex_handle(h);
       const auto x = mesh.to_vertex_handle(mesh.next_halfedge_handle(h));
       const auto y = mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h)));
       result.polygons.push_back({static_cast<std::uint32_t>(u.idx()), static_cast<std::uint32_t>(y.idx()),
                                  static_cast<std::uint32_t>(w.idx()), static_cast<std::uint32_t>(x.idx())});
-      const lemon::ListGraph::Edge matched = matching.matching(node[f.idx()]);  // an arc: take its edge
-      quality_sum += quality_of_edge[graph.id(matched)];
+      quality_sum += eta_of_edge[mesh.edge_handle(h).idx()];
+      done[f.idx()] = done[mesh.opposite_face_handle(h).idx()] = 1;
+      ++result.quads;
       break;
     }
-    done[f.idx()] = done[g] = 1;
-    ++result.quads;
   }
   for (auto f : mesh.faces()) {
     if (done[f.idx()]) continue;
