@@ -107,6 +107,52 @@ SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& v
       ++result.rejected;
     }
   }
+  // Untangling: vertices of quads still below min_scaled_jacobian search the surface around them
+  // (pattern search, projected candidates) for the position that maximises their worst quad.
+  for (int round = 0; round < options.untangle_rounds; ++round) {
+    std::size_t improved = 0;
+    for (std::size_t v = 0; v < nv; ++v) {
+      const int owner = vertex_owner[v];
+      if (owner < 0 || vf_off[v] == vf_off[v + 1]) continue;
+      double best = min_sj_around(v);
+      if (best >= options.min_scaled_jacobian) continue;
+      // Tangent frame from the incident quads' normals; step from the incident edge lengths.
+      Vec3 normal = Vec3::Zero();
+      double step = 0;
+      int edges = 0;
+      for (auto i = vf_off[v]; i < vf_off[v + 1]; ++i) {
+        const auto* q = result.mesh.face_begin(vf[i]);
+        normal += (pts[q[2]] - pts[q[0]]).cross(pts[q[3]] - pts[q[1]]);
+        for (int k = 0; k < 4; ++k)
+          if (q[k] == v) {
+            step += (pts[q[(k + 1) % 4]] - pts[v]).norm();
+            ++edges;
+          }
+      }
+      if (normal.squaredNorm() == 0 || edges == 0) continue;
+      normal.normalize();
+      step = 0.25 * step / edges;
+      const Vec3 u = normal.unitOrthogonal(), w = normal.cross(u);
+      const Vec3 start = pts[v];
+      Vec3 best_pos = start;
+      for (int shrink = 0; shrink < 6; ++shrink, step *= 0.5) {
+        for (int d = 0; d < 8; ++d) {
+          const double a = d * 0.78539816339744831;
+          const Vec3 candidate = best_pos + step * (std::cos(a) * u + std::sin(a) * w);
+          pts[v] = surfaces[owner]->closest_point(candidate).point;
+          const double sj = min_sj_around(v);
+          if (sj > best + 1e-6 && (options.max_deviation <= 0 || original_distance(v) <= options.max_deviation)) {
+            best = sj;
+            best_pos = pts[v];
+          }
+        }
+        pts[v] = best_pos;
+      }
+      if (best_pos != start) ++improved;
+    }
+    result.untangled += improved;
+    if (improved == 0) break;
+  }
   return result;
 }
 

@@ -7,7 +7,9 @@
 // (so tips and thin features are not smoothed away).
 // A vertex of a folded or flat quad whose projected move is refused may instead take the plain
 // move, off the surface by at most max_deviation, if that improves its quads.
-// Gauss-Seidel in vertex order: deterministic. Thread-safety: re-entrant; no global state.
+// Then vertices of quads still below min_scaled_jacobian search the surface around them for the
+// position that maximises their worst quad (a projected pattern search). Gauss-Seidel in vertex
+// order: deterministic. Thread-safety: re-entrant; no global state.
 
 #include <vector>
 
@@ -21,6 +23,7 @@ struct SmoothOptions {
   double lambda = 0.6;               // step towards the neighbours' centroid, in (0, 1]
   double min_scaled_jacobian = 0.3;  // a move may not push an incident quad below this
   double max_deviation = 0;          // input units; 0: none (remesh() uses half its own bound)
+  int untangle_rounds = 3;           // pattern-search rounds for quads below min_scaled_jacobian
 };
 
 struct SmoothResult {

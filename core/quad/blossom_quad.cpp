@@ -61,23 +61,36 @@ BlossomQuadResult blossom_quad(const TriMesh& mesh, const BlossomQuadOptions& op
     const lemon::ListGraph::Edge matched = matching.matching(node[f0.idx()]);  // an arc: take its edge
     eta_of_edge[e.idx()] = quality_of_edge[graph.id(matched)];
   }
-  // An interior vertex left with two polygons would become a valence-2 vertex, between two flat
-  // quads, after refinement: split back the worst pair at it until every one has three.
+  // An interior vertex left with two polygons would become a valence-2 vertex between two flat
+  // quads after refinement, and a boundary vertex on a straight stretch left with one polygon a
+  // 180-degree quad corner: split back the worst pair at such a vertex until none is left.
+  std::vector<int> required(mesh.n_vertices(), 3);
+  for (auto v : mesh.vertices()) {
+    if (!mesh.is_boundary(v)) continue;
+    double angle = 0;  // the submesh's interior angle at v
+    for (auto h : mesh.voh_range(v)) {
+      if (mesh.is_boundary(h)) continue;
+      const Vec3 p = to_eigen(mesh.point(v));
+      const Vec3 a = to_eigen(mesh.point(mesh.to_vertex_handle(h))) - p;
+      const Vec3 b = to_eigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)))) - p;
+      angle += std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+    }
+    required[v.idx()] = angle > options.min_corner_split_deg * 3.14159265358979323846 / 180.0 ? 2 : 1;
+  }
   for (bool changed = true; changed;) {
     changed = false;
     for (auto v : mesh.vertices()) {
-      if (mesh.is_boundary(v)) continue;
       int polygons = 0;
       OpenMesh::EdgeHandle worst;
       for (auto h : mesh.voh_range(v)) {
+        if (!mesh.is_boundary(h)) ++polygons;  // one face per outgoing halfedge with a face
         const auto e = mesh.edge_handle(h);
-        ++polygons;  // one triangle per outgoing halfedge of an interior vertex
         if (removed[e.idx()]) {
           --polygons;
           if (!worst.is_valid() || eta_of_edge[e.idx()] < eta_of_edge[worst.idx()]) worst = e;
         }
       }
-      if (polygons >= 3 || !worst.is_valid()) continue;
+      if (polygons >= required[v.idx()] || !worst.is_valid()) continue;
       removed[worst.idx()] = 0;
       changed = true;
     }

@@ -5,7 +5,8 @@
 // MaxWeightedMatching, exact). The weight of a pair favours pairing (a base term) and the quality
 // of the quad it makes: eta = max(0, 1 - (2/pi) max_k |pi/2 - alpha_k|), alpha_k its corner angles;
 // non-convex pairs, and pairs below min_quality, are not candidates. A pair that would leave an
-// interior vertex with only two polygons (a valence-2 vertex after refinement) is split back. Unpaired triangles are returned as triangles.
+// interior vertex with only two polygons (a valence-2 vertex after refinement), or a boundary
+// vertex wider than min_corner_split_deg with only one, is split back. Unpaired triangles are returned as triangles.
 // Thread-safety: re-entrant; no global state.
 
 #include <cstdint>
@@ -19,6 +20,7 @@ struct BlossomQuadOptions {
   int pair_weight = 1000;     // weight of any pairing, so that more pairs win over fewer
   int quality_weight = 1000;  // added weight x eta of the quad
   double min_quality = 0.0;   // pairs whose quad has eta below this are not candidates, in [0, 1)
+  double min_corner_split_deg = 150;  // boundary vertices with a wider angle keep 2+ polygons
 };
 
 struct BlossomQuadResult {
