@@ -1,6 +1,7 @@
 #include "segmentation/feature_segmentation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -34,9 +35,11 @@ class Segmenter {
   Segmenter(const TriMesh& mesh, const FeatureSegmentationOptions& options) : mesh_(mesh), options_(options) {
     centroid_.reserve(mesh.n_faces());
     area_.reserve(mesh.n_faces());
+    normal_.reserve(mesh.n_faces());
     for (auto f : mesh.faces()) {
       centroid_.push_back(mesh.calc_face_centroid(f));
       area_.push_back(mesh.calc_face_area(f));
+      normal_.push_back(mesh.calc_face_normal(f));
     }
   }
 
@@ -57,8 +60,8 @@ class Segmenter {
     sharp_.assign(mesh_.n_edges(), 0);
     for (auto e : mesh_.edges()) {
       if (mesh_.is_boundary(e)) continue;
-      const auto n0 = mesh_.calc_face_normal(mesh_.face_handle(mesh_.halfedge_handle(e, 0)));
-      const auto n1 = mesh_.calc_face_normal(mesh_.face_handle(mesh_.halfedge_handle(e, 1)));
+      const auto& n0 = normal_[mesh_.face_handle(mesh_.halfedge_handle(e, 0)).idx()];
+      const auto& n1 = normal_[mesh_.face_handle(mesh_.halfedge_handle(e, 1)).idx()];
       sharp_[e.idx()] = OpenMesh::dot(n0, n1) < cos_threshold;
     }
     label_.assign(mesh_.n_faces(), -1);
@@ -133,6 +136,59 @@ class Segmenter {
     return merged;
   }
 
+  // How many pieces the caps ask for (1 when the region is within them).
+  std::size_t pieces_needed(const std::vector<std::uint32_t>& faces) const {
+    std::size_t n = (faces.size() + options_.max_submesh_faces - 1) / options_.max_submesh_faces;
+    if (options_.max_submesh_area) {
+      double a = 0;
+      for (auto f : faces) a += area_[f];
+      n = std::max(n, static_cast<std::size_t>(std::ceil(a / *options_.max_submesh_area)));
+    }
+    return std::max<std::size_t>(n, 1);
+  }
+
+  // Seeds for splitting a large region into about `pieces` parts in one pass: the face nearest to
+  // the mean centroid of each cell of a grid whose cells hold about one piece's area.
+  std::vector<std::uint32_t> grid_seeds(const std::vector<std::uint32_t>& faces, std::size_t pieces) const {
+    double area = 0;
+    OpenMesh::Vec3d lo = centroid_[faces.front()], hi = lo;
+    for (auto f : faces) {
+      area += area_[f];
+      lo.minimize(centroid_[f]);
+      hi.maximize(centroid_[f]);
+    }
+    const double cell = std::sqrt(area / static_cast<double>(pieces));
+    auto key_of = [&](std::uint32_t f) {
+      const auto d = (centroid_[f] - lo) / cell;
+      return std::array<long, 3>{static_cast<long>(d[0]), static_cast<long>(d[1]), static_cast<long>(d[2])};
+    };
+    // Faces grouped by cell (sorted by cell key, then face id).
+    std::vector<std::pair<std::array<long, 3>, std::uint32_t>> keyed;
+    keyed.reserve(faces.size());
+    for (auto f : faces) keyed.emplace_back(key_of(f), f);
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<std::uint32_t> seeds;
+    for (std::size_t begin = 0; begin < keyed.size();) {
+      std::size_t end = begin;
+      OpenMesh::Vec3d mean(0, 0, 0);
+      while (end < keyed.size() && keyed[end].first == keyed[begin].first) mean += centroid_[keyed[end++].second];
+      mean /= static_cast<double>(end - begin);
+      std::uint32_t best = keyed[begin].second;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (std::size_t i = begin; i < end; ++i) {
+        const double d = (centroid_[keyed[i].second] - mean).sqrnorm();
+        if (d < best_d) {  // ties keep the lower face id (sorted order)
+          best_d = d;
+          best = keyed[i].second;
+        }
+      }
+      seeds.push_back(best);
+      begin = end;
+    }
+    std::sort(seeds.begin(), seeds.end());
+    return seeds;
+  }
+
   bool within_caps(const std::vector<std::uint32_t>& faces) const {
     if (faces.size() > options_.max_submesh_faces) return false;
     if (options_.max_submesh_area) {
@@ -203,21 +259,28 @@ class Segmenter {
       }
       ++member_stamp_;
       for (auto f : faces) member_[f] = member_stamp_;
+      std::vector<std::uint32_t> seeds;
+      const std::size_t pieces = pieces_needed(faces);
+      if (pieces >= 4) {  // far over the caps: split into many pieces in one Dijkstra pass
+        seeds = grid_seeds(faces, pieces);
+      }
+      if (seeds.size() < 2) {  // bisect: two far-apart seeds
+        reset_distances(faces);
+        const std::uint32_t a = grow({faces.front()}, nullptr);
+        reset_distances(faces);
+        seeds = {a, grow({a}, nullptr)};
+      }
       reset_distances(faces);
-      const std::uint32_t a = grow({faces.front()}, nullptr);
-      reset_distances(faces);
-      const std::uint32_t b = grow({a}, nullptr);
-      reset_distances(faces);
-      grow({a, b}, &owner);
-      std::vector<std::uint32_t> half[2];
-      for (auto f : faces) half[owner[f] == 0 ? 0 : 1].push_back(f);
-      if (half[0].empty() || half[1].empty()) {  // cannot happen for a != b; keep the region whole
+      grow(seeds, &owner);
+      std::vector<std::vector<std::uint32_t>> parts(seeds.size());
+      for (auto f : faces) parts[owner[f]].push_back(f);
+      parts.erase(std::remove_if(parts.begin(), parts.end(), [](const auto& p) { return p.empty(); }), parts.end());
+      if (parts.size() < 2) {  // cannot happen for distinct seeds; keep the region whole
         done.push_back(std::move(faces));
         continue;
       }
-      ++bisections;
-      work.push_back(std::move(half[1]));
-      work.push_back(std::move(half[0]));
+      bisections += parts.size() - 1;
+      for (auto it = parts.rbegin(); it != parts.rend(); ++it) work.push_back(std::move(*it));
     }
     for (std::size_t r = 0; r < done.size(); ++r)
       for (auto f : done[r]) label_[f] = static_cast<int>(r);
@@ -237,7 +300,7 @@ class Segmenter {
 
   const TriMesh& mesh_;
   FeatureSegmentationOptions options_;
-  std::vector<OpenMesh::Vec3d> centroid_;
+  std::vector<OpenMesh::Vec3d> centroid_, normal_;
   std::vector<double> area_;
   std::vector<char> sharp_;
   std::vector<int> label_;
@@ -256,33 +319,35 @@ bool is_topological_disc(const TriMesh& mesh, const std::vector<std::uint32_t>& 
   auto inside = [&](OpenMesh::FaceHandle f) {
     return f.is_valid() && std::binary_search(sorted.begin(), sorted.end(), static_cast<std::uint32_t>(f.idx()));
   };
-  // Boundary halfedges of the region, keyed by their start vertex; edges and vertices counted.
-  std::map<int, int> outgoing;  // vertex -> boundary halfedge (-1 once a second one is seen)
-  std::map<int, char> vertices;
+  // Vertices, edges, and the boundary halfedges keyed by their start vertex (sorted vectors).
+  std::vector<int> vertices;
+  std::vector<std::pair<int, int>> outgoing;  // (from vertex, halfedge)
+  vertices.reserve(sorted.size() * 3);
   long edges = 0;
-  bool simple = true;
   for (auto fi : sorted) {
     for (auto h : mesh.fh_range(mesh.face_handle(fi))) {
-      vertices[mesh.to_vertex_handle(h).idx()] = 1;
+      vertices.push_back(mesh.to_vertex_handle(h).idx());
       const auto opp = mesh.opposite_halfedge_handle(h);
       const bool boundary = !inside(mesh.face_handle(opp));
       if (boundary || h.idx() < opp.idx()) ++edges;
-      if (boundary) {
-        auto [it, inserted] = outgoing.emplace(mesh.from_vertex_handle(h).idx(), h.idx());
-        if (!inserted) simple = false;
-      }
+      if (boundary) outgoing.emplace_back(mesh.from_vertex_handle(h).idx(), h.idx());
     }
   }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
   const long chi = static_cast<long>(vertices.size()) - edges + static_cast<long>(sorted.size());
-  if (!simple || chi != 1 || outgoing.empty()) return false;
+  if (chi != 1 || outgoing.empty()) return false;
+  std::sort(outgoing.begin(), outgoing.end());
+  for (std::size_t i = 1; i < outgoing.size(); ++i)
+    if (outgoing[i].first == outgoing[i - 1].first) return false;  // boundary touches itself
   // Exactly one loop: follow boundary halfedges from the first one.
-  const int start = outgoing.begin()->second;
+  const int start = outgoing.front().second;
   int h = start;
   std::size_t steps = 0;
   do {
     const int v = mesh.to_vertex_handle(OpenMesh::HalfedgeHandle(h)).idx();
-    auto it = outgoing.find(v);
-    if (it == outgoing.end()) return false;
+    const auto it = std::lower_bound(outgoing.begin(), outgoing.end(), std::make_pair(v, -1));
+    if (it == outgoing.end() || it->first != v) return false;
     h = it->second;
     ++steps;
   } while (h != start && steps <= outgoing.size());

@@ -42,6 +42,8 @@ class PartitionBuilder {
     const double cos_threshold = std::cos(options_.feature_angle_deg * kPi / 180.0);
     is_curve_.assign(mesh_.n_edges(), 0);
     is_sharp_.assign(mesh_.n_edges(), 0);
+    std::vector<OpenMesh::Vec3d> normal(mesh_.n_faces());
+    for (auto f : mesh_.faces()) normal[f.idx()] = mesh_.calc_face_normal(f);
     for (auto e : mesh_.edges()) {
       const auto h0 = mesh_.halfedge_handle(e, 0), h1 = mesh_.halfedge_handle(e, 1);
       if (mesh_.is_boundary(e)) {
@@ -49,9 +51,8 @@ class PartitionBuilder {
         continue;
       }
       is_curve_[e.idx()] = label_of(h0) != label_of(h1);
-      const auto n0 = mesh_.calc_face_normal(mesh_.face_handle(h0));
-      const auto n1 = mesh_.calc_face_normal(mesh_.face_handle(h1));
-      is_sharp_[e.idx()] = OpenMesh::dot(n0, n1) < cos_threshold;
+      is_sharp_[e.idx()] = OpenMesh::dot(normal[mesh_.face_handle(h0).idx()], normal[mesh_.face_handle(h1).idx()]) <
+                           cos_threshold;
     }
   }
 
