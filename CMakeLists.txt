@@ -51,6 +51,11 @@ if(DCQUAD_BUILD_SERVICE)
   find_package(gRPC CONFIG REQUIRED)
   add_subdirectory(proto)       # dcquad::proto       (generated code only)
   add_subdirectory(server)      # build/bin/dcquad-server
+  add_subdirectory(client/remote)  # dcquad::remote_client (the CLI's remote mode)
+  option(DCQUAD_BUILD_BENCH "Build bench/ (the service load test)" ON)
+  if(DCQUAD_BUILD_BENCH)
+    add_subdirectory(bench)     # build/bin/dcquad-load-test
+  endif()
 endif()
 if(DCQUAD_BUILD_TESTS)
   enable_testing()

@@ -3,8 +3,10 @@
 //                 [--smooth-iterations K] [--feature-angle D] [--quiet]
 //   dcquad metrics MESH [--ref INPUT] [--json]
 //   dcquad --version
+//   remote mode (client/remote/cli_commands.h): dcquad remesh IN OUT --server ADDR [...],
+//   dcquad jobs, dcquad attach ID [OUT], dcquad cancel ID
 // Exit codes: 0 success, 1 usage error, 2 invalid input, 3 topology refused, 4 resource limit,
-// 5 internal or solver failure, 6 cancelled, 7 I/O error.
+// 5 internal or solver failure, 6 cancelled, 7 I/O error, 8 server unreachable or auth refused.
 
 #include <fstream>
 #include <iostream>
@@ -21,6 +23,9 @@
 #include "core/metrics/quality.h"
 #include "core/metrics/quality_json.h"
 #include "core/pipeline/remesh.h"
+#ifdef DCQUAD_REMOTE
+#include "client/remote/cli_commands.h"
+#endif
 
 namespace {
 
@@ -117,6 +122,9 @@ int run_cli(int argc, char** argv) {
   metrics->add_option("mesh", metrics_path, "mesh file")->required();
   metrics->add_option("--ref", ref_path, "reference surface for Hausdorff distances");
   metrics->add_flag("--json", json, "print JSON (the names of the job report's quality)");
+#ifdef DCQUAD_REMOTE
+  dcquad::remote::RemoteCommands remote_commands(app, *remesh);
+#endif
 
   try {
     app.parse(argc, argv);
@@ -124,6 +132,11 @@ int run_cli(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 1;
   }
   try {
+#ifdef DCQUAD_REMOTE
+    options.target_quads = target_quads;
+    options.threads = threads;
+    if (const auto code = remote_commands.run(in, out, options, report_path, quiet)) return *code;
+#endif
     if (*remesh) {
       options.target_quads = target_quads;
       options.threads = threads;

@@ -1,5 +1,20 @@
-# build/bin/dcquad-server — a placeholder until the service issue: prints its version and the gRPC
-# services it will serve (read from the generated descriptors), then exits.
+# dcquad::server_lib — the gRPC service over the pipeline: conversion (convert), error mapping
+# (status_mapping), jobs and spool (job_store), the service (service) and its start-up (server).
+# build/bin/dcquad-server — the executable (main.cpp).
+find_package(OpenSSL REQUIRED)  # SHA-256 of payloads (libcrypto; gRPC already depends on it)
+add_library(dcquad_server_lib STATIC
+  convert.cpp
+  job_store.cpp
+  server.cpp
+  service.cpp
+  status_mapping.cpp
+)
+add_library(dcquad::server_lib ALIAS dcquad_server_lib)
+target_include_directories(dcquad_server_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dcquad_server_lib
+  PUBLIC dcquad::proto dcquad::pipeline gRPC::grpc++
+  PRIVATE gRPC::grpc++_reflection OpenSSL::Crypto spdlog::spdlog nlohmann_json::nlohmann_json dcquad_warnings)
+
 add_executable(dcquad-server main.cpp)
-target_link_libraries(dcquad-server PRIVATE dcquad::proto dcquad_warnings)
+target_link_libraries(dcquad-server PRIVATE dcquad_server_lib CLI11::CLI11 spdlog::spdlog dcquad_warnings)
 target_compile_definitions(dcquad-server PRIVATE DCQUAD_VERSION="${PROJECT_VERSION}")

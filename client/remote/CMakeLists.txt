@@ -1,0 +1,16 @@
+# dcquad::remote_client — the client side of dcquad-server, used by build/bin/dcquad's remote
+# subcommands, tests/service_test.cpp and bench/load_test.cpp.
+find_package(OpenSSL REQUIRED)
+add_library(dcquad_remote_client STATIC remote_client.cpp)
+add_library(dcquad::remote_client ALIAS dcquad_remote_client)
+target_include_directories(dcquad_remote_client PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dcquad_remote_client
+  PUBLIC dcquad::pipeline
+  PRIVATE dcquad::proto gRPC::grpc++ OpenSSL::Crypto dcquad_warnings)
+
+# dcquad::remote_cli — the CLI's remote subcommands (remesh --server, jobs, attach, cancel).
+add_library(dcquad_remote_cli STATIC cli_commands.cpp)
+add_library(dcquad::remote_cli ALIAS dcquad_remote_cli)
+target_link_libraries(dcquad_remote_cli
+  PUBLIC dcquad_remote_client
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json dcquad_warnings)

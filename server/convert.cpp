@@ -1,0 +1,133 @@
+#include "server/convert.h"
+
+#include <algorithm>
+#include <cstring>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace dcquad::server {
+namespace {
+
+Error invalid(const std::string& message) { return Error(ErrorKind::kInvalidInput, message); }
+
+bool host_is_little_endian() {
+  const std::uint32_t one = 1;
+  unsigned char first = 0;
+  std::memcpy(&first, &one, 1);
+  return first == 1;
+}
+
+}  // namespace
+
+RemeshOptions to_core_options(const v1::RemeshOptions& in, unsigned max_threads) {
+  RemeshOptions out;
+  if (in.has_target_quads()) {
+    if (in.target_quads() == 0) throw invalid("options.target_quads must be > 0");
+    out.target_quads = static_cast<std::size_t>(in.target_quads());
+  }
+  unsigned threads = max_threads;
+  if (in.has_threads()) {
+    if (in.threads() == 0) throw invalid("options.threads must be > 0");
+    threads = std::min(in.threads(), max_threads);
+  }
+  out.threads = std::max(1u, threads);
+  if (in.has_seed()) out.seed = in.seed();
+  if (in.has_feature_angle_deg()) {
+    const double a = in.feature_angle_deg();
+    if (!(a >= 0 && a <= 180)) throw invalid("options.feature_angle_deg must be in [0, 180]");
+    out.feature_angle_deg = a;
+  }
+  if (in.has_smooth_iterations()) {
+    if (in.smooth_iterations() > 10000) throw invalid("options.smooth_iterations must be <= 10000");
+    out.smooth.iterations = static_cast<int>(in.smooth_iterations());
+  }
+  (void)output_format(in.output_format());  // validates
+  return out;
+}
+
+std::optional<MeshFormat> to_core_format(v1::MeshFormat format) {
+  switch (format) {
+    case v1::MESH_FORMAT_PACKED: return std::nullopt;
+    case v1::MESH_FORMAT_OBJ: return MeshFormat::kObj;
+    case v1::MESH_FORMAT_OFF: return MeshFormat::kOff;
+    case v1::MESH_FORMAT_PLY: return MeshFormat::kPly;
+    case v1::MESH_FORMAT_STL: return MeshFormat::kStl;
+    case v1::MESH_FORMAT_MSH: return MeshFormat::kMsh;
+    default: throw invalid("mesh.format is unspecified or unknown (" + std::to_string(static_cast<int>(format)) + ")");
+  }
+}
+
+MeshFormat output_format(v1::MeshFormat format) {
+  if (format == v1::MESH_FORMAT_UNSPECIFIED) return MeshFormat::kObj;
+  if (format == v1::MESH_FORMAT_PACKED || format == v1::MESH_FORMAT_STL)
+    throw invalid("options.output_format must be OBJ, OFF, PLY or MSH");
+  return *to_core_format(format);
+}
+
+v1::MeshFormat to_wire_format(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::kObj: return v1::MESH_FORMAT_OBJ;
+    case MeshFormat::kOff: return v1::MESH_FORMAT_OFF;
+    case MeshFormat::kPly: return v1::MESH_FORMAT_PLY;
+    case MeshFormat::kStl: return v1::MESH_FORMAT_STL;
+    case MeshFormat::kMsh: return v1::MESH_FORMAT_MSH;
+  }
+  return v1::MESH_FORMAT_UNSPECIFIED;
+}
+
+std::string file_extension(v1::MeshFormat format) {
+  switch (format) {
+    case v1::MESH_FORMAT_OBJ: return "obj";
+    case v1::MESH_FORMAT_OFF: return "off";
+    case v1::MESH_FORMAT_PLY: return "ply";
+    case v1::MESH_FORMAT_STL: return "stl";
+    case v1::MESH_FORMAT_MSH: return "msh";
+    default: return "bin";
+  }
+}
+
+IndexedMesh decode_mesh(const v1::MeshHeader& header, const std::string& payload, const std::string& name) {
+  const std::optional<MeshFormat> format = to_core_format(header.format());
+  if (format) {
+    std::istringstream in(payload, std::ios::binary);
+    return read_mesh(in, *format, name);
+  }
+  if (!host_is_little_endian()) throw Error(ErrorKind::kInternal, "PACKED decoding needs a little-endian host");
+  const std::uint64_t nv = header.vertex_count(), nf = header.face_count(), deg = header.face_degree();
+  if (deg < 3 || deg > 64) throw invalid(name + ": mesh.face_degree must be in [3, 64], got " + std::to_string(deg));
+  if (nv > (std::uint64_t{1} << 32) - 2 || nf > (std::uint64_t{1} << 32) / deg)
+    throw Error(ErrorKind::kResourceExhausted, name + ": too many vertices or faces for 32-bit indices");
+  const std::uint64_t expected = 24 * nv + 4 * deg * nf;
+  if (payload.size() != expected)
+    throw invalid(name + ": PACKED payload is " + std::to_string(payload.size()) + " bytes, but " +
+                  std::to_string(nv) + " vertices and " + std::to_string(nf) + " faces of degree " +
+                  std::to_string(deg) + " need " + std::to_string(expected));
+  IndexedMesh mesh;
+  mesh.points.resize(nv);
+  const char* p = payload.data();
+  for (std::uint64_t v = 0; v < nv; ++v) {
+    double xyz[3];
+    std::memcpy(xyz, p + 24 * v, 24);
+    mesh.points[v] = Vec3(xyz[0], xyz[1], xyz[2]);
+  }
+  mesh.face_vertices.resize(deg * nf);
+  if (nf > 0) std::memcpy(mesh.face_vertices.data(), p + 24 * nv, 4 * deg * nf);
+  mesh.face_offsets.resize(nf + 1);
+  for (std::uint64_t f = 0; f <= nf; ++f) mesh.face_offsets[f] = static_cast<std::uint32_t>(f * deg);
+  return mesh;
+}
+
+v1::Stage stage_from_label(const std::string& label) {
+  if (label == "load") return v1::STAGE_LOAD;
+  if (label == "segment" || label == "fields") return v1::STAGE_SEGMENT;
+  if (label == "stitch") return v1::STAGE_STITCH;
+  if (label == "quadrangulate") return v1::STAGE_QUADRANGULATE;
+  if (label == "merge") return v1::STAGE_MERGE;
+  if (label == "smooth") return v1::STAGE_SMOOTH;
+  if (label == "quality") return v1::STAGE_QUALITY;
+  if (label == "write" || label == "done") return v1::STAGE_WRITE;
+  return v1::STAGE_UNSPECIFIED;
+}
+
+}  // namespace dcquad::server

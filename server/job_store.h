@@ -1,0 +1,111 @@
+#pragma once
+// JobStore: the jobs of one dcquad-server, their spool directory and the worker threads that run
+// them.
+//
+// Spool layout, one directory per accepted job (every file written to a temporary name, fsync'ed
+// and renamed into place, so a file that exists is complete):
+//   <spool>/<id>/input.<ext>   the uploaded payload, as received
+//   <spool>/<id>/spec.pb       the JobSpec (serialized dcquad.v1.JobSpec)
+//   <spool>/<id>/info.pb       the job's JobInfo; written last at acceptance, rewritten when the
+//                              job ends. A directory without info.pb is an unfinished upload.
+//   <spool>/<id>/result.<ext>  the output mesh, and report.json, once DONE
+// At start-up the store reloads the spool: terminal jobs are served again (within the retention
+// time), accepted jobs that had not ended (queued, or running when the server stopped) are queued
+// again. So an accepted job is never silently lost: it ends DONE, FAILED or CANCELLED.
+//
+// Admission: reserve() hands out at most `max_queued` slots for jobs being uploaded or waiting;
+// `max_concurrent` worker threads run jobs, each remesh() in its own task arena of
+// `threads_per_job` threads (over TBB's shared pool).
+// Thread-safety: every member function may be called from any thread.
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/mesh/indexed_mesh.h"
+#include "proto/dcquad/v1/remesh.pb.h"
+
+namespace dcquad::server {
+
+struct JobStoreOptions {
+  std::filesystem::path spool_dir;          // created if missing
+  unsigned max_concurrent = 2;              // jobs running at once, >= 1
+  std::size_t max_queued = 8;               // jobs uploading or waiting for a worker, >= 1
+  unsigned threads_per_job = 1;             // threads of each job's remesh() (caps the request)
+  std::chrono::seconds retention{3600};     // how long a terminal job and its files are kept
+  bool run_jobs = true;                     // false: accept and queue only, run nothing (a
+                                            // drain mode; tests of the upload path use it)
+};
+
+// New events of a job since a sequence number (see JobStore::wait_events).
+struct EventBatch {
+  std::vector<v1::JobEvent> events;  // in order
+  std::uint64_t last_seq = 0;        // pass back to get the next ones
+  bool terminal = false;             // the last event is terminal (DONE, FAILED, CANCELLED)
+  bool shutting_down = false;        // the store stops; no further events will come
+};
+
+// What Fetch needs of a job.
+struct JobOutcome {
+  v1::Stage stage = v1::STAGE_UNSPECIFIED;
+  std::optional<ErrorKind> error_kind;  // FAILED
+  std::string error_message;            // FAILED, CANCELLED
+  std::filesystem::path result_path;    // DONE
+  v1::MeshFormat result_format = v1::MESH_FORMAT_UNSPECIFIED;
+  std::string result_sha256;            // raw 32 bytes
+  std::uint64_t result_bytes = 0;
+  std::string report_json;              // DONE
+};
+
+class JobStore {
+ public:
+  explicit JobStore(JobStoreOptions options);
+  ~JobStore();  // shutdown(0) if not done
+  JobStore(const JobStore&) = delete;
+  JobStore& operator=(const JobStore&) = delete;
+
+  // An admission slot, held while a job uploads; released on destruction unless submitted.
+  class Slot {
+   public:
+    Slot(Slot&& other) noexcept;
+    Slot& operator=(Slot&&) = delete;
+    ~Slot();
+
+   private:
+    friend class JobStore;
+    explicit Slot(JobStore* store) : store_(store) {}
+    JobStore* store_;
+  };
+  // A slot, or std::nullopt when the queue is full or the store shuts down (see accepting()).
+  std::optional<Slot> reserve();
+  bool accepting() const;
+  std::string load_summary() const;  // "N queued (M max), K running" for messages
+
+  // Accepts a checked upload: writes the spool files, queues the job and returns its id.
+  // \throw Error(kIo) if the spool cannot be written (the job is then not accepted).
+  std::string submit(Slot slot, const v1::JobSpec& spec, const std::string& payload, IndexedMesh input);
+
+  // Events after `after_seq` (0: all), waiting up to `timeout` for at least one.
+  // std::nullopt for an unknown job.
+  std::optional<EventBatch> wait_events(const std::string& id, std::uint64_t after_seq,
+                                        std::chrono::milliseconds timeout) const;
+  std::optional<JobOutcome> outcome(const std::string& id) const;
+  std::vector<v1::JobInfo> list() const;
+  // Asks a job to stop; waits up to `wait` for it to end. Its stage then; nullopt: unknown job.
+  std::optional<v1::Stage> cancel(const std::string& id, std::chrono::milliseconds wait);
+
+  // Stops accepting, lets running jobs finish for up to `grace`, then cancels them (they stay
+  // queued in the spool and run again after a restart), and joins the workers. Idempotent.
+  void shutdown(std::chrono::milliseconds grace);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dcquad::server

@@ -1,0 +1,424 @@
+// dcquad-server over loopback (127.0.0.1, port 0): byte identity with the local pipeline, chunked
+// large uploads, bad inputs and their status codes, admission, cancel and deadlines, re-attach
+// (also across a restart on the same spool), bearer tokens and TLS.
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include <grpcpp/grpcpp.h>
+#include <gtest/gtest.h>
+#include <spdlog/spdlog.h>
+
+#include "client/remote/remote_client.h"
+#include "core/mesh/io.h"
+#include "core/pipeline/remesh.h"
+#include "proto/dcquad/v1/remesh.grpc.pb.h"
+#include "server/server.h"
+#include "tests/test_util.h"
+
+namespace dcquad {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using remote::RemoteClient;
+using remote::RemoteError;
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path make_temp_dir(const std::string& tag) {
+  std::random_device rd;
+  const fs::path dir = fs::temp_directory_path() / ("dcquad-svc-" + tag + "-" + std::to_string(rd()) + std::to_string(rd()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+server::ServerConfig test_config(const fs::path& spool) {
+  server::ServerConfig config;
+  config.listen = "127.0.0.1:0";
+  config.store.spool_dir = spool;
+  config.store.max_concurrent = 1;
+  config.store.max_queued = 4;
+  config.store.threads_per_job = 2;
+  config.store.retention = std::chrono::seconds(600);
+  config.service.max_input_bytes = std::size_t{16} << 20;
+  return config;
+}
+
+remote::ConnectOptions connect_to(const server::RunningServer& s) {
+  remote::ConnectOptions c;
+  c.address = "127.0.0.1:" + std::to_string(s.port());
+  c.deadline = std::chrono::seconds(60);  // bounds every call of a broken test
+  return c;
+}
+
+remote::JobRequest file_job(const std::string& file) {
+  remote::JobRequest r;
+  r.payload = read_bytes(testing::mesh_path(file));
+  r.format = format_from_path(file);
+  r.name = file;
+  return r;
+}
+
+remote::JobRequest packed_job(const IndexedMesh& mesh) {
+  remote::JobRequest r;
+  r.payload = remote::packed_payload(mesh);
+  r.vertex_count = mesh.num_vertices();
+  r.face_count = mesh.num_faces();
+  r.face_degree = 3;
+  return r;
+}
+
+// Expects `f` to throw RemoteError with `code`; returns its message.
+template <class F>
+std::string expect_code(F&& f, grpc::StatusCode code) {
+  try {
+    f();
+  } catch (const RemoteError& e) {
+    EXPECT_EQ(e.code(), static_cast<int>(code)) << e.code_name() << ": " << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "no error, expected code " << static_cast<int>(code);
+  return {};
+}
+
+class ServiceTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { spdlog::set_level(spdlog::level::warn); }
+  void SetUp() override { spool_ = make_temp_dir("spool"); }
+  void TearDown() override {
+    server_.reset();
+    std::error_code ec;
+    fs::remove_all(spool_, ec);
+  }
+  void start(server::ServerConfig config) {
+    server_ = server::RunningServer::start(config);
+    client_ = std::make_unique<RemoteClient>(connect_to(*server_));
+  }
+  void start() { start(test_config(spool_)); }
+  // The server still answers after a refused call.
+  void expect_serving() {
+    EXPECT_TRUE(client_->healthy());
+    EXPECT_NO_THROW(client_->list());
+  }
+
+  fs::path spool_;
+  std::unique_ptr<server::RunningServer> server_;
+  std::unique_ptr<RemoteClient> client_;
+};
+
+TEST_F(ServiceTest, FandiskThroughTheServerIsByteIdenticalToLocalRemesh) {
+  start();
+  RemeshOptions options;
+  options.target_quads = 3000;
+  options.seed = 7;
+  remote::JobRequest request = file_job("fandisk.off");
+  request.options = options;
+  request.output_format = MeshFormat::kObj;
+  const std::string id = client_->submit(request);
+  std::vector<remote::JobEvent> events;
+  const remote::JobEvent last = client_->watch(id, [&](const remote::JobEvent& e) { events.push_back(e); });
+  ASSERT_EQ(last.stage, "done") << last.error_kind << ": " << last.error_message;
+  ASSERT_GE(events.size(), 3u);
+  EXPECT_EQ(events.front().stage, "queued");
+  const remote::JobResult result = client_->fetch(id);
+
+  RemeshOptions local = options;
+  local.threads = 1;  // the result does not depend on the thread count
+  const RemeshResult expected = remesh(read_mesh(testing::mesh_path("fandisk.off")), local);
+  std::ostringstream out(std::ios::binary);
+  write_mesh(out, MeshFormat::kObj, expected.mesh);
+  EXPECT_EQ(result.mesh.size(), out.str().size());
+  EXPECT_TRUE(result.mesh == out.str()) << "server output differs from the local remesh()";
+  EXPECT_NE(result.report_json.find("\"submeshes\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(spool_ / id / "result.obj"));
+  EXPECT_TRUE(fs::exists(spool_ / id / "report.json"));
+}
+
+TEST_F(ServiceTest, LargeUploadOf1_4MVerticesArrivesInChunks) {
+  server::ServerConfig config = test_config(spool_);
+  config.store.run_jobs = false;  // the upload path only: no 2.8M-triangle remesh in CI
+  config.service.max_input_bytes = std::size_t{128} << 20;
+  start(config);
+  const IndexedMesh grid = testing::make_grid(1183, 1183, true);  // 1,401,856 vertices
+  ASSERT_GE(grid.num_vertices(), 1400000u);
+  remote::JobRequest request = packed_job(grid);
+  ASSERT_GT(request.payload.size(), std::size_t{60} << 20);  // ~67 MB in 1 MiB chunks
+  const std::string id = client_->submit(request);
+  const auto jobs = client_->list();
+  ASSERT_EQ(jobs.size(), 1u);
+  EXPECT_EQ(jobs[0].id, id);
+  EXPECT_EQ(jobs[0].stage, "queued");
+  EXPECT_EQ(jobs[0].input_bytes, request.payload.size());
+  EXPECT_EQ(fs::file_size(spool_ / id / "input.bin"), request.payload.size());
+  EXPECT_EQ(client_->cancel(id), "cancelled");
+  EXPECT_EQ(client_->cancel(id), "cancelled");  // idempotent
+}
+
+TEST_F(ServiceTest, BadInputsGetTheRightStatusAndTheServerKeepsServing) {
+  start();
+  auto stub = v1::Remesher::NewStub(
+      grpc::CreateChannel("127.0.0.1:" + std::to_string(server_->port()), grpc::InsecureChannelCredentials()));
+  const std::string fandisk = read_bytes(testing::mesh_path("fandisk.off"));
+
+  // A raw upload: spec, `chunks` bytes of the payload, optionally the end marker.
+  auto raw_upload = [&](const std::string& sha, std::size_t bytes_sent, bool send_end) {
+    grpc::ClientContext context;
+    context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
+    v1::JobId id;
+    auto writer = stub->Submit(&context, &id);
+    v1::UploadRequest m;
+    m.mutable_spec()->mutable_mesh()->set_format(v1::MESH_FORMAT_OFF);
+    m.mutable_spec()->mutable_mesh()->set_byte_size(fandisk.size());
+    m.mutable_spec()->mutable_mesh()->set_sha256(sha);
+    writer->Write(m);
+    for (std::size_t off = 0; off < bytes_sent; off += 65536) {
+      m.Clear();
+      m.mutable_chunk()->set_offset(off);
+      m.mutable_chunk()->set_data(fandisk.substr(off, std::min<std::size_t>(65536, bytes_sent - off)));
+      if (!writer->Write(m)) break;
+    }
+    if (send_end) {
+      m.Clear();
+      m.mutable_end();
+      writer->Write(m);
+    }
+    writer->WritesDone();
+    return writer->Finish();
+  };
+
+  // Truncated stream: half the bytes, no end marker.
+  grpc::Status s = raw_upload(std::string(32, '\0'), fandisk.size() / 2, false);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(s.error_message().find("truncated"), std::string::npos) << s.error_message();
+  expect_serving();
+
+  // Wrong checksum.
+  s = raw_upload(std::string(32, '\x5a'), fandisk.size(), true);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(s.error_message().find("checksum"), std::string::npos) << s.error_message();
+  expect_serving();
+
+  // Garbage bytes in a file format.
+  remote::JobRequest garbage;
+  std::mt19937 rng(3);
+  for (int i = 0; i < 5000; ++i) garbage.payload.push_back(static_cast<char>(rng()));
+  garbage.format = MeshFormat::kOff;
+  expect_code([&] { client_->submit(garbage); }, grpc::StatusCode::INVALID_ARGUMENT);
+  expect_serving();
+
+  // NaN coordinates.
+  IndexedMesh nan_mesh = testing::make_icosphere(2);
+  nan_mesh.points[5].x() = std::numeric_limits<double>::quiet_NaN();
+  const std::string nan_message =
+      expect_code([&] { client_->submit(packed_job(nan_mesh)); }, grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(nan_message.find("NaN"), std::string::npos) << nan_message;
+  expect_serving();
+
+  // PACKED counts that do not match the payload; an index out of range.
+  remote::JobRequest wrong_counts = packed_job(testing::make_icosphere(1));
+  wrong_counts.face_count += 1;
+  expect_code([&] { client_->submit(wrong_counts); }, grpc::StatusCode::INVALID_ARGUMENT);
+  IndexedMesh bad_index = testing::make_icosphere(1);
+  bad_index.face_vertices[7] = 1000000;
+  expect_code([&] { client_->submit(packed_job(bad_index)); }, grpc::StatusCode::INVALID_ARGUMENT);
+
+  // Over the input limit (16 MiB here): refused from the header, before the upload.
+  remote::JobRequest big = packed_job(testing::make_grid(600, 600, true));  // ~17 MB
+  ASSERT_GT(big.payload.size(), std::size_t{16} << 20);
+  expect_code([&] { client_->submit(big); }, grpc::StatusCode::RESOURCE_EXHAUSTED);
+  expect_serving();
+
+  // Options out of range; unknown jobs.
+  remote::JobRequest bad_options = file_job("fandisk.off");
+  bad_options.options.feature_angle_deg = 270;
+  expect_code([&] { client_->submit(bad_options); }, grpc::StatusCode::INVALID_ARGUMENT);
+  expect_code([&] { client_->watch("nope"); }, grpc::StatusCode::NOT_FOUND);
+  expect_code([&] { client_->fetch("nope"); }, grpc::StatusCode::NOT_FOUND);
+  expect_code([&] { client_->cancel("nope"); }, grpc::StatusCode::NOT_FOUND);
+
+  // After all that, a good job still runs.
+  remote::JobRequest good = packed_job(testing::make_icosphere(3));
+  good.options.target_quads = 300;
+  const std::string id = client_->submit(good);
+  EXPECT_EQ(client_->watch(id).stage, "done");
+  EXPECT_FALSE(client_->fetch(id).mesh.empty());
+  EXPECT_TRUE(client_->list().size() == 1u);
+}
+
+TEST_F(ServiceTest, FullQueueAnswersResourceExhausted) {
+  server::ServerConfig config = test_config(spool_);
+  config.store.run_jobs = false;
+  config.store.max_queued = 2;
+  start(config);
+  const remote::JobRequest job = packed_job(testing::make_icosphere(2));
+  const std::string a = client_->submit(job);
+  const std::string b = client_->submit(job);
+  const std::string message = expect_code([&] { client_->submit(job); }, grpc::StatusCode::RESOURCE_EXHAUSTED);
+  EXPECT_NE(message.find("queue is full"), std::string::npos) << message;
+  client_->cancel(a);  // frees a slot
+  EXPECT_NO_THROW(client_->submit(job));
+  expect_code([&] { client_->fetch(b); }, grpc::StatusCode::FAILED_PRECONDITION);
+  expect_code([&] { client_->fetch(a); }, grpc::StatusCode::CANCELLED);
+}
+
+// A job long enough to cancel while it quadrangulates (~5.6 s on one thread).
+remote::JobRequest long_job() {
+  remote::JobRequest r = file_job("amo.off");
+  r.options.target_quads = 60000;
+  r.options.threads = 1;
+  return r;
+}
+
+// Waits (bounded) until the job reports one of the given stages.
+void wait_for_stage(RemoteClient& client, const std::string& id, const std::vector<std::string>& stages) {
+  const auto until = Clock::now() + std::chrono::seconds(30);
+  while (Clock::now() < until) {
+    for (const auto& j : client.list())
+      if (j.id == id && std::find(stages.begin(), stages.end(), j.stage) != stages.end()) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  FAIL() << "job never reached the wanted stage";
+}
+
+TEST_F(ServiceTest, CancelStopsARunningJobPromptly) {
+  start();
+  const std::string id = client_->submit(long_job());
+  wait_for_stage(*client_, id, {"quadrangulate"});
+  const auto t0 = Clock::now();
+  EXPECT_EQ(client_->cancel(id), "cancelled");
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  EXPECT_LT(seconds, 2.0);
+  const remote::JobEvent last = client_->watch(id);
+  EXPECT_EQ(last.stage, "cancelled");
+  EXPECT_EQ(last.error_kind, "cancelled");
+  expect_code([&] { client_->fetch(id); }, grpc::StatusCode::CANCELLED);
+}
+
+TEST_F(ServiceTest, JobTimeoutStopsItPromptly) {
+  start();
+  remote::JobRequest job = long_job();
+  job.timeout_seconds = 2.0;  // amo runs ~5 s; its segmentation (~1.3 s) polls only at its end
+  const auto t0 = Clock::now();
+  const std::string id = client_->submit(job);
+  const remote::JobEvent last = client_->watch(id);
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  EXPECT_EQ(last.stage, "cancelled");
+  EXPECT_EQ(last.error_kind, "deadline_exceeded");
+  EXPECT_GE(seconds, 2.0);
+  EXPECT_LT(seconds, 2.0 + 2.0);
+}
+
+TEST_F(ServiceTest, CallDeadlineEndsTheCallNotTheJob) {
+  start();
+  const std::string id = client_->submit(long_job());
+  remote::ConnectOptions impatient = connect_to(*server_);
+  impatient.deadline = std::chrono::milliseconds(300);
+  RemoteClient watcher(impatient);
+  const auto t0 = Clock::now();
+  expect_code([&] { watcher.watch(id); }, grpc::StatusCode::DEADLINE_EXCEEDED);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 2.0);
+  const auto jobs = client_->list();
+  ASSERT_EQ(jobs.size(), 1u);
+  EXPECT_NE(jobs[0].stage, "cancelled");
+  client_->cancel(id);
+}
+
+TEST_F(ServiceTest, DroppedClientReattachesAndGetsItsResult) {
+  start();
+  remote::JobRequest job = packed_job(testing::make_icosphere(3));
+  job.options.target_quads = 400;
+  std::string id;
+  {
+    RemoteClient first(connect_to(*server_));
+    id = first.submit(job);
+  }  // the connection is gone
+  RemoteClient second(connect_to(*server_));
+  EXPECT_EQ(second.watch(id).stage, "done");
+  EXPECT_FALSE(second.fetch(id).mesh.empty());
+  EXPECT_FALSE(second.fetch(id).report_json.empty());  // fetch is repeatable
+}
+
+TEST_F(ServiceTest, AcceptedJobSurvivesARestartOnTheSameSpool) {
+  server::ServerConfig config = test_config(spool_);
+  config.store.run_jobs = false;
+  start(config);
+  remote::JobRequest job = packed_job(testing::make_icosphere(3));
+  job.options.target_quads = 400;
+  const std::string id = client_->submit(job);
+  server_->shutdown(std::chrono::milliseconds(0));
+  client_.reset();
+  server_.reset();
+
+  start(test_config(spool_));  // runs jobs
+  EXPECT_EQ(client_->watch(id).stage, "done");
+  const remote::JobResult result = client_->fetch(id);
+  server_.reset();
+  start(test_config(spool_));  // a finished job is served again after a restart
+  EXPECT_EQ(client_->fetch(id).mesh, result.mesh);
+}
+
+TEST_F(ServiceTest, MissingOrWrongTokenIsRefused) {
+  server::ServerConfig config = test_config(spool_);
+  config.service.token = "s3cret-token";
+  start(config);
+  expect_code([&] { client_->list(); }, grpc::StatusCode::UNAUTHENTICATED);
+  expect_code([&] { client_->submit(packed_job(testing::make_icosphere(1))); }, grpc::StatusCode::UNAUTHENTICATED);
+  remote::ConnectOptions wrong = connect_to(*server_);
+  wrong.token = "s3cret-tokem";
+  expect_code([&] { RemoteClient(wrong).list(); }, grpc::StatusCode::UNAUTHENTICATED);
+  EXPECT_TRUE(client_->healthy());  // health needs no token
+  remote::ConnectOptions right = connect_to(*server_);
+  right.token = "s3cret-token";
+  RemoteClient good(right);
+  EXPECT_NO_THROW(good.list());
+  EXPECT_EQ(good.cancel(good.submit(packed_job(testing::make_icosphere(1)))).empty(), false);
+}
+
+TEST_F(ServiceTest, TlsWithATestCertificate) {
+  const fs::path dir = make_temp_dir("tls");
+  const std::string cmd = "openssl req -x509 -newkey rsa:2048 -nodes -days 1 -subj /CN=localhost "
+                          "-addext subjectAltName=DNS:localhost,IP:127.0.0.1 -keyout '" +
+                          (dir / "key.pem").string() + "' -out '" + (dir / "cert.pem").string() +
+                          "' >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "openssl failed: " << cmd;
+  server::ServerConfig config = test_config(spool_);
+  config.tls_cert_pem = read_bytes((dir / "cert.pem").string());
+  config.tls_key_pem = read_bytes((dir / "key.pem").string());
+  config.service.token = "tls-token";
+  start(config);
+  remote::ConnectOptions tls = connect_to(*server_);
+  tls.tls_ca_pem = config.tls_cert_pem;
+  tls.tls_target_name = "localhost";
+  tls.token = "tls-token";
+  RemoteClient secure(tls);
+  EXPECT_TRUE(secure.healthy());
+  remote::JobRequest job = packed_job(testing::make_icosphere(2));
+  job.options.target_quads = 200;
+  const std::string id = secure.submit(job);
+  EXPECT_EQ(secure.watch(id).stage, "done");
+  EXPECT_FALSE(secure.fetch(id).mesh.empty());
+  // A plaintext client cannot talk to the TLS port.
+  remote::ConnectOptions plain = connect_to(*server_);
+  plain.token = "tls-token";
+  plain.deadline = std::chrono::seconds(3);
+  RemoteClient insecure(plain);
+  EXPECT_THROW(insecure.list(), RemoteError);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+}
+
+}  // namespace
+}  // namespace dcquad
