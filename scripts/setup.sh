@@ -9,6 +9,7 @@ packages=(
   libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
   libgtest-dev libgmock-dev libbenchmark-dev
   libcgal-dev liblemon-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
+  openssl libssl-dev
 )
 
 missing=()
