@@ -32,7 +32,8 @@ struct UnionFind {
 
 class Segmenter {
  public:
-  Segmenter(const TriMesh& mesh, const FeatureSegmentationOptions& options) : mesh_(mesh), options_(options) {
+  Segmenter(const TriMesh& mesh, const FeatureSegmentationOptions& options, const RunContext& context)
+      : mesh_(mesh), options_(options), context_(context) {
     centroid_.reserve(mesh.n_faces());
     area_.reserve(mesh.n_faces());
     normal_.reserve(mesh.n_faces());
@@ -251,6 +252,7 @@ class Segmenter {
     std::vector<std::vector<std::uint32_t>> done;
     std::size_t bisections = 0;
     while (!work.empty()) {
+      context_.throw_if_cancelled();
       auto faces = std::move(work.back());
       work.pop_back();
       if (faces.size() <= 1 || (within_caps(faces) && is_topological_disc(mesh_, faces))) {
@@ -300,6 +302,7 @@ class Segmenter {
 
   const TriMesh& mesh_;
   FeatureSegmentationOptions options_;
+  const RunContext& context_;
   std::vector<OpenMesh::Vec3d> centroid_, normal_;
   std::vector<double> area_;
   std::vector<char> sharp_;
@@ -354,8 +357,9 @@ bool is_topological_disc(const TriMesh& mesh, const std::vector<std::uint32_t>& 
   return h == start && steps == outgoing.size();
 }
 
-SegmentationResult segment_by_features(const TriMesh& mesh, const FeatureSegmentationOptions& options) {
-  return Segmenter(mesh, options).run();
+SegmentationResult segment_by_features(const TriMesh& mesh, const FeatureSegmentationOptions& options,
+                                       const RunContext& context) {
+  return Segmenter(mesh, options, context).run();
 }
 
 }  // namespace dcquad

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/mesh/mesh_types.h"
+#include "core/run_context.h"
 
 namespace dcquad {
 
@@ -31,7 +32,9 @@ struct SegmentationResult {
 };
 
 // \pre mesh is a valid manifold triangle mesh (what repair_mesh gives) with at least one face.
-SegmentationResult segment_by_features(const TriMesh& mesh, const FeatureSegmentationOptions& options = {});
+// \throw Error(kCancelled) when the context asks to stop (polled between regions).
+SegmentationResult segment_by_features(const TriMesh& mesh, const FeatureSegmentationOptions& options = {},
+                                       const RunContext& context = {});
 
 // True if the faces (input face ids) form a topological disc: edge-connected, Euler
 // characteristic 1, and one simple boundary loop.

@@ -162,6 +162,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   auto t0 = Clock::now();
   context.report("segment", 0);
   RepairResult repaired = repair_mesh(input, options.repair);
+  check_cancelled(context);
   report.input_vertices = input.num_vertices();
   report.input_faces = input.num_faces();
   report.repairs = repaired.repairs;
@@ -192,7 +193,8 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   seg_options.min_region_area = options.min_region_quads * h * h;
   seg_options.max_submesh_faces = options.max_submesh_faces;
   seg_options.max_submesh_area = options.max_submesh_quads * h * h;
-  SegmentationResult segmentation = segment_by_features(mesh, seg_options);
+  check_cancelled(context);
+  SegmentationResult segmentation = segment_by_features(mesh, seg_options, context);
   PartitionOptions part_options;
   part_options.feature_angle_deg = options.feature_angle_deg;
   part_options.corner_angle_deg = options.corner_angle_deg;

@@ -15,7 +15,7 @@
 #include "core/mesh/repair.h"
 #include "core/metrics/quality.h"
 #include "core/pipeline/remesh_report.h"
-#include "core/pipeline/run_context.h"
+#include "core/run_context.h"
 #include "core/quad/quadrangulate_submesh.h"
 
 namespace dcquad {

@@ -6,6 +6,8 @@
 #include <functional>
 #include <string>
 
+#include "core/error.h"
+
 namespace dcquad {
 
 enum class LogLevel { kDebug, kInfo, kWarning };
@@ -16,6 +18,8 @@ struct RunContext {
   std::function<void(LogLevel, const std::string&)> log;
 
   bool cancelled() const { return is_cancelled && is_cancelled(); }
+  // \throw Error(kCancelled) if the caller asked to stop; stages call it between steps.
+  void throw_if_cancelled() const;
   void report(const std::string& stage, double fraction) const {
     if (progress) progress(stage, fraction);
   }
@@ -23,5 +27,9 @@ struct RunContext {
     if (log) log(level, text);
   }
 };
+
+inline void RunContext::throw_if_cancelled() const {
+  if (cancelled()) throw Error(ErrorKind::kCancelled, "cancelled");
+}
 
 }  // namespace dcquad
