@@ -22,8 +22,34 @@ double quad_scaled_jacobian(const Vec3& a, const Vec3& b, const Vec3& c, const V
   return sj;
 }
 
+namespace {
+
+// Closest point on polyline segments [first, last) to p; returns the point and its segment.
+std::pair<Vec3, std::size_t> closest_on_polyline(const std::vector<Vec3>& line, const Vec3& p, std::size_t first,
+                                                 std::size_t last) {
+  Vec3 best = line[first];
+  std::size_t best_seg = first;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = first; i < last; ++i) {
+    const Vec3 ab = line[i + 1] - line[i];
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((p - line[i]).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const Vec3 q = line[i] + t * ab;
+    const double d = (q - p).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best = q;
+      best_seg = i;
+    }
+  }
+  return {best, best_seg};
+}
+
+}  // namespace
+
 SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& vertex_owner,
-                              const std::vector<const TriangleBVH*>& surfaces, const SmoothOptions& options) {
+                              const std::vector<const TriangleBVH*>& surfaces, const SmoothOptions& options,
+                              const std::vector<SlidingCurve>& curves) {
   if (vertex_owner.size() != mesh.num_vertices())
     throw Error(ErrorKind::kInvalidInput, "smooth: one owner per vertex expected");
   SmoothResult result;
@@ -65,7 +91,70 @@ SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& v
     }
     return std::sqrt(best);
   };
+  // Where each sliding curve point is: its curve, its place, and its polyline segment.
+  struct CurveSlot {
+    std::uint32_t curve, index;
+    std::size_t segment;
+  };
+  std::vector<CurveSlot> slots;
+  std::vector<std::vector<std::size_t>> segment_of(curves.size());  // per curve point: its segment
+  for (std::uint32_t c = 0; c < curves.size(); ++c) {
+    const auto& cv = curves[c];
+    if (cv.vertices.size() < 3 || cv.polyline.size() < 2) continue;
+    segment_of[c].assign(cv.vertices.size(), 0);
+    segment_of[c].back() = cv.polyline.size() - 1;
+    for (std::uint32_t k = 1; k + 1 < cv.vertices.size(); ++k) {
+      const std::size_t seg = closest_on_polyline(cv.polyline, pts[cv.vertices[k]], 0, cv.polyline.size() - 1).second;
+      segment_of[c][k] = seg;
+      slots.push_back({c, k, seg});
+    }
+  }
+  auto point_segment = [](const Vec3& p, const Vec3& a, const Vec3& b) {
+    const Vec3 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    return (a + t * ab - p).norm();
+  };
+  // How far the polyline between curve points k-1 and k+1 strays from the two edges at k.
+  auto chord_sag = [&](const CurveSlot& slot) {
+    const auto& cv = curves[slot.curve];
+    const Vec3& a = pts[cv.vertices[slot.index - 1]];
+    const Vec3& b = pts[cv.vertices[slot.index]];
+    const Vec3& c = pts[cv.vertices[slot.index + 1]];
+    double sag = 0;
+    for (std::size_t i = segment_of[slot.curve][slot.index - 1] + 1; i <= segment_of[slot.curve][slot.index + 1]; ++i)
+      sag = std::max(sag, std::min(point_segment(cv.polyline[i], a, b), point_segment(cv.polyline[i], b, c)));
+    return sag;
+  };
+  auto slide = [&](CurveSlot& slot) {
+    const auto& cv = curves[slot.curve];
+    const std::uint32_t v = cv.vertices[slot.index];
+    const Vec3 mid = 0.5 * (pts[cv.vertices[slot.index - 1]] + pts[cv.vertices[slot.index + 1]]);
+    const Vec3 target = pts[v] + options.lambda * (mid - pts[v]);
+    // Search the polyline near the current segment (a few output edges' worth of segments).
+    const std::size_t segments = cv.polyline.size() - 1;
+    const std::size_t window = 2 + 2 * segments / (cv.vertices.size() - 1);
+    const std::size_t first = slot.segment > window ? slot.segment - window : 0;
+    const std::size_t last = std::min(segments, slot.segment + window + 1);
+    const auto [q, seg] = closest_on_polyline(cv.polyline, target, first, last);
+    const Vec3 old = pts[v];
+    const double before = min_sj_around(v);
+    const double sag_before = options.max_curve_sag > 0 ? chord_sag(slot) : 0;
+    pts[v] = q;
+    if (min_sj_around(v) >= std::min(before, options.min_scaled_jacobian) &&
+        (options.max_deviation <= 0 || original_distance(v) <= options.max_deviation) &&
+        (options.max_curve_sag <= 0 || chord_sag(slot) <= std::max(sag_before, options.max_curve_sag))) {
+      slot.segment = seg;
+      segment_of[slot.curve][slot.index] = seg;
+      ++result.moves;
+      ++result.curve_moves;
+    } else {
+      pts[v] = old;
+      ++result.rejected;
+    }
+  };
   for (int it = 0; it < options.iterations; ++it) {
+    for (auto& slot : slots) slide(slot);
     for (std::size_t v = 0; v < nv; ++v) {
       const int owner = vertex_owner[v];
       if (owner < 0 || vf_off[v] == vf_off[v + 1]) continue;

@@ -1,6 +1,7 @@
 #pragma once
 // Smoothing of the merged quad mesh: Laplacian relaxation of the vertices that belong to one
-// submesh (curve points stay where stitching put them, so features and boundaries are kept),
+// submesh, and of the curve points along their curve (curve ends stay; features and boundaries
+// are kept, and every curve keeps its number of edges),
 // each move projected back onto that submesh's input surface, and refused if it would push the
 // minimum scaled Jacobian of an incident quad below min(its value before, min_scaled_jacobian), or
 // if the vertex's position before smoothing would end farther than max_deviation from its quads
@@ -24,6 +25,8 @@ struct SmoothOptions {
   double min_scaled_jacobian = 0.3;  // a move may not push an incident quad below this
   double max_deviation = 0;          // input units; 0: none (remesh() uses half its own bound)
   int untangle_rounds = 3;           // pattern-search rounds for quads below min_scaled_jacobian
+  double max_curve_sag = 0;          // a sliding curve point's edges stay this close to the curve
+                                     // (input units; 0: no bound; remesh() uses its own bound)
 };
 
 struct SmoothResult {
@@ -31,12 +34,22 @@ struct SmoothResult {
   std::size_t moves = 0;      // accepted vertex moves over all sweeps
   std::size_t rejected = 0;   // moves refused by the quality guard
   std::size_t untangled = 0;  // moves kept off the surface (within max_deviation) to unfold quads
+  std::size_t curve_moves = 0;  // accepted moves of curve points along their curves
 };
 
-// `vertex_owner[v]` indexes `surfaces` (the submesh's input surface) or is -1 (fixed vertex).
+// A curve whose interior points may slide along it: the output vertices along the curve (its
+// ends stay fixed; a closed curve repeats the first) and the input polyline they stay on.
+struct SlidingCurve {
+  std::vector<std::uint32_t> vertices;
+  std::vector<Vec3> polyline;
+};
+
+// `vertex_owner[v]` indexes `surfaces` (the submesh's input surface) or is -1 (a curve point: it
+// slides along its curve if `curves` names it, otherwise it stays fixed).
 // \pre mesh is all-quad.
 SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& vertex_owner,
-                              const std::vector<const TriangleBVH*>& surfaces, const SmoothOptions& options = {});
+                              const std::vector<const TriangleBVH*>& surfaces, const SmoothOptions& options = {},
+                              const std::vector<SlidingCurve>& curves = {});
 
 // Scaled Jacobian of a quad as defined in core/metrics/quality.h.
 double quad_scaled_jacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);

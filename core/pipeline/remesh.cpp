@@ -329,7 +329,16 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   for (const auto& s : surfaces) surface_ptrs.push_back(&s);
   SmoothOptions smooth_options = options.smooth;
   if (smooth_options.max_deviation == 0) smooth_options.max_deviation = 0.5 * options.max_deviation * diagonal;
-  SmoothResult smoothed = smooth_quad_mesh(merged.mesh, merged.vertex_owner, surface_ptrs, smooth_options);
+  if (smooth_options.max_curve_sag == 0) smooth_options.max_curve_sag = options.max_deviation * diagonal;
+  // Curve points slide along their input curves (shared points come first in the merged mesh, so
+  // a curve point's global id is its vertex id).
+  std::vector<SlidingCurve> sliding(partition.curves.size());
+  for (std::size_t c = 0; c < partition.curves.size(); ++c) {
+    for (const auto& p : net.points[c]) sliding[c].vertices.push_back(p.global_id);
+    sliding[c].polyline = curve_polyline(mesh, partition.curves[c]);
+  }
+  SmoothResult smoothed =
+      smooth_quad_mesh(merged.mesh, merged.vertex_owner, surface_ptrs, smooth_options, sliding);
   result.mesh = std::move(smoothed.mesh);
   report.timings_ms.smooth = ms_since(t0);
 
