@@ -13,6 +13,7 @@ add_library(dcquad_core STATIC
   mesh/io_msh.cpp
   mesh/repair.cpp
   geometry/triangle_bvh.cpp
+  geometry/quad_shape.cpp
   metrics/quality.cpp
   fields/size_field.cpp
   stitching/stitching.cpp

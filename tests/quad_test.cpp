@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/geometry/quad_shape.h"
 #include "core/geometry/triangle_bvh.h"
 #include "core/merge/merge.h"
 #include "core/merge/smooth.h"
@@ -110,7 +111,7 @@ TEST(Smooth, RelaxesInteriorVerticesAndKeepsFixedOnes) {
   EXPECT_GT(r.moves, 0u);
 }
 
-TEST(Smooth, ScaledJacobianOfUnitSquareIsOne) {
+TEST(QuadShape, ScaledJacobianOfUnitSquareIsOne) {
   EXPECT_NEAR(quad_scaled_jacobian({0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}), 1.0, 1e-12);
   EXPECT_LT(quad_scaled_jacobian({0, 0, 0}, {1, 0, 0}, {0.2, 0.2, 0}, {0, 1, 0}), 0.0);
 }

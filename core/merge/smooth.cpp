@@ -4,23 +4,9 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/geometry/quad_shape.h"
 
 namespace dcquad {
-
-double quad_scaled_jacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  const Vec3 p[4] = {a, b, c, d};
-  Vec3 n = (c - a).cross(d - b);
-  const double nn = n.norm();
-  if (nn == 0) return -1;
-  n /= nn;
-  double sj = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 4; ++k) {
-    const Vec3 e_next = p[(k + 1) % 4] - p[k], e_prev = p[(k + 3) % 4] - p[k];
-    const double l = e_next.norm() * e_prev.norm();
-    sj = std::min(sj, l > 0 ? e_next.cross(e_prev).dot(n) / l : -1.0);
-  }
-  return sj;
-}
 
 namespace {
 

@@ -51,7 +51,4 @@ SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& v
                               const std::vector<const TriangleBVH*>& surfaces, const SmoothOptions& options = {},
                               const std::vector<SlidingCurve>& curves = {});
 
-// Scaled Jacobian of a quad as defined in core/metrics/quality.h.
-double quad_scaled_jacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
-
 }  // namespace dcquad

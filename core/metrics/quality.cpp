@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>
 
 #include "core/error.h"
+#include "core/geometry/quad_shape.h"
 #include "core/geometry/triangle_bvh.h"
 
 namespace dcquad {
@@ -305,20 +306,15 @@ void compute_quad_shape(const IndexedMesh& mesh, QualityReport& report) {
     Vec3 n = (p[2] - p[0]).cross(p[3] - p[1]);
     const double n_norm = n.norm();
     n = n_norm > 0 ? Vec3(n / n_norm) : Vec3::Zero();
-    double sj = std::numeric_limits<double>::infinity();
     for (int i = 0; i < 4; ++i) {
       const Vec3 e_next = p[(i + 1) % 4] - p[i];
       const Vec3 e_prev = p[(i + 3) % 4] - p[i];
       const Vec3 cross = e_next.cross(e_prev);
-      const double lengths = e_next.norm() * e_prev.norm();
-      const double signed_sin = cross.dot(n);
-      // A collapsed edge or an undefined normal gives a corner Jacobian of 0.
-      sj = std::min(sj, lengths > 0 ? signed_sin / lengths : 0.0);
       double angle = std::atan2(cross.norm(), e_next.dot(e_prev)) * kRadToDeg;
-      if (signed_sin < 0) angle = 360.0 - angle;  // reflex corner
+      if (cross.dot(n) < 0) angle = 360.0 - angle;  // reflex corner
       angles.add(angle);
     }
-    sj = std::clamp(sj, -1.0, 1.0);
+    const double sj = quad_scaled_jacobian(p[0], p[1], p[2], p[3]);
     jacobians.add(sj);
     if (sj < 0.3) ++below_0_3;
     if (sj < 0) ++below_0;
