@@ -2,6 +2,7 @@
 //   dcquad remesh IN OUT [--target-quads N] [--threads T] [--seed S] [--report R.json]
 //                 [--smooth-iterations K] [--feature-angle D] [--quiet]
 //   dcquad metrics MESH [--ref INPUT] [--json]
+//   dcquad remesh IN OUT --html R.html; dcquad view OUT [--ref IN] [--report R.json] --html R.html
 //   dcquad --version
 //   remote mode (client/remote/cli_commands.h): dcquad remesh IN OUT --server ADDR [...],
 //   dcquad jobs, dcquad attach ID [OUT], dcquad cancel ID
@@ -18,6 +19,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "client/html_report.h"
 #include "core/error.h"
 #include "core/mesh/io.h"
 #include "core/metrics/quality.h"
@@ -49,8 +51,11 @@ void write_json_file(const std::string& path, const nlohmann::json& j) {
   if (!out) throw dcquad::Error(dcquad::ErrorKind::kIo, "cannot write " + path);
 }
 
+std::string file_name(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
+
 int run_remesh(const std::string& in, const std::string& out, const dcquad::RemeshOptions& options,
-               const std::optional<std::string>& report_path, bool quiet) {
+               const std::optional<std::string>& report_path, const std::optional<std::string>& html_path,
+               bool quiet) {
   auto logger = spdlog::stderr_color_mt("dcquad");
   logger->set_pattern("%^[%l]%$ %v");
   dcquad::RunContext context;
@@ -66,6 +71,13 @@ int run_remesh(const std::string& in, const std::string& out, const dcquad::Reme
   for (const auto& s : r.submeshes)
     if (s.fallback) logger->warn("submesh {}: {}", s.id, *s.fallback);
   if (report_path) write_json_file(*report_path, dcquad::report_to_json(r));
+  if (html_path) {
+    const dcquad::IndexedMesh input = dcquad::read_mesh(in);
+    const nlohmann::json report_json = dcquad::report_to_json(r);
+    dcquad::client::HtmlReportInput page{&result.mesh, &input, &report_json, result.face_submesh,
+                                         result.curve_vertices, "dcquad: " + file_name(in)};
+    dcquad::client::write_html_report(*html_path, page);
+  }
   std::cout << "input:   " << r.input_vertices << " vertices, " << r.input_faces << " faces";
   for (const auto& rep : r.repairs) std::cout << "; repaired " << rep.kind << ": " << rep.count;
   std::cout << "\nsplit:   " << r.submeshes.size() << " submeshes, " << r.curves.size() << " curves, "
@@ -90,6 +102,31 @@ int run_metrics(const std::string& path, const std::optional<std::string>& ref, 
   return 0;
 }
 
+int run_view(const std::string& path, const std::optional<std::string>& ref,
+             const std::optional<std::string>& report_path, const std::string& html_path) {
+  const dcquad::IndexedMesh mesh = dcquad::read_mesh(path);
+  std::optional<dcquad::IndexedMesh> reference;
+  if (ref) reference = dcquad::read_mesh(*ref);
+  std::optional<nlohmann::json> report;
+  if (report_path) {
+    std::ifstream file(*report_path);
+    if (!file) throw dcquad::Error(dcquad::ErrorKind::kIo, "cannot open " + *report_path);
+    try {
+      report = nlohmann::json::parse(file);
+    } catch (const nlohmann::json::exception& e) {
+      throw dcquad::Error(dcquad::ErrorKind::kInvalidInput, *report_path + ": " + e.what());
+    }
+  }
+  dcquad::client::HtmlReportInput page;
+  page.output = &mesh;
+  page.input = reference ? &*reference : nullptr;
+  page.report = report ? &*report : nullptr;
+  page.title = "dcquad: " + file_name(path);
+  dcquad::client::write_html_report(html_path, page);
+  std::cout << "html:    " << html_path << "\n";
+  return 0;
+}
+
 int run_cli(int argc, char** argv) {
   CLI::App app{"dcquad: divide-and-conquer quad remeshing"};
   app.set_version_flag("--version", std::string("dcquad ") + DCQUAD_VERSION);
@@ -97,7 +134,8 @@ int run_cli(int argc, char** argv) {
 
   dcquad::RemeshOptions options;
   std::string in, out, metrics_path;
-  std::optional<std::string> report_path, ref_path;
+  std::optional<std::string> report_path, ref_path, html_path;
+  std::string view_html;
   std::optional<std::size_t> target_quads;
   std::optional<unsigned> threads;
   bool quiet = false, json = false;
@@ -116,12 +154,19 @@ int run_cli(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   remesh->add_option("--report", report_path, "write the job report (JSON) here");
+  remesh->add_option("--html", html_path, "write the self-contained HTML report here");
   remesh->add_flag("--quiet", quiet, "only warnings and errors on stderr");
 
   auto* metrics = app.add_subcommand("metrics", "print quality metrics of a mesh");
   metrics->add_option("mesh", metrics_path, "mesh file")->required();
   metrics->add_option("--ref", ref_path, "reference surface for Hausdorff distances");
   metrics->add_flag("--json", json, "print JSON (the names of the job report's quality)");
+
+  auto* view = app.add_subcommand("view", "write the self-contained HTML report of any quad mesh");
+  view->add_option("mesh", metrics_path, "all-quad mesh file")->required();
+  view->add_option("--ref", ref_path, "input surface to show beside it");
+  view->add_option("--report", report_path, "job report (JSON) of `remesh --report`");
+  view->add_option("--html", view_html, "the HTML file to write")->required();
 #ifdef DCQUAD_REMOTE
   dcquad::remote::RemoteCommands remote_commands(app, *remesh);
 #endif
@@ -140,8 +185,9 @@ int run_cli(int argc, char** argv) {
     if (*remesh) {
       options.target_quads = target_quads;
       options.threads = threads;
-      return run_remesh(in, out, options, report_path, quiet);
+      return run_remesh(in, out, options, report_path, html_path, quiet);
     }
+    if (*view) return run_view(metrics_path, ref_path, report_path, view_html);
     return run_metrics(metrics_path, ref_path, json);
   } catch (const dcquad::Error& e) {
     std::cerr << "dcquad: error (" << dcquad::error_kind_name(e.kind()) << "): " << e.what() << '\n';

@@ -10,6 +10,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcgal-dev liblemon-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   openssl libssl-dev
+  coinor-libcbc-dev coinor-libbonmin-dev
+  zlib1g-dev python3 chromium
 )
 
 missing=()
@@ -19,11 +21,23 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages already installed"
-  exit 0
+else
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  echo "setup: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-echo "setup: installing ${missing[*]}"
-$SUDO apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The HTML report's viewer (viewer/): npm ci + esbuild rebuild viewer/dist/viewer.bundle.js, which
+# CMake embeds. Without npm or the network the committed bundle is used as is.
+viewer="$(cd "$(dirname "$0")/.." && pwd)/viewer"
+if command -v npm >/dev/null 2>&1 && [ -f "$viewer/package-lock.json" ]; then
+  if (cd "$viewer" && timeout 300 npm ci --no-audit --no-fund --loglevel=error && npm run --silent build); then
+    echo "setup: viewer bundle rebuilt"
+  else
+    echo "setup: npm ci failed (offline?); using the committed viewer/dist/viewer.bundle.js"
+  fi
+else
+  echo "setup: npm not found; using the committed viewer/dist/viewer.bundle.js"
+fi

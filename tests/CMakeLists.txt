@@ -30,3 +30,15 @@ add_dependencies(dcquad_pipeline_test dcquad)  # the CLI tests run build/bin/dcq
 if(DCQUAD_BUILD_SERVICE)
   dcquad_add_test(dcquad_service_test SOURCES service_test.cpp LIBS dcquad_server_lib dcquad::remote_client spdlog::spdlog)
 endif()
+
+# The HTML report in a real browser (issue 12): headless Debian chromium opens the report of a
+# fandisk job via the DevTools pipe (tests/html_report_test.py, Python standard library only).
+# Skipped (code 77) when /usr/bin/chromium is absent; screenshots go to build/html_report_test/.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME dcquad_html_report_test
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/html_report_test.py
+            --dcquad $<TARGET_FILE:dcquad> --mesh ${DCQUAD_MESH_DIR}/fandisk.off
+            --workdir ${PROJECT_BINARY_DIR}/html_report_test --timeout 120)
+  set_tests_properties(dcquad_html_report_test PROPERTIES TIMEOUT 240 SKIP_RETURN_CODE 77)
+endif()

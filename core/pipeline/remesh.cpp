@@ -291,6 +291,14 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   t0 = Clock::now();
   context.report("merge", 0);
   MergedMesh merged = merge_submeshes(net.shared_points, parts);
+  // For the HTML report: merged faces are the parts' quads in submesh order, and curve points'
+  // global ids are output vertex ids (shared points come first); smoothing keeps both orders.
+  for (std::size_t s = 0; s < n_sub; ++s)
+    result.face_submesh.insert(result.face_submesh.end(), parts[s].quads.size(), static_cast<int>(s));
+  for (const auto& pts : net.points) {
+    result.curve_vertices.emplace_back();
+    for (const auto& p : pts) result.curve_vertices.back().push_back(p.global_id);
+  }
   {
     std::vector<std::uint64_t> edges;
     for (std::size_t f = 0; f < merged.mesh.num_faces(); ++f) {

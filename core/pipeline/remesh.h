@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/fields/size_field.h"
 #include "core/merge/smooth.h"
@@ -40,6 +41,8 @@ struct RemeshOptions {
 struct RemeshResult {
   IndexedMesh mesh;  // all-quad output
   RemeshReport report;
+  std::vector<int> face_submesh;                           // #F: submesh id of each output face
+  std::vector<std::vector<std::uint32_t>> curve_vertices;  // per curve: output vertex ids along it
 };
 
 // \throw Error(kInvalidInput | kTopology) for input refused by repair_mesh, Error(kCancelled) if
