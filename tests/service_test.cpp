@@ -351,6 +351,24 @@ TEST_F(ServiceTest, DroppedClientReattachesAndGetsItsResult) {
   EXPECT_FALSE(second.fetch(id).report_json.empty());  // fetch is repeatable
 }
 
+TEST_F(ServiceTest, AttachWritesTheJobsHtmlReport) {
+  start();
+  remote::JobRequest job = packed_job(testing::make_icosphere(3));
+  job.options.target_quads = 400;
+  const std::string id = client_->submit(job);
+  ASSERT_EQ(client_->watch(id).stage, "done");
+  const fs::path page = spool_.parent_path() / ("dcquad_attach_" + id + ".html");
+  const std::string cmd = std::string(DCQUAD_BIN_DIR) + "/dcquad attach " + id + " --server 127.0.0.1:" +
+                          std::to_string(server_->port()) + " --html " + page.string() + " > /dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream in(page);
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("<title>dcquad job " + id + "</title>"), std::string::npos);
+  EXPECT_NE(html.find("dcquadViewer"), std::string::npos);
+  EXPECT_NE(html.find("\"submeshes\""), std::string::npos);  // the job report is embedded
+  fs::remove(page);
+}
+
 TEST_F(ServiceTest, AcceptedJobSurvivesARestartOnTheSameSpool) {
   server::ServerConfig config = test_config(spool_);
   config.store.run_jobs = false;

@@ -13,4 +13,4 @@ add_library(dcquad_remote_cli STATIC cli_commands.cpp)
 add_library(dcquad::remote_cli ALIAS dcquad_remote_cli)
 target_link_libraries(dcquad_remote_cli
   PUBLIC dcquad_remote_client
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json dcquad_warnings)
+  PRIVATE dcquad::html_report CLI11::CLI11 nlohmann_json::nlohmann_json dcquad_warnings)

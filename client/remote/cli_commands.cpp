@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "client/html_report.h"
 #include "client/remote/remote_client.h"
 #include "core/error.h"
 #include "core/mesh/io.h"
@@ -125,7 +126,8 @@ class Progress {
 
 // Watches a job to its end, then writes its result. Returns the exit code.
 int follow_and_fetch(RemoteClient& client, const std::string& id, const std::optional<std::string>& out,
-                     const std::optional<std::string>& report_path, bool json, bool quiet) {
+                     const std::optional<std::string>& report_path, bool json, bool quiet,
+                     const std::optional<std::string>& html_path = std::nullopt) {
   JobEvent last;
   {
     Progress progress(id, json, quiet);
@@ -137,10 +139,20 @@ int follow_and_fetch(RemoteClient& client, const std::string& id, const std::opt
     std::cerr << '\n';
     return exit_code_of_kind(last.error_kind.empty() ? "cancelled" : last.error_kind);
   }
-  if (!out && !report_path) return 0;
+  if (!out && !report_path && !html_path) return 0;
   const JobResult result = client.fetch(id);
   if (out) write_bytes(*out, result.mesh);
   if (report_path) write_bytes(*report_path, nlohmann::json::parse(result.report_json).dump(2) + "\n");
+  if (html_path) {  // the server keeps the job's report: the page is built from it and the result
+    std::istringstream bytes(result.mesh);
+    const IndexedMesh mesh = read_mesh(bytes, result.format, "job " + id + " result");
+    const nlohmann::json report = nlohmann::json::parse(result.report_json);
+    client::HtmlReportInput page;
+    page.output = &mesh;
+    page.report = &report;
+    page.title = "dcquad job " + id;
+    client::write_html_report(*html_path, page);
+  }
   if (json) {
     std::cout << nlohmann::json{{"job", id}, {"stage", "fetched"}, {"output", out.value_or("")}, {"bytes", result.mesh.size()}}.dump()
               << std::endl;
@@ -159,7 +171,7 @@ struct RemoteCommands::Impl {
   Flags remesh_flags, jobs_flags, attach_flags, cancel_flags;
   std::optional<double> timeout_s;
   std::string job_id;
-  std::optional<std::string> attach_out, attach_report;
+  std::optional<std::string> attach_out, attach_report, attach_html;
 };
 
 RemoteCommands::RemoteCommands(CLI::App& app, CLI::App& remesh) : impl_(std::make_unique<Impl>()) {
@@ -174,6 +186,7 @@ RemoteCommands::RemoteCommands(CLI::App& app, CLI::App& remesh) : impl_(std::mak
   m.attach->add_option("id", m.job_id, "job id (from remesh --server or jobs)")->required();
   m.attach->add_option("output", m.attach_out, "write the result mesh here");
   m.attach->add_option("--report", m.attach_report, "write the job report (JSON) here");
+  m.attach->add_option("--html", m.attach_html, "write the job's self-contained HTML report here");
   add_flags(*m.attach, m.attach_flags, false);
   m.cancel = app.add_subcommand("cancel", "cancel a server job by id");
   m.cancel->add_option("id", m.job_id, "job id")->required();
@@ -205,7 +218,8 @@ std::optional<int> RemoteCommands::run(const std::string& in, const std::string&
       if (!flags.json && !quiet) std::cerr << "dcquad: job " << id << " accepted by " << *flags.server << '\n';
       return follow_and_fetch(client, id, out, report_path, flags.json, quiet);
     }
-    if (*m.attach) return follow_and_fetch(client, m.job_id, m.attach_out, m.attach_report, flags.json, false);
+    if (*m.attach)
+      return follow_and_fetch(client, m.job_id, m.attach_out, m.attach_report, flags.json, false, m.attach_html);
     if (*m.cancel) {
       const std::string stage = client.cancel(m.job_id);
       if (flags.json)

@@ -2,7 +2,7 @@
 // The remote mode of build/bin/dcquad (client/main.cpp), over RemoteClient:
 //   dcquad remesh IN OUT --server ADDR [local options] [--report R] [--json] [--timeout S]
 //   dcquad jobs   [--server ADDR] [--json]
-//   dcquad attach ID [OUT] [--server ADDR] [--report R] [--json]
+//   dcquad attach ID [OUT] [--server ADDR] [--report R] [--html R.html] [--json]
 //   dcquad cancel ID [--server ADDR]
 // Every remote command takes --token-file F, --tls-ca F (PEM; turns TLS on), --tls-name N and
 // --deadline S (seconds per call). Progress goes to stderr as a bar when it is a terminal (quiet
