@@ -1,9 +1,11 @@
 # build/bin/dcquad-load-test — N concurrent clients against an in-process dcquad-server on
 # loopback (bounded count and time); see README "Service".
-add_executable(dcquad-load-test load_test.cpp)
-target_link_libraries(dcquad-load-test PRIVATE dcquad_server_lib dcquad::remote_client CLI11::CLI11 spdlog::spdlog
-  dcquad_warnings)
-target_compile_definitions(dcquad-load-test PRIVATE DCQUAD_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+if(TARGET dcquad_server_lib)
+  add_executable(dcquad-load-test load_test.cpp)
+  target_link_libraries(dcquad-load-test PRIVATE dcquad_server_lib dcquad::remote_client CLI11::CLI11 spdlog::spdlog
+    dcquad_warnings)
+  target_compile_definitions(dcquad-load-test PRIVATE DCQUAD_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+endif()
 
 # build/bin/dcquad-make-large-input IN OUT --levels L — deterministic Lucy-sized inputs from the
 # real meshes (1:4 midpoint subdivision); build/bin/dcquad-remesh-bench MESH... — end-to-end timer.
@@ -12,3 +14,9 @@ target_link_libraries(dcquad-make-large-input PRIVATE dcquad::core CLI11::CLI11 
 add_executable(dcquad-remesh-bench remesh_bench.cpp)
 target_link_libraries(dcquad-remesh-bench PRIVATE dcquad::pipeline CLI11::CLI11 nlohmann_json::nlohmann_json
   dcquad_warnings)
+
+# build/bin/dcquad-stitching-bench [MESH] — the stitching program (eq. 14): Cbc vs the Bonmin
+# reference on the largest shared mesh and on >= 1,500-variable synthetic instances.
+add_executable(dcquad-stitching-bench stitching_bench.cpp)
+target_link_libraries(dcquad-stitching-bench PRIVATE dcquad::pipeline dcquad::segmentation dcquad::core dcquad_warnings)
+target_compile_definitions(dcquad-stitching-bench PRIVATE DCQUAD_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")

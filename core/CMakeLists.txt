@@ -1,6 +1,11 @@
 # dcquad::core — the geometry library: mesh core and I/O, validation, spatial queries, fields,
 # stitching, quadrangulators, merge, smoothing and metrics. No gRPC, no segmentation, no printing.
 # (core/pipeline is a separate target: the driver that also calls segmentation/.)
+# Exact solvers of the stitching program (Debian coinor-libcbc-dev, coinor-libbonmin-dev); only
+# core/stitching/*.cpp include them. bonmin.pc brings -DHAVE_CSTDDEF, which Ipopt 3.11 needs.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DCQUAD_COIN REQUIRED IMPORTED_TARGET cbc bonmin)
+
 add_library(dcquad_core STATIC
   error.cpp
   mesh/convert.cpp
@@ -16,7 +21,10 @@ add_library(dcquad_core STATIC
   geometry/quad_shape.cpp
   metrics/quality.cpp
   fields/size_field.cpp
+  fields/cross_field.cpp
   stitching/stitching.cpp
+  stitching/integer_program.cpp
+  stitching/bonmin_miqp.cpp
   stitching/curve_sampling.cpp
   quad/isotropic_remesh.cpp
   quad/blossom_quad.cpp
@@ -30,4 +38,4 @@ add_library(dcquad::core ALIAS dcquad_core)
 target_include_directories(dcquad_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dcquad_core
   PUBLIC OpenMeshCore Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE dcquad_warnings dcquad_lemon)
+  PRIVATE dcquad_warnings dcquad_lemon PkgConfig::DCQUAD_COIN)

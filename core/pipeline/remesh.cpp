@@ -167,8 +167,6 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   report.input_faces = input.num_faces();
   report.repairs = repaired.repairs;
   const TriMesh mesh = to_trimesh(repaired.mesh);
-  double area = 0;
-  for (auto f : mesh.faces()) area += mesh.calc_face_area(f);
   Vec3 lo = repaired.mesh.points.front(), hi = lo;
   for (const auto& p : repaired.mesh.points) {
     lo = lo.cwiseMin(p);
@@ -179,7 +177,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   const auto t_fields = Clock::now();
   SizeFieldOptions size_options;
   size_options.target_quads = options.target_quads;
-  const SizeField size = compute_uniform_size_field(area, mesh.n_faces(), size_options);
+  const SizeField size = compute_size_field(repaired.mesh, size_options);  // per-vertex h (uniform mode)
   const double h = size.edge_length;
   // Half the edge of the coarse triangles: isotropic triangles of side 2 h_half, paired into
   // quads and split 1:4, give quads of area h^2 (2 (sqrt(3)/4) (2 h_half)^2 / 4 = h^2).
@@ -211,8 +209,14 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   t0 = Clock::now();
   context.report("stitch", 0);
   StitchingInput stitch_input;
-  stitch_input.edge_length = h_half;
   for (const auto& c : partition.curves) {
+    // eqs. (1-2), (14): kappa0 and weight from the size field along the curve, scaled to the output
+    // edge length h_half of the full-quad path.
+    std::vector<double> sizes;
+    for (auto v : c.vertices) sizes.push_back(h_half * size.vertex_h[v] / h);
+    const CurveTarget target = stitching_target(curve_polyline(mesh, c), sizes);
+    stitch_input.curve_targets.push_back(target.kappa0);
+    stitch_input.curve_weights.push_back(target.weight);
     stitch_input.curve_lengths.push_back(c.length);
     stitch_input.curve_closed.push_back(c.closed);
     // Enough segments for the curve's chords to stay within the allowed deviation.
@@ -226,7 +230,8 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       stitch_input.loops.push_back(std::move(l));
     }
   const StitchingResult stitching = solve_stitching(stitch_input);
-  report.stitching = {stitching.solver, stitching.n_integer_vars, stitching.objective, ms_since(t0), 0};
+  report.stitching = {stitching.solver, stitching.n_integer_vars, stitching.objective, stitching.solve_ms,
+                      stitching.demoted.size()};
   const CurveNetwork net = discretise_curves(mesh, partition, stitching.kappa);
   report.timings_ms.stitch = ms_since(t0);
   check_cancelled(context);
@@ -314,6 +319,8 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       cr.id = static_cast<int>(c);
       cr.submeshes = partition.curves[c].submeshes;
       cr.kappa = stitching.kappa[c];
+      cr.continuous = stitching.continuous[c];
+      cr.objective = stitching.curve_objective[c];
       const auto& pts = net.points[c];
       for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
         const std::uint64_t a = pts[k].global_id, b = pts[k + 1].global_id;

@@ -32,6 +32,8 @@ struct CurveReport {
   int id = 0;
   std::array<int, 2> submeshes{};  // -1 for the open boundary
   int kappa = 0;
+  double continuous = 0;           // kappa0: the size field's count it was rounded from (eq. 1-2)
+  double objective = 0;            // its term 1/2 q (kappa - kappa0)^2 of eq. (14)
   int output_edges = 0;            // edges of the output along the curve (== kappa when stitched)
 };
 

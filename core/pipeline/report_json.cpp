@@ -37,7 +37,8 @@ nlohmann::json report_to_json(const RemeshReport& r) {
   j["submeshes"] = subs;
   nlohmann::json curves = nlohmann::json::array();
   for (const auto& c : r.curves)
-    curves.push_back({{"id", c.id}, {"submeshes", c.submeshes}, {"kappa", c.kappa}, {"output_edges", c.output_edges}});
+    curves.push_back({{"id", c.id}, {"submeshes", c.submeshes}, {"kappa", c.kappa}, {"continuous", c.continuous},
+                      {"objective", c.objective}, {"output_edges", c.output_edges}});
   j["curves"] = curves;
   j["stitching"] = {{"solver", r.stitching.solver},
                     {"n_integer_vars", r.stitching.n_integer_vars},

@@ -1,60 +1,208 @@
 #include "core/stitching/stitching.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/error.h"
+#include "core/stitching/integer_program.h"
 
 namespace dcquad {
+namespace {
 
-StitchingResult solve_stitching(const StitchingInput& input, const StitchingOptions& options) {
-  if (!(input.edge_length > 0)) throw Error(ErrorKind::kInvalidInput, "stitching: edge length must be positive");
-  if (input.curve_closed.size() != input.curve_lengths.size() ||
-      (!input.min_segments.empty() && input.min_segments.size() != input.curve_lengths.size()))
-    throw Error(ErrorKind::kInvalidInput, "stitching: one closed flag (and minimum) per curve expected");
-  const std::size_t n_curves = input.curve_lengths.size();
-  std::vector<double> target(n_curves), weight(n_curves);
-  std::vector<int> n(n_curves);
-  for (std::size_t c = 0; c < n_curves; ++c) {
-    target[c] = input.curve_lengths[c] / (2 * input.edge_length);
-    weight[c] = 1.0 / std::max(1.0, target[c]);
-    n[c] = std::max(input.curve_closed[c] ? options.min_loop_segments : 1, static_cast<int>(std::lround(target[c])));
-    if (!input.min_segments.empty()) n[c] = std::max(n[c], input.min_segments[c]);
+using stitching_detail::IntegerProgram;
+using stitching_detail::ProgramSolution;
+using stitching_detail::Row;
+
+// Ties of the rounding (a target exactly between two feasible counts) go up, deterministically.
+constexpr double kTieBreak = 1e-6;
+
+void validate(const StitchingInput& in, const std::vector<StitchingSubmesh>& subs) {
+  const std::size_t nc = in.curve_lengths.size();
+  auto bad = [](const std::string& what) { throw Error(ErrorKind::kInvalidInput, "stitching: " + what); };
+  if (in.curve_closed.size() != nc || (!in.min_segments.empty() && in.min_segments.size() != nc))
+    bad("one closed flag (and minimum) per curve expected");
+  if (in.curve_targets.empty()) {
+    if (!(in.edge_length > 0) || !std::isfinite(in.edge_length)) bad("edge length must be positive");
+  } else {
+    if (in.curve_targets.size() != nc || in.curve_weights.size() != nc) bad("one target and weight per curve expected");
+    for (std::size_t c = 0; c < nc; ++c)
+      if (!std::isfinite(in.curve_targets[c]) || !(in.curve_weights[c] > 0) || !std::isfinite(in.curve_weights[c]))
+        bad("targets must be finite and weights positive");
   }
-  for (const auto& loop : input.loops)
-    for (auto c : loop.curves)
-      if (c >= n_curves) throw Error(ErrorKind::kInvalidInput, "stitching: loop names an unknown curve");
-  auto raise_cost = [&](std::uint32_t c) {
-    const double a = n[c] - target[c], b = a + 1;
-    return weight[c] * (b * b - a * a);
-  };
-  StitchingResult result;
-  // Loops are revisited until none is deficient: a raise only helps other loops.
-  bool changed = true;
-  while (changed) {
-    changed = false;
-    for (const auto& loop : input.loops) {
-      int sum = 0;
-      for (auto c : loop.curves) sum += n[c];
-      while (sum < options.min_loop_segments) {
-        std::uint32_t best = loop.curves.front();
-        for (auto c : loop.curves)
-          if (raise_cost(c) < raise_cost(best) || (raise_cost(c) == raise_cost(best) && c < best)) best = c;
-        ++n[best];
-        ++sum;
-        ++result.raised;
-        changed = true;
-      }
+  for (const auto& s : subs) {
+    for (const auto& loop : s.loops)
+      for (auto c : loop.curves)
+        if (c >= nc) bad("loop names an unknown curve");
+    for (const auto& mc : s.matched_curves) {
+      if (mc.curve >= nc) bad("matched submesh names an unknown curve");
+      if (mc.strips.empty()) bad("matched curve without strips");
+      for (const auto& u : mc.strips)
+        if (u.strip >= s.n_strips || u.multiplicity < 1) bad("bad strip use");
     }
   }
-  result.kappa.resize(n_curves);
-  for (std::size_t c = 0; c < n_curves; ++c) {
-    result.kappa[c] = 2 * n[c];
-    const double d = n[c] - target[c];
-    result.objective += weight[c] * d * d;
+  for (const auto& r : in.repeated) {
+    if (r.a >= subs.size() || r.b >= subs.size()) bad("repeated pair names an unknown submesh");
+    for (const auto& [a, b] : r.curves)
+      if (a >= nc || b >= nc) bad("repeated pair names an unknown curve");
   }
-  result.solver = "greedy-rounding";
-  result.n_integer_vars = n_curves;
+}
+
+}  // namespace
+
+StitchingResult solve_stitching(const StitchingInput& input, const StitchingOptions& options) {
+  const auto t_start = std::chrono::steady_clock::now();
+  std::vector<StitchingSubmesh> subs = input.submeshes;
+  if (subs.empty())
+    for (const auto& loop : input.loops) {
+      StitchingSubmesh s;
+      s.loops = {loop};
+      subs.push_back(std::move(s));
+    }
+  validate(input, subs);
+  const std::size_t nc = input.curve_lengths.size();
+  const bool even = options.parity == ParityMode::kEveryCurveEven;
+
+  StitchingResult result;
+  result.continuous.resize(nc);
+  std::vector<double> weight(nc);
+  std::vector<std::int64_t> lower(nc);  // on kappa
+  for (std::size_t c = 0; c < nc; ++c) {
+    if (input.curve_targets.empty()) {
+      result.continuous[c] = input.curve_lengths[c] / input.edge_length;
+      weight[c] = 1.0 / (2.0 * std::max(1.0, result.continuous[c] / 2));
+    } else {
+      result.continuous[c] = input.curve_targets[c];
+      weight[c] = input.curve_weights[c];
+    }
+    std::int64_t coarse = input.curve_closed[c] ? options.min_loop_segments : 1;
+    if (!input.min_segments.empty()) coarse = std::max<std::int64_t>(coarse, input.min_segments[c]);
+    lower[c] = even ? 2 * coarse : std::max<std::int64_t>(input.curve_closed[c] ? options.min_loop_segments : 1,
+                                                          input.min_segments.empty() ? 1 : 2 * input.min_segments[c]);
+  }
+
+  // Strip variables of every matched submesh: columns nc + strip_base[s] + strip.
+  std::vector<std::size_t> strip_base(subs.size(), 0);
+  std::size_t n_strips = 0;
+  for (std::size_t s = 0; s < subs.size(); ++s) {
+    strip_base[s] = n_strips;
+    if (subs[s].kind == SubmeshClass::kMatched) n_strips += subs[s].n_strips;
+  }
+  auto matched_rows = [&](std::size_t s) {
+    std::vector<Row> rows;
+    for (const auto& mc : subs[s].matched_curves) {
+      Row r;
+      r.terms.push_back({static_cast<int>(mc.curve), 1});
+      for (const auto& u : mc.strips)
+        r.terms.push_back({static_cast<int>(nc + strip_base[s] + u.strip), -static_cast<std::int64_t>(u.multiplicity)});
+      rows.push_back(std::move(r));
+    }
+    return rows;
+  };
+  std::vector<Row> repeated_rows;
+  for (const auto& rp : input.repeated)
+    for (const auto& [a, b] : rp.curves)
+      if (a != b) repeated_rows.push_back({{{static_cast<int>(a), 1}, {static_cast<int>(b), -1}}, 0, true});
+
+  // Sec. 4.3: add the matched submeshes one by one; demote one whose rows admit no positive solution.
+  std::vector<Row> hard = repeated_rows;
+  std::vector<bool> matched(subs.size(), false);
+  const std::vector<std::int64_t> ones(nc + n_strips, 1);
+  for (std::size_t s = 0; s < subs.size(); ++s) {
+    if (subs[s].kind != SubmeshClass::kMatched) continue;
+    std::vector<Row> candidate = hard;
+    for (auto& r : matched_rows(s)) candidate.push_back(std::move(r));
+    // The echelon form over the variables these rows touch: no free variable, only kappa = 0.
+    std::vector<int> used;
+    for (const auto& r : candidate)
+      for (const auto& t : r.terms) used.push_back(t.first);
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
+    std::vector<Row> local = candidate;
+    for (auto& r : local)
+      for (auto& t : r.terms) t.first = static_cast<int>(std::lower_bound(used.begin(), used.end(), t.first) - used.begin());
+    const auto echelon = stitching_detail::integer_echelon(local, used.size());
+    if (echelon.free_columns.empty()) {
+      result.demoted.push_back({static_cast<std::uint32_t>(s), "A kappa = 0 has only the zero solution (rank " +
+                                                                   std::to_string(echelon.rank) + " of " +
+                                                                   std::to_string(used.size()) + " variables)"});
+      continue;
+    }
+    if (!stitching_detail::lp_positive_feasible(candidate, ones)) {
+      result.demoted.push_back({static_cast<std::uint32_t>(s), "A kappa = 0 has no positive solution (LP infeasible, " +
+                                                                   std::to_string(echelon.free_columns.size()) +
+                                                                   " free variables)"});
+      continue;
+    }
+    hard = std::move(candidate);
+    matched[s] = true;
+  }
+
+  // The program: x[C] first (they carry the objective), then strips, then the kappa[M] of eq. (4).
+  // ParityMode::kEveryCurveEven is the row kappa[C] = 2 n[C] folded into the variable: x[C] = n[C]
+  // and kappa[C] = scale x[C] with scale 2 in every row and in the objective.
+  const std::int64_t scale = even ? 2 : 1;
+  auto scaled = [&](Row r) {
+    for (auto& t : r.terms)
+      if (static_cast<std::size_t>(t.first) < nc) t.second *= scale;
+    return r;
+  };
+  IntegerProgram p;
+  p.lower.resize(nc + n_strips, 1);
+  p.target.resize(nc);
+  p.weight.resize(nc);
+  for (std::size_t c = 0; c < nc; ++c) {
+    p.lower[c] = lower[c] / scale;
+    p.target[c] = (result.continuous[c] + kTieBreak) / static_cast<double>(scale);
+    p.weight[c] = weight[c] * static_cast<double>(scale * scale);
+  }
+  for (const auto& r : hard) p.rows.push_back(scaled(r));
+  for (std::size_t s = 0; s < subs.size(); ++s) {
+    if (matched[s]) continue;
+    Row parity;
+    for (const auto& loop : subs[s].loops) {
+      Row at_least{{}, 2 * static_cast<std::int64_t>(options.min_loop_segments), false};
+      for (auto c : loop.curves) {
+        at_least.terms.push_back({static_cast<int>(c), 1});
+        parity.terms.push_back({static_cast<int>(c), 1});
+      }
+      if (!at_least.terms.empty()) p.rows.push_back(scaled(std::move(at_least)));
+    }
+    if (!even && !parity.terms.empty()) {
+      const int m_var = static_cast<int>(p.lower.size());
+      p.lower.push_back(1);
+      parity.terms.push_back({m_var, -2});
+      p.rows.push_back(std::move(parity));
+      p.parity_rows = true;
+    }
+  }
+
+  ProgramSolution sol = stitching_detail::solve_with_cbc(p, options.time_limit_s);
+  if (sol.feasible && options.solver == StitchingSolver::kBonmin)  // the Cbc point bounds the boxes
+    sol = stitching_detail::solve_with_bonmin(p, sol, options.time_limit_s);
+  if (!sol.feasible) throw Error(ErrorKind::kSolver, "stitching: " + sol.status);
+  result.solver = options.solver == StitchingSolver::kBonmin ? "bonmin-miqp" : "cbc-milp";
+  std::size_t unused_strips = 0;  // of demoted submeshes: no row names them
+  for (std::size_t s = 0; s < subs.size(); ++s)
+    if (subs[s].kind == SubmeshClass::kMatched && !matched[s]) unused_strips += subs[s].n_strips;
+  result.n_integer_vars = p.lower.size() - unused_strips;
+  result.proven_optimal = sol.proven_optimal;
+  result.kappa.resize(nc);
+  result.curve_objective.resize(nc);
+  for (std::size_t c = 0; c < nc; ++c) {
+    result.kappa[c] = static_cast<int>(scale * sol.x[c]);
+    const double d = result.kappa[c] - result.continuous[c];
+    result.curve_objective[c] = 0.5 * weight[c] * d * d;
+    result.objective += result.curve_objective[c];
+    const std::int64_t base = std::max<std::int64_t>(lower[c] / scale, std::llround(result.continuous[c] / scale));
+    result.raised += static_cast<std::size_t>(std::max<std::int64_t>(0, sol.x[c] - base));
+  }
+  result.strip_sigma.resize(subs.size());
+  for (std::size_t s = 0; s < subs.size(); ++s)
+    if (matched[s])
+      for (std::size_t k = 0; k < subs[s].n_strips; ++k)
+        result.strip_sigma[s].push_back(static_cast<int>(sol.x[nc + strip_base[s] + k]));
+  result.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
   return result;
 }
 

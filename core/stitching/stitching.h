@@ -1,13 +1,28 @@
 #pragma once
 // Stitching (Zhang et al., sec. 4): integer quad-edge counts kappa[C] on every curve, so that the
-// independently remeshed submeshes meet edge to edge. This version serves the full-quad path of
-// the foundation: every curve gets kappa = 2 n, n >= 1 coarse segments, so every curve and every
-// submesh boundary is even (the parity condition of eq. 4 holds by construction); n minimises
-// sum_C w_C (n_C - L_C / (2h))^2 (w_C = 1 / max(1, L_C / 2h)) subject to every boundary loop having
-// at least 3 coarse segments and every curve at least its min_segments. With the separable convex objective, rounding then raising the
-// cheapest curve of each deficient loop one step at a time is exact for a single loop; for loops
-// that share curves it is the greedy of the same order (reported as solver "greedy-rounding").
-// Thread-safety: re-entrant; no global state.
+// independently remeshed submeshes meet edge to edge.
+//
+// The constraints of the paper, assembled into A kappa = 0 over positive integers (eq. 7):
+//   - a matched submesh (a quad template) ties each curve of its boundary to the subdivision
+//     numbers sigma[s] >= 1 of its template's quad strips: kappa[C] = sum_s m[C][s] sigma[s]
+//     (eqs. 1, 5, and the quad-strip condensation of sec. 4.3: one sigma per strip);
+//   - an unmatched curve keeps its own kappa[C] (eq. 2);
+//   - parity (eq. 4): with ParityMode::kPerSubmesh, sum_{C in dM} kappa[C] = 2 kappa[M] for every
+//     unmatched submesh; with ParityMode::kEveryCurveEven (the full-quad path), kappa[C] = 2 n[C]
+//     for every curve. Both are rows of the same integer program;
+//   - a repeated pair (sec. 4.4) asks its corresponding curves for equal counts. The paper states
+//     it as the soft energy (8) on the log size field; the transfer of one quad mesh onto the other
+//     needs equal counts, so it is a hard row kappa[a] = kappa[b] here;
+//   - every unmatched loop has at least min_loop_segments coarse segments, every curve at least its
+//     min_segments (sag bound), so that the quadrangulator gets a usable polygon.
+// Feasibility (sec. 4.3): the matched submeshes are added one by one, in id order; one whose rows
+// leave A kappa = 0 without a non-zero solution (exact integer echelon form, no floating point) or
+// without a positive one (LP) is demoted to unmatched, with the reason recorded.
+// Objective (eq. 14): min 1/2 sum_C q_C (kappa_C - kappa0_C)^2, with kappa0 the continuous counts of
+// the size field and q the diagonal of G^T H G (stitching_targets() in core/fields/size_field.h
+// derives both). Solved exactly by Cbc (a MILP whose convex objective is linearised between integer
+// breakpoints, which is exact at integers) or by Bonmin (the MIQP itself, the reference).
+// Thread-safety: re-entrant; no global state. The solvers run single-threaded.
 
 #include <cstdint>
 #include <string>
@@ -19,27 +34,87 @@ struct StitchingLoop {
   std::vector<std::uint32_t> curves;  // curve ids along one submesh boundary loop
 };
 
+enum class SubmeshClass {
+  kUnmatched,  // remeshed freely (misc or repeated): its boundary must be even (eq. 4)
+  kMatched,    // remeshed by subdividing a quad template: its curves follow the template strips
+};
+
+// kappa[curve] = sum over uses of multiplicity * sigma[strip] (strip ids local to the submesh).
+struct StripUse {
+  std::uint32_t strip = 0;
+  int multiplicity = 1;  // template boundary edges of this strip lying on the curve, >= 1
+};
+struct MatchedCurve {
+  std::uint32_t curve = 0;
+  std::vector<StripUse> strips;
+};
+
+struct StitchingSubmesh {
+  SubmeshClass kind = SubmeshClass::kUnmatched;
+  std::vector<StitchingLoop> loops;  // its boundary loops
+  std::size_t n_strips = 0;          // matched: quad strips of the template
+  std::vector<MatchedCurve> matched_curves;  // matched: one entry per boundary curve
+};
+
+// Two repeated submeshes: curves[i] = (curve of a, corresponding curve of b).
+struct RepeatedPair {
+  std::uint32_t a = 0, b = 0;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> curves;
+};
+
 struct StitchingInput {
   std::vector<double> curve_lengths;  // #C lengths (input units)
-  std::vector<bool> curve_closed;     // #C: a closed curve needs 3 segments alone
-  std::vector<int> min_segments;      // #C or empty: least coarse segments per curve (geometry)
-  std::vector<StitchingLoop> loops;   // all boundary loops of all submeshes
-  double edge_length = 0;             // target length of one output edge along a curve (units)
+  std::vector<bool> curve_closed;     // #C: a closed curve needs min_loop_segments alone
+  std::vector<int> min_segments;      // #C or empty: least coarse segments (kappa / 2) per curve
+  // Continuous counts kappa0 and weights q (#C each, or empty: kappa0 = L / edge_length and
+  // q = 1 / (2 max(1, kappa0 / 2)), the uniform size field).
+  std::vector<double> curve_targets;
+  std::vector<double> curve_weights;
+  double edge_length = 0;  // output edge length along curves when curve_targets is empty (units)
+  // The submeshes. Empty: every entry of `loops` is an unmatched submesh with that one loop.
+  std::vector<StitchingSubmesh> submeshes;
+  std::vector<StitchingLoop> loops;
+  std::vector<RepeatedPair> repeated;
+};
+
+enum class ParityMode {
+  kEveryCurveEven,  // kappa[C] = 2 n[C]: the full-quad path (coarse samples on even points)
+  kPerSubmesh,      // sum over each unmatched submesh's boundary = 2 kappa[M] (eq. 4)
+};
+
+enum class StitchingSolver {
+  kCbc,     // exact MILP reformulation (default; fast)
+  kBonmin,  // the MIQP of eq. (14), branch and bound over Ipopt (reference)
 };
 
 struct StitchingOptions {
-  int min_loop_segments = 3;  // coarse segments per loop (a triangle at least)
+  int min_loop_segments = 3;                     // coarse segments per unmatched loop (a triangle at least)
+  ParityMode parity = ParityMode::kEveryCurveEven;  // which parity rows
+  StitchingSolver solver = StitchingSolver::kCbc;   // which exact solver
+  double time_limit_s = 60;                      // per solve; the best solution so far is kept
+};
+
+struct Demotion {
+  std::uint32_t submesh = 0;
+  std::string reason;
 };
 
 struct StitchingResult {
-  std::vector<int> kappa;         // #C output edge counts, even, >= 2
-  std::string solver;             // "greedy-rounding"
-  std::size_t n_integer_vars = 0; // number of curves
-  double objective = 0;           // sum_C w_C (n_C - t_C)^2 at the solution
-  std::size_t raised = 0;         // unit raises made to satisfy the loop constraints
+  std::vector<int> kappa;                     // #C output edge counts
+  std::vector<double> continuous;             // #C kappa0 it was rounded from
+  std::vector<double> curve_objective;        // #C 1/2 q_C (kappa_C - kappa0_C)^2
+  std::vector<std::vector<int>> strip_sigma;  // per submesh: sigma per strip (empty if unmatched)
+  std::vector<Demotion> demoted;              // matched submeshes treated as unmatched, and why
+  std::string solver;                         // "cbc-milp" or "bonmin-miqp"
+  std::size_t n_integer_vars = 0;             // integer variables of the final program
+  double objective = 0;                       // sum of curve_objective
+  bool proven_optimal = false;                // false only when a time limit stopped the search
+  std::size_t raised = 0;                     // units of kappa/2 above the rounded target (report)
+  double solve_ms = 0;                        // wall time of the solves
 };
 
-// \throw Error(kInvalidInput) when edge_length <= 0 or sizes disagree.
+// \throw Error(kInvalidInput) when sizes disagree, an id is unknown, or targets are not finite;
+//        Error(kSolver) when the solver fails or finds no solution within the time limit.
 StitchingResult solve_stitching(const StitchingInput& input, const StitchingOptions& options = {});
 
 }  // namespace dcquad
