@@ -263,6 +263,19 @@ class Remesher {
       for (auto h : mesh_.voh_range(v))
         if (mesh_.is_boundary(h)) out = h;
     const HalfedgeHandle back = mesh_.opposite_halfedge_handle(mesh_.prev_halfedge_handle(out));
+    // A chord between v's two boundary neighbours blocks both collapses (they would double it):
+    // flip it away, or split it.
+    const HalfedgeHandle chord = mesh_.find_halfedge(mesh_.to_vertex_handle(out), mesh_.to_vertex_handle(back));
+    if (chord.is_valid() && !mesh_.is_boundary(mesh_.edge_handle(chord))) {
+      const EdgeHandle e = mesh_.edge_handle(chord);
+      if (mesh_.is_flip_ok(e) && flip_keeps_orientation(e)) {
+        mesh_.flip(e);
+      } else {
+        const Point mid = (mesh_.point(mesh_.from_vertex_handle(chord)) + mesh_.point(mesh_.to_vertex_handle(chord))) * 0.5;
+        const VertexHandle x = mesh_.split(e, project(mid));
+        mesh_.property(gid_, x) = -1;
+      }
+    }
     for (auto c : {out, back})
       if (mesh_.is_collapse_ok(c) && collapse_keeps_orientation(c, -0.5)) {
         mesh_.collapse(c);
