@@ -310,15 +310,15 @@ TEST_F(ServiceTest, CancelStopsARunningJobPromptly) {
 TEST_F(ServiceTest, JobTimeoutStopsItPromptly) {
   start();
   remote::JobRequest job = long_job();
-  job.timeout_seconds = 2.0;  // amo runs ~5 s; its segmentation (~1.3 s) polls only at its end
+  job.timeout_seconds = 0.5;  // amo at 60K quads runs several seconds on one thread
   const auto t0 = Clock::now();
   const std::string id = client_->submit(job);
   const remote::JobEvent last = client_->watch(id);
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   EXPECT_EQ(last.stage, "cancelled");
   EXPECT_EQ(last.error_kind, "deadline_exceeded");
-  EXPECT_GE(seconds, 2.0);
-  EXPECT_LT(seconds, 2.0 + 2.0);
+  EXPECT_GE(seconds, 0.5);
+  EXPECT_LT(seconds, 0.5 + 2.0);
 }
 
 TEST_F(ServiceTest, CallDeadlineEndsTheCallNotTheJob) {
