@@ -20,3 +20,8 @@ target_link_libraries(dcquad-remesh-bench PRIVATE dcquad::pipeline CLI11::CLI11 
 add_executable(dcquad-stitching-bench stitching_bench.cpp)
 target_link_libraries(dcquad-stitching-bench PRIVATE dcquad::pipeline dcquad::segmentation dcquad::core dcquad_warnings)
 target_compile_definitions(dcquad-stitching-bench PRIVATE DCQUAD_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+
+# build/bin/dcquad-kernels-bench — Google Benchmark micro-benchmarks of the hot kernels.
+find_package(benchmark CONFIG REQUIRED)
+add_executable(dcquad-kernels-bench kernels_bench.cpp)
+target_link_libraries(dcquad-kernels-bench PRIVATE dcquad::segmentation dcquad::core benchmark::benchmark dcquad_warnings)
