@@ -25,3 +25,14 @@ target_compile_definitions(dcquad-stitching-bench PRIVATE DCQUAD_MESH_DIR="${PRO
 find_package(benchmark CONFIG REQUIRED)
 add_executable(dcquad-kernels-bench kernels_bench.cpp)
 target_link_libraries(dcquad-kernels-bench PRIVATE dcquad::segmentation dcquad::core benchmark::benchmark dcquad_warnings)
+
+# build/bin/dcquad-soak [--seconds S] — bounded soak of dcquad-server (issue 14): several clients
+# sending valid, invalid, cancelled and deadline-exceeded jobs; prints jobs accepted / completed /
+# failed by reason / lost, RSS over time and open descriptors at start and end. See README "Reliability".
+if(TARGET dcquad-server)
+  add_executable(dcquad-soak soak.cpp)
+  target_link_libraries(dcquad-soak PRIVATE dcquad::remote_client CLI11::CLI11 dcquad_warnings)
+  target_compile_definitions(dcquad-soak PRIVATE DCQUAD_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes"
+    DCQUAD_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
+  add_dependencies(dcquad-soak dcquad-server)
+endif()

@@ -11,6 +11,7 @@ add_library(dcquad_core STATIC
   mesh/convert.cpp
   mesh/partition.cpp
   mesh/io.cpp
+  mesh/limits.cpp
   mesh/io_obj.cpp
   mesh/io_off.cpp
   mesh/io_ply.cpp

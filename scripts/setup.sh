@@ -12,6 +12,7 @@ packages=(
   openssl libssl-dev
   coinor-libcbc-dev coinor-libbonmin-dev
   zlib1g-dev python3 chromium
+  clang-14 libclang-rt-14-dev llvm-14   # fuzz/ (libFuzzer, scripts/fuzz.sh)
 )
 
 missing=()

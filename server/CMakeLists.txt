@@ -8,6 +8,7 @@ add_library(dcquad_server_lib STATIC
   server.cpp
   service.cpp
   status_mapping.cpp
+  upload.cpp
 )
 add_library(dcquad::server_lib ALIAS dcquad_server_lib)
 target_include_directories(dcquad_server_lib PUBLIC ${PROJECT_SOURCE_DIR})

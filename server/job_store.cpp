@@ -68,6 +68,12 @@ void write_atomically(const fs::path& path, const std::string& bytes) {
   std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) throw Error(ErrorKind::kIo, "cannot rename " + tmp.string() + ": " + ec.message());
+  // Make the rename itself durable (the directory entry), so a crash cannot undo it.
+  const int dir = ::open(path.parent_path().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    (void)::fsync(dir);
+    ::close(dir);
+  }
 }
 
 std::string read_file(const fs::path& path) {
@@ -83,6 +89,32 @@ std::string sha256(const std::string& bytes) {
   unsigned int len = 0;
   EVP_Digest(bytes.data(), bytes.size(), md, &len, EVP_sha256(), nullptr);
   return std::string(reinterpret_cast<const char*>(md), len);
+}
+
+std::string to_hex(const std::string& raw) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  for (unsigned char c : raw) {
+    out += digits[c >> 4];
+    out += digits[c & 15];
+  }
+  return out;
+}
+
+// reliability: the checksum of a stored result, "<sha256 hex> <bytes>\n" in result.sha256, written
+// (atomically) after the result and before info.pb says DONE; verified before a result is served.
+constexpr const char* kChecksumFile = "result.sha256";
+std::string checksum_line(const std::string& raw_sha, std::uint64_t bytes) {
+  return to_hex(raw_sha) + " " + std::to_string(bytes) + "\n";
+}
+
+// reliability: how many times a worker started the job (the file "attempts"); a job the server
+// died during kMaxAttempts times is failed at the next start instead of being run again.
+constexpr int kMaxAttempts = 3;
+int read_attempts(const fs::path& dir) {
+  std::ifstream in(dir / "attempts");
+  int n = 0;
+  return (in >> n) ? n : 0;
 }
 
 // The ErrorKind whose error_kind_name() is `name`; kInternal if none is.
@@ -175,6 +207,11 @@ struct JobStore::Impl {
       return;
     }
     const auto start = Clock::now();
+    try {  // reliability: count the start before any work, so a crash loop is bounded
+      write_atomically(job->dir / "attempts", std::to_string(read_attempts(job->dir) + 1));
+    } catch (const Error& e) {
+      spdlog::warn("event=attempts_not_written job={} error=\"{}\"", job->id, e.what());
+    }
     {
       std::lock_guard<std::mutex> lock(mutex);
       v1::JobEvent e;
@@ -225,11 +262,13 @@ struct JobStore::Impl {
       write_atomically(result_path, bytes);
       const std::string report = report_to_json(result.report).dump(2);
       write_atomically(job->dir / "report.json", report);
+      const std::string digest = sha256(bytes);
+      write_atomically(job->dir / kChecksumFile, checksum_line(digest, bytes.size()));
       {
         std::lock_guard<std::mutex> lock(mutex);
         job->outcome.result_path = result_path;
         job->outcome.result_format = to_wire_format(out_format);
-        job->outcome.result_sha256 = sha256(bytes);
+        job->outcome.result_sha256 = digest;
         job->outcome.result_bytes = bytes.size();
         job->outcome.report_json = report;
         const auto n = static_cast<std::uint32_t>(result.report.submeshes.size());
@@ -256,6 +295,10 @@ struct JobStore::Impl {
         } else if (job->cancel_requested) {
           finish(*job, v1::STAGE_CANCELLED, ErrorKind::kCancelled, "cancelled", "cancelled by request", true);
         } else {  // server shutdown: not persisted, the job runs again after a restart
+          try {     // reliability: a graceful stop is not a crash; do not count this start
+            write_atomically(job->dir / "attempts", std::to_string(std::max(0, read_attempts(job->dir) - 1)));
+          } catch (const Error&) {
+          }
           finish(*job, v1::STAGE_CANCELLED, ErrorKind::kCancelled, "shutdown",
                  "server shut down; the job runs again when it restarts", false);
         }
@@ -324,6 +367,27 @@ struct JobStore::Impl {
     }
   }
 
+  // reliability: a job recovered from the spool that cannot be served or resumed (constructor
+  // only, no lock needed): FAILED, kind "io", with the reason, persisted.
+  void mark_failed_on_recovery(Job& job, const std::string& reason) {
+    spdlog::error("event=job_failed_on_recovery job={} error=\"{}\"", job.id, reason);
+    job.info.set_stage(v1::STAGE_FAILED);
+    job.info.set_fraction(1);
+    job.info.mutable_error()->set_kind(error_kind_name(ErrorKind::kIo));
+    job.info.mutable_error()->set_message(reason);
+    if (job.info.finished_unix_ms() == 0) job.info.set_finished_unix_ms(unix_ms());
+    job.outcome = JobOutcome{};
+    job.outcome.stage = v1::STAGE_FAILED;
+    job.outcome.error_kind = ErrorKind::kIo;
+    job.outcome.error_message = reason;
+    job.error_kind = ErrorKind::kIo;
+    try {
+      persist_info(job);
+    } catch (const Error& e) {
+      spdlog::error("event=persist_failed job={} error=\"{}\"", job.id, e.what());
+    }
+  }
+
   // Reloads the spool directory (constructor only).
   void recover() {
     std::vector<std::shared_ptr<Job>> requeue;
@@ -342,25 +406,41 @@ struct JobStore::Impl {
             !job->spec.ParseFromString(read_file(job->dir / "spec.pb")))
           throw Error(ErrorKind::kIo, "unreadable job files");
         job->outcome.stage = job->info.stage();
+        std::string damage;  // reliability: why a stored job cannot be served or resumed
         if (job->info.stage() == v1::STAGE_DONE) {
           const MeshFormat f = output_format(job->spec.options().output_format());
           job->outcome.result_format = to_wire_format(f);
           job->outcome.result_path = job->dir / ("result." + file_extension(job->outcome.result_format));
-          const std::string bytes = read_file(job->outcome.result_path);
-          job->outcome.result_sha256 = sha256(bytes);
-          job->outcome.result_bytes = bytes.size();
-          job->outcome.report_json = read_file(job->dir / "report.json");
+          try {
+            const std::string bytes = read_file(job->outcome.result_path);
+            const std::string stored = read_file(job->dir / kChecksumFile);
+            job->outcome.result_sha256 = sha256(bytes);
+            job->outcome.result_bytes = bytes.size();
+            if (stored != checksum_line(job->outcome.result_sha256, bytes.size()))
+              damage = "stored result damaged: " + job->outcome.result_path.filename().string() + " (" +
+                       std::to_string(bytes.size()) + " bytes) does not match its checksum in " + kChecksumFile;
+            job->outcome.report_json = read_file(job->dir / "report.json");
+          } catch (const Error& e) {
+            damage = std::string("stored result unreadable: ") + e.what();
+          }
         } else if (is_terminal(job->info.stage())) {
           job->outcome.error_message = job->info.error().message();
           if (job->info.stage() == v1::STAGE_FAILED) job->outcome.error_kind = kind_from_name(job->info.error().kind());
+        } else if (const int attempts = read_attempts(job->dir); attempts >= kMaxAttempts) {
+          damage = "the server stopped during this job " + std::to_string(attempts) + " times; not retried";
         } else {
-          const std::string payload =
-              read_file(job->dir / ("input." + file_extension(job->spec.mesh().format())));
-          job->input = std::make_shared<IndexedMesh>(decode_mesh(job->spec.mesh(), payload, job->id));
-          job->info.set_stage(v1::STAGE_QUEUED);
-          job->info.set_fraction(0);
-          requeue.push_back(job);
+          try {
+            const std::string payload =
+                read_file(job->dir / ("input." + file_extension(job->spec.mesh().format())));
+            job->input = std::make_shared<IndexedMesh>(decode_mesh(job->spec.mesh(), payload, job->id));
+            job->info.set_stage(v1::STAGE_QUEUED);
+            job->info.set_fraction(0);
+            requeue.push_back(job);
+          } catch (const Error& e) {
+            damage = std::string("stored input cannot be resumed: ") + e.what();
+          }
         }
+        if (!damage.empty()) mark_failed_on_recovery(*job, damage);
         v1::JobEvent e;
         e.set_stage(job->info.stage());
         e.set_fraction(job->info.fraction());
@@ -368,7 +448,16 @@ struct JobStore::Impl {
         job->events.emplace_back(++seq, std::move(e));
         jobs[job->id] = job;
       } catch (const std::exception& ex) {
+        // reliability: the job stays listed, FAILED with the reason, instead of vanishing.
         spdlog::error("event=spool_recovery_failed dir={} error=\"{}\"", job->dir.string(), ex.what());
+        job->info.set_id(job->id);
+        mark_failed_on_recovery(*job, std::string("spool files unreadable after restart: ") + ex.what());
+        v1::JobEvent e;
+        e.set_stage(job->info.stage());
+        e.set_fraction(1);
+        *e.mutable_error() = job->info.error();
+        job->events.emplace_back(++seq, std::move(e));
+        jobs[job->id] = job;
       }
     }
     std::sort(requeue.begin(), requeue.end(), [](const auto& a, const auto& b) {
@@ -488,6 +577,38 @@ std::optional<JobOutcome> JobStore::outcome(const std::string& id) const {
   JobOutcome o = it->second->outcome;
   o.stage = it->second->info.stage();
   return o;
+}
+
+std::string JobStore::read_result(const std::string& id) {
+  std::shared_ptr<Job> job;
+  JobOutcome o;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    auto it = impl_->jobs.find(id);
+    if (it == impl_->jobs.end()) throw Error(ErrorKind::kInvalidInput, "no job " + id);
+    job = it->second;
+    o = job->outcome;
+    if (job->info.stage() != v1::STAGE_DONE) throw Error(ErrorKind::kInvalidInput, "job " + id + " is not done");
+  }
+  std::string reason;
+  std::string bytes;
+  try {
+    bytes = read_file(o.result_path);
+    if (bytes.size() != o.result_bytes || sha256(bytes) != o.result_sha256)
+      reason = "stored result damaged: " + o.result_path.filename().string() + " has " + std::to_string(bytes.size()) +
+               " bytes and does not match its checksum (" + std::to_string(o.result_bytes) + " bytes, sha256 " +
+               to_hex(o.result_sha256) + ")";
+  } catch (const Error& e) {
+    reason = std::string("stored result unreadable: ") + e.what();
+  }
+  if (reason.empty()) return bytes;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    if (job->info.stage() != v1::STAGE_DONE) throw Error(ErrorKind::kIo, job->outcome.error_message);
+  }
+  spdlog::error("event=result_damaged job={} error=\"{}\"", id, reason);
+  impl_->finish(*job, v1::STAGE_FAILED, ErrorKind::kIo, error_kind_name(ErrorKind::kIo), reason, true);
+  throw Error(ErrorKind::kIo, reason);
 }
 
 std::vector<v1::JobInfo> JobStore::list() const {

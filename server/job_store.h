@@ -9,9 +9,16 @@
 //   <spool>/<id>/info.pb       the job's JobInfo; written last at acceptance, rewritten when the
 //                              job ends. A directory without info.pb is an unfinished upload.
 //   <spool>/<id>/result.<ext>  the output mesh, and report.json, once DONE
+//   <spool>/<id>/result.sha256 "<hex sha256> <bytes>" of the result, written before info.pb says
+//                              DONE; checked at start-up and before every Fetch (a mismatch fails
+//                              the job with the reason; a damaged result is never served)
+//   <spool>/<id>/attempts      how many times a worker started the job and the server did not
+//                              stop cleanly; a job the server died during 3 times is failed at
+//                              the next start ("not retried")
 // At start-up the store reloads the spool: terminal jobs are served again (within the retention
 // time), accepted jobs that had not ended (queued, or running when the server stopped) are queued
-// again. So an accepted job is never silently lost: it ends DONE, FAILED or CANCELLED.
+// again; a job whose files cannot be read or resumed is kept as FAILED with the reason. So an
+// accepted job is never silently lost: it ends DONE, FAILED or CANCELLED.
 //
 // Admission: reserve() hands out at most `max_queued` slots for jobs being uploaded or waiting;
 // `max_concurrent` worker threads run jobs, each remesh() in its own task arena of
@@ -95,6 +102,11 @@ class JobStore {
   std::optional<EventBatch> wait_events(const std::string& id, std::uint64_t after_seq,
                                         std::chrono::milliseconds timeout) const;
   std::optional<JobOutcome> outcome(const std::string& id) const;
+  // The stored result of a DONE job, verified against the checksum taken when it was written.
+  // A damaged or unreadable result is never returned: the job becomes FAILED (kind "io", the
+  // reason in its error) and Error(kIo) is thrown. \throw Error(kInvalidInput) for an unknown
+  // or unfinished job.
+  std::string read_result(const std::string& id);
   std::vector<v1::JobInfo> list() const;
   // Asks a job to stop; waits up to `wait` for it to end. Its stage then; nullopt: unknown job.
   std::optional<v1::Stage> cancel(const std::string& id, std::chrono::milliseconds wait);

@@ -7,6 +7,7 @@
 // new jobs are refused, running ones get --shutdown-grace seconds, then are cancelled and stay
 // queued in the spool for the next start. Exit codes: 0 clean stop, 1 usage error, 7 I/O error.
 
+#include <malloc.h>
 #include <signal.h>
 
 #include <algorithm>
@@ -106,6 +107,11 @@ int run(int argc, char** argv) {
     sigaddset(&stop, SIGTERM);
     sigaddset(&stop, SIGINT);
     pthread_sigmask(SIG_BLOCK, &stop, nullptr);
+    // reliability (soak): glibc's default dynamic mmap threshold and per-thread arenas keep the
+    // multi-MiB buffers of finished jobs in the heap, so RSS crept up ~36% over a 10-minute soak
+    // without a leak; a fixed threshold and two arenas keep it flat (README "Reliability").
+    mallopt(M_MMAP_THRESHOLD, 256 * 1024);
+    mallopt(M_ARENA_MAX, 2);
     auto server = dcquad::server::RunningServer::start(config);
     std::cout << "dcquad-server listening on port " << server->port() << std::endl;
     int sig = 0;

@@ -1,5 +1,6 @@
 #include "server/service.h"
 
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <new>
@@ -12,13 +13,10 @@
 #include "core/mesh/repair.h"
 #include "server/convert.h"
 #include "server/status_mapping.h"
+#include "server/upload.h"
 
 namespace dcquad::server {
 namespace {
-
-struct DigestDeleter {
-  void operator()(EVP_MD_CTX* ctx) const { EVP_MD_CTX_free(ctx); }
-};
 
 std::string peer_of(const grpc::ServerContext& context) { return context.peer(); }
 
@@ -46,59 +44,19 @@ grpc::Status RemesherService::Submit(grpc::ServerContext* context, grpc::ServerR
     return {grpc::StatusCode::INVALID_ARGUMENT, "upload must start with a JobSpec"};
   const v1::JobSpec spec = message.spec();
   const v1::MeshHeader& header = spec.mesh();
-  try {
-    (void)to_core_format(header.format());
-    (void)to_core_options(spec.options(), 1);
-  } catch (const Error& e) {
-    return to_status(e.kind(), e.what());
-  }
-  if (header.byte_size() > options_.max_input_bytes)
-    return {grpc::StatusCode::RESOURCE_EXHAUSTED, "mesh of " + std::to_string(header.byte_size()) +
-                                                      " bytes is over the server's limit of " +
-                                                      std::to_string(options_.max_input_bytes) + " bytes"};
-  if (header.sha256().size() != 32)
-    return {grpc::StatusCode::INVALID_ARGUMENT, "mesh.sha256 must be 32 raw bytes, got " +
-                                                    std::to_string(header.sha256().size())};
+  if (grpc::Status s = check_upload_spec(spec, options_.max_input_bytes); !s.ok()) return s;
   std::optional<JobStore::Slot> slot = store_.reserve();
   if (!slot) {
     if (!store_.accepting()) return {grpc::StatusCode::UNAVAILABLE, "server is shutting down"};
     return {grpc::StatusCode::RESOURCE_EXHAUSTED, "job queue is full: " + store_.load_summary()};
   }
 
-  std::string payload;
-  payload.reserve(static_cast<std::size_t>(header.byte_size()));
-  std::unique_ptr<EVP_MD_CTX, DigestDeleter> digest(EVP_MD_CTX_new());
-  EVP_DigestInit_ex(digest.get(), EVP_sha256(), nullptr);
-  bool ended = false;
-  while (reader->Read(&message)) {
-    if (message.has_end()) {
-      ended = true;
-      break;
-    }
-    if (!message.has_chunk()) return {grpc::StatusCode::INVALID_ARGUMENT, "a second JobSpec in one upload"};
-    const v1::MeshChunk& chunk = message.chunk();
-    if (chunk.offset() != payload.size())
-      return {grpc::StatusCode::INVALID_ARGUMENT, "chunk at offset " + std::to_string(chunk.offset()) +
-                                                      ", expected " + std::to_string(payload.size())};
-    if (payload.size() + chunk.data().size() > header.byte_size())
-      return {grpc::StatusCode::INVALID_ARGUMENT, "more bytes than mesh.byte_size = " +
-                                                      std::to_string(header.byte_size())};
-    payload += chunk.data();
-    EVP_DigestUpdate(digest.get(), chunk.data().data(), chunk.data().size());
-  }
+  UploadAssembler upload(header);  // server/upload.h: offsets, size, SHA-256
+  while (!upload.ended() && reader->Read(&message))
+    if (grpc::Status s = upload.add(message); !s.ok()) return s;
   if (context->IsCancelled()) return {grpc::StatusCode::CANCELLED, "upload cancelled by the client"};
-  if (!ended)
-    return {grpc::StatusCode::INVALID_ARGUMENT, "upload truncated: the stream ended after " +
-                                                    std::to_string(payload.size()) + " of " +
-                                                    std::to_string(header.byte_size()) + " bytes, without an end marker"};
-  if (payload.size() != header.byte_size())
-    return {grpc::StatusCode::INVALID_ARGUMENT, "upload truncated: " + std::to_string(payload.size()) + " of " +
-                                                    std::to_string(header.byte_size()) + " bytes received"};
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int md_len = 0;
-  EVP_DigestFinal_ex(digest.get(), md, &md_len);
-  if (std::string(reinterpret_cast<const char*>(md), md_len) != header.sha256())
-    return {grpc::StatusCode::INVALID_ARGUMENT, "checksum mismatch: the payload's SHA-256 differs from mesh.sha256"};
+  if (grpc::Status s = upload.finish(); !s.ok()) return s;
+  const std::string& payload = upload.payload();
 
   try {
     const std::string name = spec.name().empty() ? std::string("upload") : spec.name().substr(0, 256);
@@ -144,23 +102,24 @@ grpc::Status RemesherService::Fetch(grpc::ServerContext* context, const v1::JobI
     case v1::STAGE_CANCELLED: return {grpc::StatusCode::CANCELLED, "job was cancelled: " + outcome->error_message};
     default: return {grpc::StatusCode::FAILED_PRECONDITION, "job " + request->id() + " is not done yet"};
   }
-  std::ifstream in(outcome->result_path, std::ios::binary);
-  if (!in) return internal_status("Fetch: cannot open " + outcome->result_path.string());
+  std::string result;  // verified against its stored checksum; a damaged one fails the job
+  try {
+    result = store_.read_result(request->id());
+  } catch (const Error& e) {
+    return to_status(e.kind(), e.what());
+  }
   v1::DownloadResponse message;
   v1::MeshHeader* header = message.mutable_header();
   header->set_format(outcome->result_format);
   header->set_byte_size(outcome->result_bytes);
   header->set_sha256(outcome->result_sha256);
   if (!writer->Write(message)) return {grpc::StatusCode::CANCELLED, "client went away"};
-  std::string buffer(options_.chunk_bytes, '\0');
   std::uint64_t offset = 0;
-  while (offset < outcome->result_bytes) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    const auto n = static_cast<std::size_t>(in.gcount());
-    if (n == 0) return internal_status("Fetch: short read of " + outcome->result_path.string());
+  while (offset < result.size()) {
+    const std::size_t n = std::min<std::size_t>(options_.chunk_bytes, result.size() - offset);
     message.Clear();
     message.mutable_chunk()->set_offset(offset);
-    message.mutable_chunk()->set_data(buffer.data(), n);
+    message.mutable_chunk()->set_data(result.data() + offset, n);
     if (!writer->Write(message)) return {grpc::StatusCode::CANCELLED, "client went away"};
     offset += n;
     if (context->IsCancelled()) return {grpc::StatusCode::CANCELLED, "fetch cancelled"};

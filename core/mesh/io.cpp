@@ -91,16 +91,18 @@ const char* format_name(MeshFormat format) {
   return "unknown";
 }
 
-IndexedMesh read_bytes(std::string_view data, MeshFormat format, const std::string& name) {
+IndexedMesh read_bytes(std::string_view data, MeshFormat format, const std::string& name,
+                       const MeshLimits& limits) {
+  check_input_bytes(data.size(), limits, name);  // limits
   std::size_t first = 0;
   while (first < data.size() && io_detail::is_space(data[first])) ++first;
   if (first == data.size())
     io_detail::fail(name, data.empty() ? "empty file" : "empty file (only whitespace)");
   switch (format) {
-    case MeshFormat::kObj: return io_detail::read_obj(data, name);
-    case MeshFormat::kOff: return io_detail::read_off(data, name);
-    case MeshFormat::kPly: return io_detail::read_ply(data, name);
-    case MeshFormat::kStl: return io_detail::read_stl(data, name);
+    case MeshFormat::kObj: return io_detail::read_obj(data, name, limits);
+    case MeshFormat::kOff: return io_detail::read_off(data, name, limits);
+    case MeshFormat::kPly: return io_detail::read_ply(data, name, limits);
+    case MeshFormat::kStl: return io_detail::read_stl(data, name, limits);
     case MeshFormat::kMsh: break;
   }
   io_detail::fail(name, std::string(format_name(format)) +
@@ -145,7 +147,7 @@ MeshFormat format_from_path(const std::string& path) {
                                             "' (expected .obj, .off, .ply, .stl, .msh)");
 }
 
-IndexedMesh read_mesh(const std::string& path) {
+IndexedMesh read_mesh(const std::string& path, const MeshLimits& limits) {
   const MeshFormat format = format_from_path(path);
   if (format == MeshFormat::kMsh)
     throw Error(ErrorKind::kInvalidInput,
@@ -156,6 +158,10 @@ IndexedMesh read_mesh(const std::string& path) {
   std::string data;
   if (std::fseek(file, 0, SEEK_END) == 0) {
     const long size = std::ftell(file);
+    if (size > 0 && static_cast<unsigned long>(size) > limits.max_input_bytes) {  // limits
+      std::fclose(file);
+      check_input_bytes(static_cast<std::uint64_t>(size), limits, path);
+    }
     if (size > 0) data.reserve(static_cast<std::size_t>(size));
     std::rewind(file);
   }
@@ -165,18 +171,20 @@ IndexedMesh read_mesh(const std::string& path) {
   const bool failed = std::ferror(file) != 0;
   std::fclose(file);
   if (failed) throw Error(ErrorKind::kIo, "cannot read '" + path + "': read error");
-  return read_bytes(data, format, path);
+  return read_bytes(data, format, path, limits);
 }
 
-IndexedMesh read_mesh(std::istream& in, MeshFormat format, const std::string& name_for_errors) {
+IndexedMesh read_mesh(std::istream& in, MeshFormat format, const std::string& name_for_errors,
+                      const MeshLimits& limits) {
   std::string data;
   char chunk[1 << 16];
   while (in) {
     in.read(chunk, sizeof(chunk));
     data.append(chunk, static_cast<std::size_t>(in.gcount()));
+    check_input_bytes(data.size(), limits, name_for_errors);  // limits: stop reading early
   }
   if (in.bad()) throw Error(ErrorKind::kIo, name_for_errors + ": stream read error");
-  return read_bytes(data, format, name_for_errors);
+  return read_bytes(data, format, name_for_errors, limits);
 }
 
 void write_mesh(std::ostream& out, MeshFormat format, const IndexedMesh& mesh) {

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "core/mesh/indexed_mesh.h"
+#include "core/mesh/limits.h"
 
 namespace dcquad {
 
@@ -23,10 +24,13 @@ enum class MeshFormat { kObj, kOff, kPly, kStl, kMsh };
 // The format named by a path's extension. \throw Error(kInvalidInput) for an unknown extension.
 MeshFormat format_from_path(const std::string& path);
 
-// Reads a mesh file. \throw Error as described above.
-IndexedMesh read_mesh(const std::string& path);
+// Reads a mesh file. \throw Error as described above; Error(kResourceExhausted) naming the
+// limit for input over `limits` (core/mesh/limits.h: bytes, vertices, faces, polygon degree,
+// estimated memory, checked before allocating).
+IndexedMesh read_mesh(const std::string& path, const MeshLimits& limits = {});
 // Reads from a stream holding a file of the given format (binary-safe).
-IndexedMesh read_mesh(std::istream& in, MeshFormat format, const std::string& name_for_errors);
+IndexedMesh read_mesh(std::istream& in, MeshFormat format, const std::string& name_for_errors,
+                      const MeshLimits& limits = {});
 
 // Writes a mesh file by extension. .stl is not written (polygons would need triangulating).
 void write_mesh(const std::string& path, const IndexedMesh& mesh);

@@ -18,13 +18,14 @@
 #include <utility>
 
 #include "core/mesh/indexed_mesh.h"
+#include "core/mesh/limits.h"
 
 namespace dcquad::io_detail {
 
-IndexedMesh read_obj(std::string_view data, const std::string& name);
-IndexedMesh read_off(std::string_view data, const std::string& name);
-IndexedMesh read_ply(std::string_view data, const std::string& name);
-IndexedMesh read_stl(std::string_view data, const std::string& name);
+IndexedMesh read_obj(std::string_view data, const std::string& name, const MeshLimits& limits);
+IndexedMesh read_off(std::string_view data, const std::string& name, const MeshLimits& limits);
+IndexedMesh read_ply(std::string_view data, const std::string& name, const MeshLimits& limits);
+IndexedMesh read_stl(std::string_view data, const std::string& name, const MeshLimits& limits);
 
 void write_obj(std::ostream& out, const IndexedMesh& mesh);
 void write_off(std::ostream& out, const IndexedMesh& mesh);

@@ -30,6 +30,7 @@ void parse_vertex(std::string_view s, const std::string& name, std::size_t line,
 
 struct ObjParser {
   const std::string& name;
+  const MeshLimits& limits;
   IndexedMesh mesh;
   std::vector<std::size_t> face_lines;  // line of each face, for range errors at the end
   std::vector<std::uint32_t> corners;   // scratch
@@ -60,6 +61,7 @@ struct ObjParser {
           fail_at_line(name, line, "vertex index " + std::to_string(index + 1) + " is too large");
       }
       corners.push_back(static_cast<std::uint32_t>(index));
+      check_face_degree(corners.size(), limits, name);  // limits
     }
     if (corners.size() < 3)
       fail_at_line(
@@ -67,6 +69,8 @@ struct ObjParser {
           "expected at least 3 vertex indices in 'f', found " + std::to_string(corners.size()));
     if (mesh.face_vertices.size() + corners.size() > std::numeric_limits<std::uint32_t>::max())
       fail_at_line(name, line, "too many face corners for a 32-bit index");
+    check_mesh_size(mesh.points.size(), mesh.num_faces() + 1,  // limits
+                    mesh.face_vertices.size() + corners.size(), limits, name);
     mesh.add_face(corners.begin(), corners.end());
     face_lines.push_back(line);
   }
@@ -81,6 +85,8 @@ struct ObjParser {
       parse_vertex(s, name, line, p);
       if (mesh.points.size() >= std::numeric_limits<std::uint32_t>::max())
         fail_at_line(name, line, "too many vertices for a 32-bit index");
+      check_mesh_size(mesh.points.size() + 1, mesh.num_faces(), mesh.face_vertices.size(),  // limits
+                      limits, name);
       mesh.points.push_back(p);
     } else if (keyword[0] == 'f') {
       parse_face(s, line);
@@ -90,8 +96,8 @@ struct ObjParser {
 
 }  // namespace
 
-IndexedMesh read_obj(std::string_view data, const std::string& name) {
-  ObjParser parser{name, {}, {}, {}};
+IndexedMesh read_obj(std::string_view data, const std::string& name, const MeshLimits& limits) {
+  ObjParser parser{name, limits, {}, {}, {}};
   // A rough guess from the size; the vectors grow as needed, never beyond what the data holds.
   parser.mesh.points.reserve(data.size() / 80);
   parser.mesh.face_offsets.reserve(data.size() / 40);

@@ -98,7 +98,8 @@ class OffText {
   const std::string& name_;
 };
 
-IndexedMesh read_off_ascii(OffText& text, const OffKeyword& kw, std::string_view header_rest) {
+IndexedMesh read_off_ascii(OffText& text, const OffKeyword& kw, std::string_view header_rest,
+                           const std::string& name, const MeshLimits& limits) {
   std::string_view s = header_rest;
   skip_space(s);
   long long dim = 3;
@@ -118,6 +119,10 @@ IndexedMesh read_off_ascii(OffText& text, const OffKeyword& kw, std::string_view
   IndexedMesh mesh;
   // Each vertex line takes at least 6 bytes, each face line 8: never reserve beyond the data.
   const std::size_t rem = text.remaining();
+  // limits: on the counts the bytes present can hold (more is a truncation, reported as such)
+  check_mesh_size(std::min<std::uint64_t>(static_cast<std::uint64_t>(nv), rem / 6),
+                  std::min<std::uint64_t>(static_cast<std::uint64_t>(nf), rem / 8),
+                  std::min<std::uint64_t>(3 * static_cast<std::uint64_t>(nf), rem / 2), limits, name);
   mesh.points.reserve(std::min<std::size_t>(static_cast<std::size_t>(nv), rem / 6));
   mesh.face_offsets.reserve(std::min<std::size_t>(static_cast<std::size_t>(nf), rem / 8) + 1);
   mesh.face_vertices.reserve(std::min<std::size_t>(static_cast<std::size_t>(nf) * 3, rem / 2));
@@ -162,6 +167,7 @@ IndexedMesh read_off_ascii(OffText& text, const OffKeyword& kw, std::string_view
     if (static_cast<std::size_t>(n) > line.size())  // each index takes at least 2 bytes
       text.fail("face " + std::to_string(f) + " claims " + std::to_string(n) +
                 " vertices but its line is too short");
+    check_face_degree(static_cast<std::uint64_t>(n), limits, name);  // limits
     corners.clear();
     for (long long k = 0; k < n; ++k) {
       token = next_token(line);
@@ -179,6 +185,8 @@ IndexedMesh read_off_ascii(OffText& text, const OffKeyword& kw, std::string_view
     }
     if (mesh.face_vertices.size() + corners.size() > static_cast<std::size_t>(kMaxIndexCount))
       text.fail("too many face corners for a 32-bit index");
+    check_mesh_size(static_cast<std::uint64_t>(nv), static_cast<std::uint64_t>(f) + 1,  // limits
+                    mesh.face_vertices.size() + corners.size(), limits, name);
     mesh.add_face(corners.begin(), corners.end());  // any colour values after are ignored
   }
   return mesh;
@@ -198,6 +206,7 @@ struct BinaryLayout {
 
 std::optional<BinaryFailure> parse_off_binary(std::string_view data, std::size_t pos,
                                               const OffKeyword& kw, BinaryLayout layout,
+                                              const MeshLimits& limits, const std::string& name,
                                               IndexedMesh& mesh) {
   mesh.clear();
   const char* p = data.data();
@@ -232,6 +241,8 @@ std::optional<BinaryFailure> parse_off_binary(std::string_view data, std::size_t
                                        std::to_string(needed) + " bytes), but only " +
                                        std::to_string(size - pos) + " bytes follow"};
 
+  check_mesh_size(static_cast<std::uint64_t>(nv), static_cast<std::uint64_t>(nf),  // limits
+                  3 * static_cast<std::uint64_t>(nf), limits, name);
   mesh.points.resize(static_cast<std::size_t>(nv));
   for (auto& point : mesh.points) {
     float c[4] = {0, 0, 0, 1};
@@ -257,8 +268,11 @@ std::optional<BinaryFailure> parse_off_binary(std::string_view data, std::size_t
     pos += 4;
     if (static_cast<unsigned long long>(n) * 4 > size - pos)
       return truncated(std::to_string(n) + " vertex indices of face " + std::to_string(f));
+    check_face_degree(static_cast<std::uint64_t>(n), limits, name);  // limits
     if (mesh.face_vertices.size() + static_cast<std::size_t>(n) > kMaxIndexCount)
       return BinaryFailure{pos, "too many face corners for a 32-bit index"};
+    check_mesh_size(static_cast<std::uint64_t>(nv), static_cast<std::uint64_t>(nf),  // limits
+                    mesh.face_vertices.size() + static_cast<std::uint64_t>(n), limits, name);
     for (long long k = 0; k < n; ++k, pos += 4) {
       const long long v = i32(pos);
       if (v < 0 || v >= nv)
@@ -289,13 +303,13 @@ std::optional<BinaryFailure> parse_off_binary(std::string_view data, std::size_t
 }
 
 IndexedMesh read_off_binary(std::string_view data, std::size_t start, const OffKeyword& kw,
-                            const std::string& name) {
+                            const std::string& name, const MeshLimits& limits) {
   const BinaryLayout layouts[] = {{false, false}, {false, true}, {true, true}, {true, false}};
   std::optional<BinaryFailure> best;
   const char* best_layout = "";
   IndexedMesh mesh;
   for (const BinaryLayout& layout : layouts) {
-    std::optional<BinaryFailure> failure = parse_off_binary(data, start, kw, layout, mesh);
+    std::optional<BinaryFailure> failure = parse_off_binary(data, start, kw, layout, limits, name, mesh);
     if (!failure) return mesh;
     if (!best || failure->offset > best->offset) {
       best = std::move(failure);
@@ -310,7 +324,7 @@ IndexedMesh read_off_binary(std::string_view data, std::size_t start, const OffK
 
 }  // namespace
 
-IndexedMesh read_off(std::string_view data, const std::string& name) {
+IndexedMesh read_off(std::string_view data, const std::string& name, const MeshLimits& limits) {
   OffText text(data, name);
   std::string_view line;
   if (!text.next(line)) fail(name, "empty file (only comments)");
@@ -324,9 +338,9 @@ IndexedMesh read_off(std::string_view data, const std::string& name) {
   IndexedMesh mesh;
   if (iequals(second, "BINARY")) {
     // The binary data starts right after the header line's '\n'.
-    mesh = read_off_binary(data, text.offset(), *kw, name);
+    mesh = read_off_binary(data, text.offset(), *kw, name, limits);
   } else {
-    mesh = read_off_ascii(text, *kw, line);
+    mesh = read_off_ascii(text, *kw, line, name, limits);
   }
   require_faces(mesh, name);
   return mesh;

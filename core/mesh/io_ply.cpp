@@ -318,8 +318,9 @@ class AsciiSource {
 template <class Source>
 class BodyReader {
  public:
-  BodyReader(Source& src, const PlyHeader& header, const std::string& name)
-      : src_(src), header_(header), name_(name) {}
+  BodyReader(Source& src, const PlyHeader& header, const std::string& name,
+             const MeshLimits& limits)
+      : src_(src), header_(header), name_(name), limits_(limits) {}
 
   IndexedMesh read() {
     for (const PlyElement& e : header_.elements)
@@ -334,6 +335,9 @@ class BodyReader {
         src_.fail("header declares " + std::to_string(e.count) + " '" + e.name +
                   "' elements of at least " + std::to_string(min) + " bytes each, but only " +
                   std::to_string(src_.remaining()) + " bytes are left");
+      if (e.kind == ElementKind::kVertex)  // limits
+        check_mesh_size(e.count, 0, 0, limits_, name_);
+      if (e.kind == ElementKind::kFace) check_mesh_size(nv_, e.count, 3 * e.count, limits_, name_);
       switch (e.kind) {
         case ElementKind::kVertex: read_vertices(e); break;
         case ElementKind::kFace: read_faces(e, false); break;
@@ -388,6 +392,7 @@ class BodyReader {
         if (n < 0 || static_cast<unsigned long long>(n) > src_.remaining())
           src_.fail("implausible list count " + std::to_string(n) + " for " + e.name + " " +
                     std::to_string(f));
+        if (!strips) check_face_degree(static_cast<std::uint64_t>(n), limits_, name_);  // limits
         corners_.clear();
         for (long long k = 0; k < n; ++k) {
           const long long v = src_.read_int(p.type, "a vertex index");
@@ -416,6 +421,8 @@ class BodyReader {
   void add(const std::uint32_t* v, std::size_t n) {
     if (mesh_.face_vertices.size() + n > std::numeric_limits<std::uint32_t>::max())
       src_.fail("too many face corners for a 32-bit index");
+    check_mesh_size(nv_, mesh_.num_faces() + 1, mesh_.face_vertices.size() + n, limits_,  // limits
+                    name_);
     mesh_.add_face(v, v + n);
   }
 
@@ -437,6 +444,7 @@ class BodyReader {
   Source& src_;
   const PlyHeader& header_;
   const std::string& name_;
+  const MeshLimits& limits_;
   unsigned long long nv_ = 0;
   IndexedMesh mesh_;
   std::vector<std::uint32_t> corners_;
@@ -444,15 +452,15 @@ class BodyReader {
 
 }  // namespace
 
-IndexedMesh read_ply(std::string_view data, const std::string& name) {
+IndexedMesh read_ply(std::string_view data, const std::string& name, const MeshLimits& limits) {
   const PlyHeader header = parse_header(data, name);
   IndexedMesh mesh;
   if (header.encoding == PlyEncoding::kAscii) {
     AsciiSource src(data.substr(header.body_offset), header.body_line, name);
-    mesh = BodyReader<AsciiSource>(src, header, name).read();
+    mesh = BodyReader<AsciiSource>(src, header, name, limits).read();
   } else {
     BinarySource src(data, header.body_offset, header.encoding == PlyEncoding::kBig, name);
-    mesh = BodyReader<BinarySource>(src, header, name).read();
+    mesh = BodyReader<BinarySource>(src, header, name, limits).read();
   }
   require_faces(mesh, name);
   return mesh;

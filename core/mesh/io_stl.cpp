@@ -75,7 +75,9 @@ bool iequals(std::string_view a, std::string_view b) {
   return true;
 }
 
-IndexedMesh read_binary(std::string_view data, std::size_t n) {
+IndexedMesh read_binary(std::string_view data, std::size_t n, const std::string& name,
+                        const MeshLimits& limits) {
+  check_mesh_size(n / 2 + 3, n, 3 * std::uint64_t{n}, limits, name);  // limits (welded estimate)
   IndexedMesh mesh;
   mesh.face_offsets.reserve(n + 1);
   mesh.face_vertices.reserve(3 * n);
@@ -90,12 +92,15 @@ IndexedMesh read_binary(std::string_view data, std::size_t n) {
                   z = load<float>(q + 8, false);
       corner[k] = welder.add(Key{bits(x), bits(y), bits(z)}, Vec3(x, y, z));
     }
+    if (mesh.points.size() > limits.max_vertices)  // limits: the welded count is known only now
+      check_mesh_size(mesh.points.size(), n, 3 * std::uint64_t{n}, limits, name);
     mesh.add_face({corner[0], corner[1], corner[2]});
   }
   return mesh;
 }
 
-IndexedMesh read_ascii(std::string_view data, const std::string& name) {
+IndexedMesh read_ascii(std::string_view data, const std::string& name,
+                       const MeshLimits& limits) {
   TokenCursor in(data);
   IndexedMesh mesh;
   // An ASCII facet takes well over 100 bytes.
@@ -146,12 +151,15 @@ IndexedMesh read_ascii(std::string_view data, const std::string& name) {
         if (mesh.points.size() >= std::numeric_limits<std::uint32_t>::max())
           fail_here("too many vertices for a 32-bit index");
         corners.push_back(welder.add(Key{bits(x), bits(y), bits(z)}, Vec3(x, y, z)));
+        check_face_degree(corners.size(), limits, name);  // limits
       }
       if (corners.size() < 3)
         fail_here("facet has " + std::to_string(corners.size()) + " vertices, expected 3");
       expect("endfacet");
       if (mesh.face_vertices.size() + corners.size() > std::numeric_limits<std::uint32_t>::max())
         fail_here("too many face corners for a 32-bit index");
+      check_mesh_size(mesh.points.size(), mesh.num_faces() + 1,  // limits
+                      mesh.face_vertices.size() + corners.size(), limits, name);
       mesh.add_face(corners.begin(), corners.end());
     }
   }
@@ -174,17 +182,17 @@ bool looks_binary(std::string_view data) {
 
 }  // namespace
 
-IndexedMesh read_stl(std::string_view data, const std::string& name) {
+IndexedMesh read_stl(std::string_view data, const std::string& name, const MeshLimits& limits) {
   const std::size_t size = data.size();
   const unsigned long long n =
       size >= kHeaderBytes ? load<std::uint32_t>(data.data() + 80, false) : 0;
   const unsigned long long binary_size = kHeaderBytes + kTriangleBytes * n;
   IndexedMesh mesh;
   if (size >= kHeaderBytes && binary_size == size) {
-    mesh = read_binary(data, static_cast<std::size_t>(n));
+    mesh = read_binary(data, static_cast<std::size_t>(n), name, limits);
   } else if (starts_with_solid(data)) {
     try {
-      mesh = read_ascii(data, name);
+      mesh = read_ascii(data, name, limits);
     } catch (const Error& e) {
       if (size < kHeaderBytes || !looks_binary(data)) throw;
       throw Error(e.kind(), std::string(e.what()) +

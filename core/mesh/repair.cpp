@@ -413,7 +413,10 @@ struct Fans {
 };
 
 // Output vertices: the fan holding a class's lowest corner keeps the class's place (classes
-// in input order, unreferenced ones skipped); further fans are appended in corner order.
+// in input order, unreferenced ones skipped); further fans are appended in the order of their
+// first faces, and within one face in class order (not corner order: orientation may reverse a
+// face's corners, and repairing the output must give the same numbering; found by fuzz_repair,
+// see tests/reliability_test.cpp RepairFixedPoint).
 Fans split_fans(const FaceSoup& soup, const Connectivity& con, std::size_t num_classes) {
   const std::size_t nc = soup.corners.size();
   std::vector<Index> parent(nc);
@@ -439,21 +442,34 @@ Fans split_fans(const FaceSoup& soup, const Connectivity& con, std::size_t num_c
   fans.vertex_of.resize(nc);
   fans.class_of.resize(num_primary);
   std::vector<char> seen(num_classes, 0);
+  struct Extra {
+    Index face, cls, root;
+  };
+  std::vector<Extra> extra;  // fans after a class's first: (first face, class, root corner)
+  Index face = 0;
   for (std::size_t c = 0; c < nc; ++c) {
+    while (soup.offsets[face + 1] <= c) ++face;
     const Index root = find_root(parent, static_cast<Index>(c));
-    if (root != c) {
-      fans.vertex_of[c] = fans.vertex_of[root];  // root < c
-      continue;
-    }
+    if (root != c) continue;
     const Index k = soup.corners[c];
     if (!seen[k]) {
       seen[k] = 1;
       fans.vertex_of[c] = primary[k];
       fans.class_of[primary[k]] = k;
     } else {
-      fans.vertex_of[c] = static_cast<Index>(fans.class_of.size());
-      fans.class_of.push_back(k);
+      extra.push_back({face, k, static_cast<Index>(c)});
     }
+  }
+  std::sort(extra.begin(), extra.end(), [](const Extra& a, const Extra& b) {
+    return a.face != b.face ? a.face < b.face : a.cls < b.cls;
+  });
+  for (const Extra& x : extra) {
+    fans.vertex_of[x.root] = static_cast<Index>(fans.class_of.size());
+    fans.class_of.push_back(x.cls);
+  }
+  for (std::size_t c = 0; c < nc; ++c) {
+    const Index root = find_root(parent, static_cast<Index>(c));
+    if (root != c) fans.vertex_of[c] = fans.vertex_of[root];
   }
   return fans;
 }

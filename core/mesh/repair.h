@@ -17,7 +17,7 @@
 //   6. Non-manifold vertices are split: one vertex per fan (the faces around a vertex connected
 //      through edges at it). The fan holding the vertex's first corner keeps its index; the other
 //      fans get copies of the position, appended after all other vertices in the order of
-//      their first faces.
+//      their first faces (within one face, in vertex order: orientation does not change it).
 //   7. Orientation, per component (faces connected through edges): from the lowest face, which is
 //      kept as it is, neighbours are flipped so that every interior edge is traversed once in each
 //      direction; if impossible (Moebius-like): Error(kTopology). A closed component (no boundary
