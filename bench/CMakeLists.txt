@@ -2,7 +2,7 @@
 # loopback (bounded count and time); see README "Service".
 if(TARGET dcquad_server_lib)
   add_executable(dcquad-load-test load_test.cpp)
-  target_link_libraries(dcquad-load-test PRIVATE dcquad_server_lib dcquad::remote_client CLI11::CLI11 spdlog::spdlog
+  target_link_libraries(dcquad-load-test PRIVATE dcquad_server_lib dcquad::server_process dcquad::remote_client CLI11::CLI11 spdlog::spdlog
     dcquad_warnings)
   target_compile_definitions(dcquad-load-test PRIVATE DCQUAD_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
 endif()
@@ -31,7 +31,7 @@ target_link_libraries(dcquad-kernels-bench PRIVATE dcquad::segmentation dcquad::
 # failed by reason / lost, RSS over time and open descriptors at start and end. See README "Reliability".
 if(TARGET dcquad-server)
   add_executable(dcquad-soak soak.cpp)
-  target_link_libraries(dcquad-soak PRIVATE dcquad::remote_client CLI11::CLI11 dcquad_warnings)
+  target_link_libraries(dcquad-soak PRIVATE dcquad::server_process dcquad::remote_client CLI11::CLI11 dcquad_warnings)
   target_compile_definitions(dcquad-soak PRIVATE DCQUAD_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes"
     DCQUAD_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
   add_dependencies(dcquad-soak dcquad-server)

@@ -29,6 +29,7 @@
 #include <CLI/CLI.hpp>
 
 #include "client/remote/remote_client.h"
+#include "server/server_process.h"
 #include "core/mesh/io.h"
 
 namespace {
@@ -36,55 +37,10 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-struct ServerProcess {
-  pid_t pid = -1;
-  int port = 0;
-};
+using dcquad::server::ServerProcess;
+using dcquad::server::spawn_server;
 
-// Starts dcquad-server and reads "listening on port N" from its stdout.
-ServerProcess start_server(const std::string& binary, const std::vector<std::string>& args) {
-  int out[2];
-  if (pipe(out) != 0) throw std::runtime_error("pipe failed");
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    dup2(out[1], STDOUT_FILENO);
-    close(out[0]);
-    close(out[1]);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(binary.c_str()));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(binary.c_str(), argv.data());
-    _exit(127);
-  }
-  close(out[1]);
-  std::string line;
-  char c;
-  while (read(out[0], &c, 1) == 1 && c != '\n') line += c;
-  close(out[0]);
-  ServerProcess s;
-  s.pid = pid;
-  const auto at = line.rfind(' ');
-  if (line.find("listening on port") == std::string::npos || at == std::string::npos)
-    throw std::runtime_error("dcquad-server did not start: '" + line + "'");
-  s.port = std::stoi(line.substr(at + 1));
-  return s;
-}
-
-long peak_rss_kib(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
-  std::string key;
-  long value = 0;
-  while (in >> key) {
-    if (key == "VmHWM:") {
-      in >> value;
-      return value;
-    }
-    in.ignore(1 << 20, '\n');
-  }
-  return -1;
-}
+long peak_rss_kib(pid_t pid) { return dcquad::server::proc_status_kib(pid, "VmHWM:"); }
 
 struct Job {
   std::string name;
@@ -200,7 +156,7 @@ int main(int argc, char** argv) {
   const fs::path spool = fs::temp_directory_path() / ("dcquad-load-" + std::to_string(getpid()));
   ServerProcess server;
   try {
-    server = start_server(server_bin, {"--listen", "127.0.0.1:0", "--spool", spool.string(), "--max-concurrent",
+    server = spawn_server(server_bin, {"--listen", "127.0.0.1:0", "--spool", spool.string(), "--max-concurrent",
                                        std::to_string(max_concurrent), "--max-queued", std::to_string(max_queued),
                                        "--threads-per-job", std::to_string(threads_per_job), "--log-level", "warn",
                                        "--shutdown-grace", "5"});

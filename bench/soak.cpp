@@ -38,57 +38,17 @@
 
 #include "client/remote/remote_client.h"
 #include "core/mesh/io.h"
+#include "server/server_process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-struct ServerProcess {
-  pid_t pid = -1;
-  int port = 0;
-};
+using dcquad::server::ServerProcess;
+using dcquad::server::spawn_server;
 
-ServerProcess start_server(const std::string& binary, const std::vector<std::string>& args) {
-  int out[2];
-  if (pipe(out) != 0) throw std::runtime_error("pipe failed");
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    dup2(out[1], STDOUT_FILENO);
-    close(out[0]);
-    close(out[1]);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(binary.c_str()));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(binary.c_str(), argv.data());
-    _exit(127);
-  }
-  close(out[1]);
-  std::string line;
-  char c;
-  while (read(out[0], &c, 1) == 1 && c != '\n') line += c;
-  close(out[0]);
-  const auto at = line.rfind(' ');
-  if (line.find("listening on port") == std::string::npos || at == std::string::npos)
-    throw std::runtime_error("dcquad-server did not start: '" + line + "'");
-  return {pid, std::stoi(line.substr(at + 1))};
-}
-
-long status_kib(pid_t pid, const std::string& field) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
-  std::string key;
-  long value = 0;
-  while (in >> key) {
-    if (key == field) {
-      in >> value;
-      return value;
-    }
-    in.ignore(1 << 12, '\n');
-  }
-  return -1;
-}
+long status_kib(pid_t pid, const std::string& field) { return dcquad::server::proc_status_kib(pid, field); }
 
 int open_fds(pid_t pid) {
   int n = 0;
@@ -150,7 +110,7 @@ int main(int argc, char** argv) {
   std::random_device rd;
   const fs::path spool = fs::temp_directory_path() / ("dcquad-soak-" + std::to_string(rd()));
   const ServerProcess server =
-      start_server(server_bin, {"--listen", "127.0.0.1:0", "--spool", spool.string(), "--max-concurrent", "1",
+      spawn_server(server_bin, {"--listen", "127.0.0.1:0", "--spool", spool.string(), "--max-concurrent", "1",
                                 "--max-queued", "6", "--threads-per-job", "1", "--retention", "20",
                                 "--log-level", "error"});
   const std::string address = "127.0.0.1:" + std::to_string(server.port);

@@ -19,3 +19,10 @@ target_link_libraries(dcquad_server_lib
 add_executable(dcquad-server main.cpp)
 target_link_libraries(dcquad-server PRIVATE dcquad_server_lib CLI11::CLI11 spdlog::spdlog dcquad_warnings)
 target_compile_definitions(dcquad-server PRIVATE DCQUAD_VERSION="${PROJECT_VERSION}")
+
+# dcquad::server_process — starts dcquad-server as a child process (reliability tests, load test,
+# soak). No gRPC in it.
+add_library(dcquad_server_process STATIC server_process.cpp)
+add_library(dcquad::server_process ALIAS dcquad_server_process)
+target_include_directories(dcquad_server_process PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dcquad_server_process PRIVATE dcquad_warnings)

@@ -32,7 +32,7 @@ dcquad_add_test(dcquad_fields_test SOURCES fields_test.cpp LIBS dcquad::core)
 if(DCQUAD_BUILD_SERVICE)
   dcquad_add_test(dcquad_service_test SOURCES service_test.cpp LIBS dcquad_server_lib dcquad::remote_client spdlog::spdlog)
   add_dependencies(dcquad_service_test dcquad)  # attach --html runs build/bin/dcquad
-  dcquad_add_test(dcquad_reliability_test SOURCES reliability_test.cpp LIBS dcquad_server_lib dcquad::remote_client spdlog::spdlog)
+  dcquad_add_test(dcquad_reliability_test SOURCES reliability_test.cpp LIBS dcquad_server_lib dcquad::server_process dcquad::remote_client spdlog::spdlog)
   add_dependencies(dcquad_reliability_test dcquad-server)  # the SIGKILL test runs build/bin/dcquad-server
 endif()
 

@@ -33,6 +33,7 @@
 #include "server/server.h"
 #include "server/status_mapping.h"
 #include "server/upload.h"
+#include "server/server_process.h"
 #include "tests/test_util.h"
 
 namespace dcquad {
@@ -365,59 +366,19 @@ TEST_F(ReliabilityTest, PolygonOverTheDegreeLimitGetsResourceExhaustedOnTheWire)
 
 // ---- a real dcquad-server child process, SIGKILLed mid-job --------------------------------------
 
-struct Child {
-  pid_t pid = -1;
-  int port = 0;
-};
+using Child = server::ServerProcess;
 
-// Starts build/bin/dcquad-server on port 0 and reads "listening on port N" (bounded wait).
+// Starts build/bin/dcquad-server on port 0 (bounded wait for its port).
 Child start_server_process(const fs::path& spool) {
-  int out[2];
-  if (pipe(out) != 0) throw std::runtime_error("pipe failed");
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    dup2(out[1], STDOUT_FILENO);
-    const int null = open("/dev/null", O_WRONLY);
-    if (null >= 0) dup2(null, STDERR_FILENO);
-    close(out[0]);
-    close(out[1]);
-    const std::string bin = std::string(DCQUAD_BIN_DIR) + "/dcquad-server";
-    const std::string spool_s = spool.string();
-    std::vector<const char*> argv = {bin.c_str(), "--listen", "127.0.0.1:0", "--spool", spool_s.c_str(),
-                                     "--max-concurrent", "1", "--threads-per-job", "1", "--log-level", "warn",
-                                     nullptr};
-    execv(bin.c_str(), const_cast<char* const*>(argv.data()));
-    _exit(127);
-  }
-  close(out[1]);
-  std::string line;
-  const auto deadline = Clock::now() + std::chrono::seconds(30);
-  while (line.find('\n') == std::string::npos && Clock::now() < deadline) {
-    pollfd p{out[0], POLLIN, 0};
-    if (poll(&p, 1, 200) <= 0) continue;
-    char buf[256];
-    const ssize_t n = read(out[0], buf, sizeof buf);
-    if (n <= 0) break;
-    line.append(buf, static_cast<std::size_t>(n));
-  }
-  close(out[0]);
-  const std::size_t at = line.find("port ");
-  if (at == std::string::npos) {
-    kill(pid, SIGKILL);
-    waitpid(pid, nullptr, 0);
-    throw std::runtime_error("dcquad-server did not report its port: '" + line + "'");
-  }
-  return {pid, std::stoi(line.substr(at + 5))};
+  server::SpawnOptions options;
+  options.quiet_stderr = true;
+  return server::spawn_server(std::string(DCQUAD_BIN_DIR) + "/dcquad-server",
+                              {"--listen", "127.0.0.1:0", "--spool", spool.string(), "--max-concurrent", "1",
+                               "--threads-per-job", "1", "--log-level", "warn"},
+                              options);
 }
 
-void stop_process(Child& c, int sig) {
-  if (c.pid <= 0) return;
-  kill(c.pid, sig);
-  int status = 0;
-  waitpid(c.pid, &status, 0);
-  c.pid = -1;
-}
+void stop_process(Child& c, int sig) { server::stop_server(c, sig); }
 
 TEST(ServerProcess, SigkillMidJobThenRestartTheJobEndsDoneOrFailedWithAReason) {
   const fs::path spool = make_temp_dir("kill");
