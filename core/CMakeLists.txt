@@ -28,6 +28,7 @@ add_library(dcquad_core STATIC
   stitching/bonmin_miqp.cpp
   stitching/curve_sampling.cpp
   quad/isotropic_remesh.cpp
+  param/harmonic_map.cpp
   quad/blossom_quad.cpp
   quad/refine_to_quads.cpp
   quad/quadrangulate_submesh.cpp

@@ -21,7 +21,7 @@ function(dcquad_add_test name)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module io repair metrics stitching quad)
+foreach(module io repair metrics stitching quad param)
   dcquad_add_test(dcquad_${module}_test SOURCES ${module}_test.cpp LIBS dcquad::core)
 endforeach()
 dcquad_add_test(dcquad_segmentation_test SOURCES segmentation_test.cpp LIBS dcquad::segmentation)
