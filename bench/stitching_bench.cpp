@@ -1,5 +1,7 @@
 // build/bin/dcquad-stitching-bench [MESH] — times the stitching program (sec. 4, eq. 14) with the
-// exact Cbc MILP reformulation and with the Bonmin MIQP reference, and prints the objective gap:
+// default route (exact reductions, then rounding, minimum-cost T-join or Cbc per independent part),
+// with the whole program given to Cbc in one piece, and with the Bonmin MIQP reference, and prints
+// the objective gaps:
 //   1. the stitching problem of a real mesh (default: the largest file of ../shared/data/meshes),
 //      assembled as remesh() does (uniform size field, feature segmentation, sag bounds);
 //   2. synthetic torus grids of submeshes (unmatched, rectangle templates, skewed templates that
@@ -121,26 +123,42 @@ StitchingInput torus_grid(int g, unsigned seed) {
   return in;
 }
 
+double elapsed_ms(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Three exact routes on one problem: dcquad's default (exact reductions, then rounding, T-join or
+// Cbc per independent part), the whole program to Cbc in one piece, and Bonmin's MIQP (the
+// reference, time-limited; it starts from the default route's point). Gaps are (x - ref) / ref.
 void run_once(const char* name, const StitchingInput& in, ParityMode parity, double bonmin_limit_s) {
-  StitchingOptions cbc, bonmin;
-  cbc.time_limit_s = 20;
-  cbc.parity = bonmin.parity = parity;
+  const char* mode = parity == ParityMode::kEveryCurveEven ? "every-curve-even" : "per-submesh";
+  StitchingOptions fast, whole, bonmin;
+  fast.parity = whole.parity = bonmin.parity = parity;
+  fast.time_limit_s = whole.time_limit_s = 20;
+  whole.presolve = false;
   bonmin.solver = StitchingSolver::kBonmin;
   bonmin.time_limit_s = bonmin_limit_s;
-  const auto t0 = std::chrono::steady_clock::now();
-  const StitchingResult a = solve_stitching(in, cbc);
-  const double cbc_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("%-22s %-16s vars %5zu curves %5zu demoted %3zu | cbc %9.1f ms obj %.9g%s\n", name,
-              parity == ParityMode::kEveryCurveEven ? "every-curve-even" : "per-submesh", a.n_integer_vars,
-              in.curve_targets.size(), a.demoted.size(), cbc_ms, a.objective, a.proven_optimal ? " (optimal)" : " (not proven)");
-  const auto t1 = std::chrono::steady_clock::now();
-  const StitchingResult b = solve_stitching(in, bonmin);
-  // Bonmin's run includes the Cbc solve that bounds its boxes.
-  const double bonmin_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
-  const double gap = (a.objective - b.objective) / std::max(1e-12, std::abs(b.objective));
-  std::printf("%-22s %-16s %*s | bonmin %9.1f ms obj %.9g%s | gap (cbc - bonmin) / bonmin %+.2e\n", name,
-              parity == ParityMode::kEveryCurveEven ? "every-curve-even" : "per-submesh", 34, "", bonmin_ms, b.objective,
-              b.proven_optimal ? " (optimal)" : " (time limit: best found)", gap);
+  auto t0 = std::chrono::steady_clock::now();
+  const StitchingResult a = solve_stitching(in, fast);
+  const double fast_ms = elapsed_ms(t0);
+  std::printf("%-20s %-16s vars %5zu curves %5zu demoted %3zu | dcquad   %9.1f ms obj %.9g%s  [merged %zu; parts %zu: "
+              "rounding %zu, t-join %zu, cbc %zu]\n",
+              name, mode, a.n_integer_vars, in.curve_targets.size(), a.demoted.size(), fast_ms, a.objective,
+              a.proven_optimal ? " (optimal)" : " (not proven)", a.merged_variables, a.components,
+              a.components_by_rounding, a.components_by_t_join, a.components_by_cbc);
+  t0 = std::chrono::steady_clock::now();
+  const StitchingResult b = solve_stitching(in, whole);
+  const double whole_ms = elapsed_ms(t0);
+  std::printf("%-20s %-16s %34s | cbc-whole %8.1f ms obj %.9g%s | gap (dcquad - cbc-whole) %+.2e\n", name, mode, "",
+              whole_ms, b.objective, b.proven_optimal ? " (optimal)" : " (time limit: best found)",
+              (a.objective - b.objective) / std::max(1e-12, std::abs(b.objective)));
+  if (bonmin_limit_s <= 0) return;
+  t0 = std::chrono::steady_clock::now();
+  const StitchingResult c = solve_stitching(in, bonmin);
+  const double bonmin_ms = elapsed_ms(t0);  // includes the default route that bounds its boxes
+  std::printf("%-20s %-16s %34s | bonmin   %9.1f ms obj %.9g%s | gap (dcquad - bonmin) %+.2e\n", name, mode, "",
+              bonmin_ms, c.objective, c.proven_optimal ? " (optimal)" : " (time limit: best found)",
+              (a.objective - c.objective) / std::max(1e-12, std::abs(c.objective)));
 }
 
 void run(const char* name, const StitchingInput& in, ParityMode parity, double bonmin_limit_s) {
@@ -174,7 +192,7 @@ int main(int argc, char** argv) {
       const StitchingInput grid = torus_grid(g, 2026);
       const std::string name = "torus-grid-" + std::to_string(g) + "x" + std::to_string(g);
       run(name.c_str(), grid, ParityMode::kEveryCurveEven, 10);
-      if (g == 16) run(name.c_str(), grid, ParityMode::kPerSubmesh, 10);
+      run(name.c_str(), grid, ParityMode::kPerSubmesh, 10);
     }
   } catch (const dcquad::Error& e) {
     std::fprintf(stderr, "stitching bench: %s\n", e.what());

@@ -25,6 +25,7 @@ add_library(dcquad_core STATIC
   fields/cross_field.cpp
   stitching/stitching.cpp
   stitching/integer_program.cpp
+  stitching/program_solve.cpp
   stitching/bonmin_miqp.cpp
   stitching/curve_sampling.cpp
   quad/isotropic_remesh.cpp

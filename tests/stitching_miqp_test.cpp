@@ -349,5 +349,61 @@ TEST(StitchingMiqp, RejectsBadInput) {
   EXPECT_THROW(solve_stitching(in), Error);
 }
 
+// The exact reductions (merged equal-count rows, independent parts, rounding, the minimum-cost
+// T-join of the parity rows) against the whole program in one Cbc solve, on instances too large
+// for brute force: random submesh adjacency graphs with open-boundary curves, some rectangle
+// templates (their rows merge curves into classes) and some repeated pairs.
+TEST(StitchingMiqp, ReductionsMatchTheWholeProgram) {
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> target(0.5, 9.0), weight(0.2, 2.0), unit(0, 1);
+  int t_joins = 0, cbc_parts = 0, merged = 0;
+  for (int i = 0; i < 30; ++i) {
+    StitchingInput in;
+    const int n_sub = 6 + static_cast<int>(rng() % 9);
+    in.submeshes.resize(static_cast<std::size_t>(n_sub));
+    for (auto& s : in.submeshes) s.loops.resize(1);
+    const int nc = n_sub + static_cast<int>(rng() % static_cast<unsigned>(n_sub));
+    for (int c = 0; c < nc; ++c) {
+      const int a = static_cast<int>(rng() % static_cast<unsigned>(n_sub));
+      int b = unit(rng) < 0.2 ? -1 : static_cast<int>(rng() % static_cast<unsigned>(n_sub));
+      if (b == a) b = -1;
+      in.submeshes[static_cast<std::size_t>(a)].loops[0].curves.push_back(static_cast<std::uint32_t>(c));
+      if (b >= 0) in.submeshes[static_cast<std::size_t>(b)].loops[0].curves.push_back(static_cast<std::uint32_t>(c));
+      in.curve_lengths.push_back(1.0);
+      in.curve_closed.push_back(false);
+      in.curve_targets.push_back(target(rng));
+      in.curve_weights.push_back(weight(rng));
+    }
+    for (auto& s : in.submeshes) {
+      const auto& cs = s.loops[0].curves;
+      if (cs.size() != 4 || unit(rng) < 0.5) continue;  // a rectangle: opposite curves equal
+      s.kind = SubmeshClass::kMatched;
+      s.n_strips = 2;
+      s.matched_curves = {{cs[0], {{0, 1}}}, {cs[1], {{1, 1}}}, {cs[2], {{0, 1}}}, {cs[3], {{1, 1}}}};
+    }
+    if (i % 4 == 0 && nc >= 2) in.repeated.push_back({0, 1, {{0, 1}}});
+    for (ParityMode parity : {ParityMode::kPerSubmesh, ParityMode::kEveryCurveEven}) {
+      StitchingOptions fast, whole;
+      fast.parity = whole.parity = parity;
+      whole.presolve = false;
+      const StitchingResult a = solve_stitching(in, fast);
+      const StitchingResult b = solve_stitching(in, whole);
+      ASSERT_TRUE(a.proven_optimal && b.proven_optimal) << "instance " << i;
+      EXPECT_NEAR(a.objective, b.objective, 1e-9 * std::max(1.0, b.objective)) << "instance " << i;
+      EXPECT_EQ(a.demoted.size(), b.demoted.size()) << "instance " << i;
+      if (parity == ParityMode::kEveryCurveEven) {
+        for (int k : a.kappa) EXPECT_EQ(k % 2, 0);
+      }
+      t_joins += static_cast<int>(a.components_by_t_join);
+      cbc_parts += static_cast<int>(a.components_by_cbc);
+      merged += static_cast<int>(a.merged_variables);
+    }
+  }
+  // The instances do reach every route.
+  EXPECT_GT(t_joins, 5);
+  EXPECT_GT(cbc_parts, 0);
+  EXPECT_GT(merged, 0);
+}
+
 }  // namespace
 }  // namespace dcquad

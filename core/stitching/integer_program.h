@@ -33,12 +33,38 @@ struct ProgramSolution {
   std::vector<std::int64_t> x;
   double objective = 0;  // recomputed exactly from x
   std::string status;
+  // How solve_program() got there.
+  std::size_t merged_variables = 0;  // variables folded into another by x_i = x_j rows
+  std::size_t components = 0;        // independent parts with rows
+  std::size_t by_rounding = 0;       // parts whose variables at their best alone meet every row
+  std::size_t by_t_join = 0;         // parity parts solved as a minimum-cost T-join
+  std::size_t by_cbc = 0;            // parts given to Cbc
 };
 
 // 1/2 sum q_j (x_j - t_j)^2 at x.
 double program_objective(const IntegerProgram& p, const std::vector<std::int64_t>& x);
 // True when x is integral within bounds and satisfies every row exactly.
 bool program_satisfied(const IntegerProgram& p, const std::vector<std::int64_t>& x);
+
+struct SolveProgramOptions {
+  bool presolve = true;      // exact reductions and per-part methods; false: the whole program to Cbc
+  double time_limit_s = 60;  // per Cbc call
+};
+
+// The program solved exactly, cheapest method first (each is exact, so the result is the optimum
+// whatever the route; a time limit in Cbc is the only way to a non-proven result):
+//   1. rows a x_i = b x_j merge their variables when one is an integer multiple of the other
+//      (x_i = m x_j: the sum of the parabolas is a parabola in x_j, and no integer point is lost);
+//   2. the >= rows enter lazily: the equalities first, then the >= rows the solution violates, until
+//      it meets them all (the optimum of a relaxation that is feasible is optimal);
+//      the active rows split the variables into independent parts, solved one by one;
+//   3. a part whose variables, each at its own best integer, meet every row is optimal as it is;
+//   4. a part whose equalities are all parity rows (sum a_j x_j = 2 k, k in that row only) is a
+//      minimum-cost T-join (Edmonds-Johnson: shortest paths, then LEMON's perfect matching): the
+//      optimum of the parity relaxation; optimal when it also meets the part's >= rows and bounds;
+//   5. otherwise Cbc (solve_with_cbc) on the part alone.
+// \throw Error(kInternal) if the assembled solution violates the program (a bug).
+ProgramSolution solve_program(const IntegerProgram& p, const SolveProgramOptions& options = {});
 
 // Exact MILP: the separable convex objective is replaced by epigraph variables above the secants
 // between consecutive integers (exact at integers, below the parabola elsewhere); breakpoint ranges

@@ -105,37 +105,76 @@ StitchingResult solve_stitching(const StitchingInput& input, const StitchingOpti
       if (a != b) repeated_rows.push_back({{{static_cast<int>(a), 1}, {static_cast<int>(b), -1}}, 0, true});
 
   // Sec. 4.3: add the matched submeshes one by one; demote one whose rows admit no positive solution.
+  // The rows split into independent parts; a candidate is checked against the part its rows join
+  // (the accepted rows that share variables with it, transitively), not against all of them.
   std::vector<Row> hard = repeated_rows;
+  std::vector<std::vector<std::size_t>> rows_of_var(nc + n_strips);
+  for (std::size_t i = 0; i < hard.size(); ++i)
+    for (const auto& t : hard[i].terms) rows_of_var[static_cast<std::size_t>(t.first)].push_back(i);
   std::vector<bool> matched(subs.size(), false);
-  const std::vector<std::int64_t> ones(nc + n_strips, 1);
+  auto accept = [&](std::size_t s, std::vector<Row>& rows) {
+    for (auto& r : rows) {
+      for (const auto& t : r.terms) rows_of_var[static_cast<std::size_t>(t.first)].push_back(hard.size());
+      hard.push_back(std::move(r));
+    }
+    matched[s] = true;
+  };
   for (std::size_t s = 0; s < subs.size(); ++s) {
     if (subs[s].kind != SubmeshClass::kMatched) continue;
-    std::vector<Row> candidate = hard;
-    for (auto& r : matched_rows(s)) candidate.push_back(std::move(r));
-    // The echelon form over the variables these rows touch: no free variable, only kappa = 0.
+    std::vector<Row> candidate = matched_rows(s);
+    // The part: breadth-first over variables and the accepted rows that name them.
     std::vector<int> used;
+    std::vector<bool> seen_var(nc + n_strips, false), seen_row(hard.size(), false);
+    std::vector<std::size_t> queue;
     for (const auto& r : candidate)
-      for (const auto& t : r.terms) used.push_back(t.first);
+      for (const auto& t : r.terms)
+        if (!seen_var[static_cast<std::size_t>(t.first)]) {
+          seen_var[static_cast<std::size_t>(t.first)] = true;
+          queue.push_back(static_cast<std::size_t>(t.first));
+        }
+    std::vector<Row> part = candidate;
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      for (std::size_t i : rows_of_var[queue[q]]) {
+        if (seen_row[i]) continue;
+        seen_row[i] = true;
+        part.push_back(hard[i]);
+        for (const auto& t : hard[i].terms)
+          if (!seen_var[static_cast<std::size_t>(t.first)]) {
+            seen_var[static_cast<std::size_t>(t.first)] = true;
+            queue.push_back(static_cast<std::size_t>(t.first));
+          }
+      }
+    }
+    used.assign(queue.begin(), queue.end());
     std::sort(used.begin(), used.end());
-    used.erase(std::unique(used.begin(), used.end()), used.end());
-    std::vector<Row> local = candidate;
-    for (auto& r : local)
+    for (auto& r : part)
       for (auto& t : r.terms) t.first = static_cast<int>(std::lower_bound(used.begin(), used.end(), t.first) - used.begin());
-    const auto echelon = stitching_detail::integer_echelon(local, used.size());
+    // A positive integer point that meets every row (exact integer arithmetic) proves the part
+    // feasible at once; the all-ones vector is one whenever the rows only tie counts 1:1.
+    const bool ones_solve = std::all_of(part.begin(), part.end(), [](const Row& r) {
+      std::int64_t sum = 0;
+      for (const auto& t : r.terms) sum += t.second;
+      return sum == r.rhs;
+    });
+    if (ones_solve) {
+      accept(s, candidate);
+      continue;
+    }
+    // Exact integer echelon form of the part: no free variable means only kappa = 0.
+    const auto echelon = stitching_detail::integer_echelon(part, used.size());
     if (echelon.free_columns.empty()) {
       result.demoted.push_back({static_cast<std::uint32_t>(s), "A kappa = 0 has only the zero solution (rank " +
                                                                    std::to_string(echelon.rank) + " of " +
                                                                    std::to_string(used.size()) + " variables)"});
       continue;
     }
-    if (!stitching_detail::lp_positive_feasible(candidate, ones)) {
+    if (!stitching_detail::lp_positive_feasible(part, std::vector<std::int64_t>(used.size(), 1))) {
       result.demoted.push_back({static_cast<std::uint32_t>(s), "A kappa = 0 has no positive solution (LP infeasible, " +
                                                                    std::to_string(echelon.free_columns.size()) +
                                                                    " free variables)"});
       continue;
     }
-    hard = std::move(candidate);
-    matched[s] = true;
+    accept(s, candidate);
   }
 
   // The program: x[C] first (they carry the objective), then strips, then the kappa[M] of eq. (4).
@@ -177,7 +216,15 @@ StitchingResult solve_stitching(const StitchingInput& input, const StitchingOpti
     }
   }
 
-  ProgramSolution sol = stitching_detail::solve_with_cbc(p, options.time_limit_s);
+  stitching_detail::SolveProgramOptions solve_options;
+  solve_options.presolve = options.presolve;
+  solve_options.time_limit_s = options.time_limit_s;
+  ProgramSolution sol = stitching_detail::solve_program(p, solve_options);
+  result.components = sol.components;
+  result.components_by_rounding = sol.by_rounding;
+  result.components_by_t_join = sol.by_t_join;
+  result.components_by_cbc = sol.by_cbc;
+  result.merged_variables = sol.merged_variables;
   if (sol.feasible && options.solver == StitchingSolver::kBonmin)  // the Cbc point bounds the boxes
     sol = stitching_detail::solve_with_bonmin(p, sol, options.time_limit_s);
   if (!sol.feasible) throw Error(ErrorKind::kSolver, "stitching: " + sol.status);

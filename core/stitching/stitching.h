@@ -21,7 +21,9 @@
 // Objective (eq. 14): min 1/2 sum_C q_C (kappa_C - kappa0_C)^2, with kappa0 the continuous counts of
 // the size field and q the diagonal of G^T H G (stitching_targets() in core/fields/size_field.h
 // derives both). Solved exactly by Cbc (a MILP whose convex objective is linearised between integer
-// breakpoints, which is exact at integers) or by Bonmin (the MIQP itself, the reference).
+// breakpoints, which is exact at integers) or by Bonmin (the MIQP itself, the reference), after
+// exact reductions: equal-count rows merge variables, independent parts are solved apart, and a
+// part is solved by rounding or as a minimum-cost T-join (parity rows) when that is provably optimal.
 // Thread-safety: re-entrant; no global state. The solvers run single-threaded.
 
 #include <cstdint>
@@ -92,6 +94,10 @@ struct StitchingOptions {
   ParityMode parity = ParityMode::kEveryCurveEven;  // which parity rows
   StitchingSolver solver = StitchingSolver::kCbc;   // which exact solver
   double time_limit_s = 60;                      // per solve; the best solution so far is kept
+  // Exact reductions before the solver (equal-count rows merged, independent parts solved apart,
+  // parts solved by rounding or as a T-join when that is provably optimal, Cbc for the rest).
+  // false: the whole program goes to the solver in one piece (the benchmark's reference path).
+  bool presolve = true;
 };
 
 struct Demotion {
@@ -111,6 +117,12 @@ struct StitchingResult {
   bool proven_optimal = false;                // false only when a time limit stopped the search
   std::size_t raised = 0;                     // units of kappa/2 above the rounded target (report)
   double solve_ms = 0;                        // wall time of the solves
+  // How the program was solved (see stitching_detail::solve_program).
+  std::size_t merged_variables = 0;        // folded into another by an equal-count row
+  std::size_t components = 0;              // independent parts with rows
+  std::size_t components_by_rounding = 0;  // met every row at the per-curve optimum
+  std::size_t components_by_t_join = 0;    // parity parts solved as a minimum-cost T-join
+  std::size_t components_by_cbc = 0;       // given to Cbc
 };
 
 // \throw Error(kInvalidInput) when sizes disagree, an id is unknown, or targets are not finite;
