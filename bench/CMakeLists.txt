@@ -36,3 +36,8 @@ if(TARGET dcquad-server)
     DCQUAD_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
   add_dependencies(dcquad-soak dcquad-server)
 endif()
+
+# build/bin/dcquad-template-bench [--repeats R] — issue 5: template path vs general path, time per
+# quad and quality on the same procedural submeshes.
+add_executable(dcquad-template-bench template_bench.cpp)
+target_link_libraries(dcquad-template-bench PRIVATE dcquad::core dcquad_warnings)

@@ -33,6 +33,9 @@ add_library(dcquad_core STATIC
   quad/blossom_quad.cpp
   quad/refine_to_quads.cpp
   quad/quadrangulate_submesh.cpp
+  quad/boundary_sampling.cpp
+  quad/template_quad.cpp
+  quad/transfer.cpp
   merge/merge.cpp
   merge/smooth.cpp
   metrics/quality_json.cpp

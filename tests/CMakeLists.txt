@@ -29,6 +29,7 @@ dcquad_add_test(dcquad_pipeline_test SOURCES pipeline_test.cpp LIBS dcquad::pipe
 add_dependencies(dcquad_pipeline_test dcquad)  # the CLI tests run build/bin/dcquad
 dcquad_add_test(dcquad_stitching_miqp_test SOURCES stitching_miqp_test.cpp LIBS dcquad::core)
 dcquad_add_test(dcquad_fields_test SOURCES fields_test.cpp LIBS dcquad::core)
+dcquad_add_test(dcquad_template_test SOURCES template_test.cpp LIBS dcquad::core)
 if(DCQUAD_BUILD_SERVICE)
   dcquad_add_test(dcquad_service_test SOURCES service_test.cpp LIBS dcquad_server_lib dcquad::remote_client spdlog::spdlog)
   add_dependencies(dcquad_service_test dcquad)  # attach --html runs build/bin/dcquad

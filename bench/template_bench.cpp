@@ -1,0 +1,212 @@
+// build/bin/dcquad-template-bench [--repeats R] — issue 5: the template path
+// (quadrangulate_template, core/quad/template_quad.h) against the general full-quad path
+// (quadrangulate_submesh, core/quad/quadrangulate_submesh.h) on the same procedural submeshes
+// (square patch, curved rectangle, disc cap, open cylinder wall; several sizes): time per output
+// quad (median of R runs each), their ratio, and the quality of both results (min scaled
+// Jacobian, interior irregular vertices). Single-threaded; the figures depend on the machine.
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/geometry/quad_shape.h"
+#include "core/quad/boundary_sampling.h"
+#include "core/quad/quadrangulate_submesh.h"
+#include "core/quad/template_quad.h"
+
+namespace {
+
+using dcquad::IndexedMesh;
+using dcquad::Vec3;
+constexpr double kPi = 3.14159265358979323846;
+
+struct Case {
+  std::string name;
+  dcquad::SubmeshTask task;
+  dcquad::TemplateSpec spec;
+};
+
+// nx-by-ny grid of unit squares split into triangles, mapped by f.
+IndexedMesh grid(int nx, int ny, const std::function<Vec3(double, double)>& f) {
+  IndexedMesh m;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) m.points.push_back(f(i, j));
+  auto id = [&](int i, int j) { return static_cast<std::uint32_t>(j * (nx + 1) + i); };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      m.add_face({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.add_face({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+// Open cylinder of radius 1: nu around, nv along, height h (vertex 0 at angle 0, z = 0).
+IndexedMesh cylinder(int nu, int nv, double h) {
+  IndexedMesh m;
+  for (int j = 0; j <= nv; ++j)
+    for (int i = 0; i < nu; ++i)
+      m.points.emplace_back(std::cos(2 * kPi * i / nu), std::sin(2 * kPi * i / nu), h * j / nv);
+  auto id = [&](int i, int j) { return static_cast<std::uint32_t>(j * nu + (i % nu)); };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      m.add_face({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.add_face({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+// Disc cap on the sphere of radius 2 over the unit disc: a centre fan and rings of `segments`.
+IndexedMesh cap(int rings, int segments) {
+  IndexedMesh m;
+  m.points.emplace_back(0, 0, 2);
+  for (int r = 1; r <= rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      const double a = 2 * kPi * s / segments, rho = static_cast<double>(r) / rings;
+      m.points.emplace_back(rho * std::cos(a), rho * std::sin(a), std::sqrt(4 - rho * rho));
+    }
+  auto id = [&](int r, int s) { return r == 0 ? 0u : static_cast<std::uint32_t>(1 + (r - 1) * segments + s % segments); };
+  for (int s = 0; s < segments; ++s) m.add_face({0, id(1, s), id(1, s + 1)});
+  for (int r = 1; r < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      m.add_face({id(r, s), id(r + 1, s), id(r + 1, s + 1)});
+      m.add_face({id(r, s), id(r + 1, s + 1), id(r, s + 1)});
+    }
+  return m;
+}
+
+dcquad::BoundarySamplingResult sample(const IndexedMesh& m, const std::vector<dcquad::CurveStart>& curves, double h) {
+  dcquad::BoundarySamplingInput input;
+  input.surface = m;
+  input.curves = curves;
+  std::uint32_t next = 0;
+  input.global_id = [&next](const Vec3&) { return next++; };
+  input.edge_length = h;
+  Vec3 lo = m.points[0], hi = m.points[0];
+  for (const auto& p : m.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  input.max_deviation = 0.005 * (hi - lo).norm();  // the pipeline's default: 0.005 x bbox diagonal
+  return dcquad::sample_task_boundary(input);
+}
+
+// Each shape at output sizes k = 1, 2, 4 and input density r: r input edges per output edge
+// (r = 1: input triangles ~ 2 x output quads; r = 4: ~ 32 x).
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  for (int r : {1, 4}) {
+    for (int k : {1, 2, 4}) {
+      const int n = 8 * k * r;  // input segments per side
+      const std::string tag = "/k" + std::to_string(k) + "r" + std::to_string(r);
+      {  // flat square, 4k gaps per side
+        const IndexedMesh m = grid(n, n, [](double x, double y) { return Vec3(x, y, 0); });
+        const auto s = sample(m, {{0, 4 * k}, {static_cast<std::uint32_t>(n), 4 * k},
+                                  {static_cast<std::uint32_t>((n + 1) * (n + 1) - 1), 4 * k},
+                                  {static_cast<std::uint32_t>(n * (n + 1)), 4 * k}},
+                              n / (8.0 * k));
+        dcquad::TemplateSpec spec;
+        spec.corners = s.curve_first_sample;
+        out.push_back({"square" + tag, s.task, spec});
+      }
+      {  // a quarter cylinder of radius 1 and height pi/4: a bent rectangle, 4k x 2k gaps
+        const IndexedMesh m = grid(n, n / 2, [n](double x, double y) {
+          const double a = 0.5 * kPi * x / n;
+          return Vec3(std::cos(a), std::sin(a), 0.5 * kPi * y / n);
+        });
+        const auto s = sample(m, {{0, 4 * k}, {static_cast<std::uint32_t>(n), 2 * k},
+                                  {static_cast<std::uint32_t>((n + 1) * (n / 2 + 1) - 1), 4 * k},
+                                  {static_cast<std::uint32_t>((n + 1) * (n / 2)), 2 * k}},
+                              0.5 * kPi / (8.0 * k));
+        dcquad::TemplateSpec spec;
+        spec.corners = s.curve_first_sample;
+        out.push_back({"bent-rectangle" + tag, s.task, spec});
+      }
+      {  // disc cap, 8k gaps around
+        const IndexedMesh m = cap(std::max(2, n / 2), 2 * n);
+        const auto s = sample(m, {{static_cast<std::uint32_t>(1 + (std::max(2, n / 2) - 1) * 2 * n), 8 * k}},
+                              2 * kPi / (16.0 * k));
+        dcquad::TemplateSpec spec;
+        spec.kind = dcquad::TemplateKind::kDisc;
+        out.push_back({"disc-cap" + tag, s.task, spec});
+      }
+      {  // open cylinder wall of radius 1 and height 2, 8k gaps around
+        const IndexedMesh m = cylinder(2 * n, n / 2, 2.0);
+        const auto s = sample(m, {{0, 8 * k}, {static_cast<std::uint32_t>(2 * n * (n / 2)), 8 * k}}, 2 * kPi / (16.0 * k));
+        dcquad::TemplateSpec spec;
+        spec.kind = dcquad::TemplateKind::kOpenCylinder;
+        out.push_back({"cylinder" + tag, s.task, spec});
+      }
+    }
+  }
+  return out;
+}
+
+struct Quality {
+  double min_sj = 1;
+  std::size_t irregular = 0;
+};
+Quality quality(const dcquad::SubmeshQuads& q) {
+  Quality out;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+  for (const auto& f : q.quads) {
+    out.min_sj = std::min(out.min_sj, dcquad::quad_scaled_jacobian(q.points[f[0]], q.points[f[1]], q.points[f[2]], q.points[f[3]]));
+    for (int k = 0; k < 4; ++k) ++edges[{std::min(f[k], f[(k + 1) % 4]), std::max(f[k], f[(k + 1) % 4])}];
+  }
+  std::vector<int> valence(q.points.size(), 0);
+  std::vector<bool> boundary(q.points.size(), false);
+  for (const auto& [e, n] : edges) {
+    ++valence[e.first], ++valence[e.second];
+    if (n == 1) boundary[e.first] = boundary[e.second] = true;
+  }
+  for (std::size_t v = 0; v < valence.size(); ++v) out.irregular += !boundary[v] && valence[v] != 4;
+  return out;
+}
+
+// Median wall time (ms) of `repeats` runs, and the last result.
+template <class F>
+double median_ms(int repeats, F&& run, dcquad::SubmeshQuads& result) {
+  std::vector<double> ms;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    result = run();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeats = 5;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::max(1, std::atoi(argv[i + 1]));
+  std::printf("%-20s %7s %9s %9s %8s %8s %6s %6s | %7s %9s %9s %8s %6s\n", "case", "in_tri", "tmpl_ms", "tmpl_us/q",
+              "quads", "min_sj", "irreg", "", "quads", "gen_ms", "gen_us/q", "min_sj", "irreg");
+  double worst_ratio = 1e300;
+  for (const Case& c : cases()) {
+    dcquad::SubmeshQuads tmpl, general;
+    double t_ms = 0, g_ms = 0;
+    try {
+      t_ms = median_ms(repeats, [&] { return dcquad::quadrangulate_template(c.task, c.spec); }, tmpl);
+      g_ms = median_ms(repeats, [&] { return dcquad::quadrangulate_submesh(c.task); }, general);
+    } catch (const dcquad::Error& e) {
+      std::printf("%-20s failed: %s\n", c.name.c_str(), e.what());
+      continue;
+    }
+    const Quality qt = quality(tmpl), qg = quality(general);
+    const double tpq = 1e3 * t_ms / static_cast<double>(tmpl.quads.size());
+    const double gpq = 1e3 * g_ms / static_cast<double>(general.quads.size());
+    worst_ratio = std::min(worst_ratio, gpq / tpq);
+    std::printf("%-20s %7zu %9.2f %9.2f %8zu %8.3f %6zu %6s | %7zu %9.2f %9.2f %8.3f %6zu  x%.1f\n", c.name.c_str(),
+                c.task.surface.num_faces(), t_ms, tpq, tmpl.quads.size(), qt.min_sj, qt.irregular, "", general.quads.size(),
+                g_ms, gpq, qg.min_sj, qg.irregular, gpq / tpq);
+  }
+  std::printf("smallest speed-up per quad (general / template): x%.1f\n", worst_ratio);
+  return 0;
+}
