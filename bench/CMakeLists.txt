@@ -15,6 +15,11 @@ add_executable(dcquad-remesh-bench remesh_bench.cpp)
 target_link_libraries(dcquad-remesh-bench PRIVATE dcquad::pipeline CLI11::CLI11 nlohmann_json::nlohmann_json
   dcquad_warnings)
 
+# build/bin/dcquad-segment-bench MESH... [--method auto|features|sdf] — segmentation steps timed (issue 3).
+add_executable(dcquad-segment-bench segment_bench.cpp)
+target_link_libraries(dcquad-segment-bench PRIVATE dcquad::segmentation dcquad::core CLI11::CLI11 nlohmann_json::nlohmann_json
+  dcquad_warnings)
+
 # build/bin/dcquad-stitching-bench [MESH] — the stitching program (eq. 14): Cbc vs the Bonmin
 # reference on the largest shared mesh and on >= 1,500-variable synthetic instances.
 add_executable(dcquad-stitching-bench stitching_bench.cpp)
@@ -25,6 +30,17 @@ target_compile_definitions(dcquad-stitching-bench PRIVATE DCQUAD_MESH_DIR="${PRO
 find_package(benchmark CONFIG REQUIRED)
 add_executable(dcquad-kernels-bench kernels_bench.cpp)
 target_link_libraries(dcquad-kernels-bench PRIVATE dcquad::segmentation dcquad::core benchmark::benchmark dcquad_warnings)
+
+# build/bin/dcquad-template-bench [--repeats R] — issue 5: template path vs general path, time per
+# quad and quality on the same procedural submeshes.
+add_executable(dcquad-template-bench template_bench.cpp)
+target_link_libraries(dcquad-template-bench PRIVATE dcquad::core dcquad_warnings)
+
+# build/bin/dcquad-hex-bench [MESH] [--vertices N] [--threads T] — issue 11: hex-dominant meshing of a
+# ~130K-vertex volume (default fandisk), the slides' columns and the time per stage.
+add_executable(dcquad-hex-bench hex_bench.cpp)
+target_link_libraries(dcquad-hex-bench PRIVATE dcquad::core nlohmann_json::nlohmann_json dcquad_warnings)
+target_compile_definitions(dcquad-hex-bench PRIVATE DCQUAD_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
 
 # build/bin/dcquad-soak [--seconds S] — bounded soak of dcquad-server (issue 14): several clients
 # sending valid, invalid, cancelled and deadline-exceeded jobs; prints jobs accepted / completed /
@@ -37,7 +53,13 @@ if(TARGET dcquad-server)
   add_dependencies(dcquad-soak dcquad-server)
 endif()
 
-# build/bin/dcquad-template-bench [--repeats R] — issue 5: template path vs general path, time per
-# quad and quality on the same procedural submeshes.
-add_executable(dcquad-template-bench template_bench.cpp)
-target_link_libraries(dcquad-template-bench PRIVATE dcquad::core dcquad_warnings)
+# build/bin/dcquad-distributed-bench — coordinator + 0/1/2/4 worker processes on loopback (issue 10):
+# jobs/s, latency, tasks remote/local; see deploy/README.md "Throughput".
+if(TARGET dcquad-server)
+  add_executable(dcquad-distributed-bench distributed_bench.cpp)
+  target_link_libraries(dcquad-distributed-bench PRIVATE dcquad::server_process dcquad::remote_client CLI11::CLI11
+    nlohmann_json::nlohmann_json dcquad_warnings)
+  target_compile_definitions(dcquad-distributed-bench PRIVATE DCQUAD_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes"
+    DCQUAD_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
+  add_dependencies(dcquad-distributed-bench dcquad-server)
+endif()

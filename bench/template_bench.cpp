@@ -131,14 +131,14 @@ std::vector<Case> cases() {
         const auto s = sample(m, {{static_cast<std::uint32_t>(1 + (std::max(2, n / 2) - 1) * 2 * n), 8 * k}},
                               2 * kPi / (16.0 * k));
         dcquad::TemplateSpec spec;
-        spec.kind = dcquad::TemplateKind::kDisc;
+        spec.kind = dcquad::QuadTemplate::kDisc;
         out.push_back({"disc-cap" + tag, s.task, spec});
       }
       {  // open cylinder wall of radius 1 and height 2, 8k gaps around
         const IndexedMesh m = cylinder(2 * n, n / 2, 2.0);
         const auto s = sample(m, {{0, 8 * k}, {static_cast<std::uint32_t>(2 * n * (n / 2)), 8 * k}}, 2 * kPi / (16.0 * k));
         dcquad::TemplateSpec spec;
-        spec.kind = dcquad::TemplateKind::kOpenCylinder;
+        spec.kind = dcquad::QuadTemplate::kOpenCylinder;
         out.push_back({"cylinder" + tag, s.task, spec});
       }
     }

@@ -18,6 +18,8 @@ target_link_libraries(dcquad_html_report
   PRIVATE ZLIB::ZLIB dcquad_warnings)
 
 add_executable(dcquad main.cpp)
+target_sources(dcquad PRIVATE segment_command.cpp)  # dcquad segment (issue 3)
+target_sources(dcquad PRIVATE hexmesh_command.cpp)  # dcquad hexmesh (issue 11)
 target_link_libraries(dcquad PRIVATE dcquad::pipeline dcquad::html_report CLI11::CLI11 spdlog::spdlog dcquad_warnings)
 target_compile_definitions(dcquad PRIVATE DCQUAD_VERSION="${PROJECT_VERSION}")
 if(DCQUAD_BUILD_SERVICE)  # remote mode: remesh --server, jobs, attach, cancel

@@ -1,7 +1,10 @@
 // dcquad — command-line client.
 //   dcquad remesh IN OUT [--target-quads N] [--threads T] [--seed S] [--report R.json]
 //                 [--smooth-iterations K] [--feature-angle D] [--quiet]
+//                 [--placement linf|isotropic] [--linf-k K] [--templates on|off]
 //   dcquad metrics MESH [--ref INPUT] [--json]
+//   dcquad segment IN --out SEG.ply [--report R.json] [--method auto|features|sdf] (client/segment_command.h)
+//   dcquad hexmesh IN OUT.msh [--size H] [--threads T] [--report R.json] (client/hexmesh_command.h)
 //   dcquad remesh IN OUT --html R.html; dcquad view OUT [--ref IN] [--report R.json] --html R.html
 //   dcquad --version
 //   remote mode (client/remote/cli_commands.h): dcquad remesh IN OUT --server ADDR [...],
@@ -11,6 +14,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -20,6 +24,8 @@
 #include <spdlog/spdlog.h>
 
 #include "client/html_report.h"
+#include "client/segment_command.h"
+#include "client/hexmesh_command.h"
 #include "core/error.h"
 #include "core/mesh/io.h"
 #include "core/metrics/quality.h"
@@ -153,6 +159,21 @@ int run_cli(int argc, char** argv) {
   remesh->add_option("--smooth-iterations", options.smooth.iterations, "smoothing sweeps after merging (0: none)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  const std::map<std::string, dcquad::Placement> placements{{"linf", dcquad::Placement::kLinfFrontal},
+                                                            {"isotropic", dcquad::Placement::kIsotropic}};
+  remesh->add_option("--placement", options.quad.placement,
+                     "coarse points of the blossom path: linf (frontal L-infinity) or isotropic (default)")
+      ->transform(CLI::CheckedTransformer(placements, CLI::ignore_case))
+      ->option_text("linf|isotropic");
+  remesh->add_option("--linf-k", options.quad.linf_k, "L-infinity exclusion box of --placement linf, x the coarse size")
+      ->check(CLI::Range(0.3, 1.0))
+      ->capture_default_str();
+  const std::map<std::string, dcquad::TemplateMode> template_modes{{"on", dcquad::TemplateMode::kOn},
+                                                                   {"off", dcquad::TemplateMode::kOff}};
+  remesh->add_option("--templates", options.templates,
+                     "matched submeshes (rectangles, discs) as subdivided quad templates: on (default) or off")
+      ->transform(CLI::CheckedTransformer(template_modes, CLI::ignore_case))
+      ->option_text("on|off");
   remesh->add_option("--report", report_path, "write the job report (JSON) here");
   remesh->add_option("--html", html_path, "write the self-contained HTML report here");
   remesh->add_flag("--quiet", quiet, "only warnings and errors on stderr");
@@ -167,6 +188,8 @@ int run_cli(int argc, char** argv) {
   view->add_option("--ref", ref_path, "input surface to show beside it");
   view->add_option("--report", report_path, "job report (JSON) of `remesh --report`");
   view->add_option("--html", view_html, "the HTML file to write")->required();
+  const dcquad::client::SegmentCommand segment_command(app);
+  const dcquad::client::HexmeshCommand hexmesh_command(app);  // issue 11
 #ifdef DCQUAD_REMOTE
   dcquad::remote::RemoteCommands remote_commands(app, *remesh);
 #endif
@@ -188,6 +211,8 @@ int run_cli(int argc, char** argv) {
       return run_remesh(in, out, options, report_path, html_path, quiet);
     }
     if (*view) return run_view(metrics_path, ref_path, report_path, view_html);
+    if (segment_command.selected()) return segment_command.run();
+    if (hexmesh_command.selected()) return hexmesh_command.run();
     return run_metrics(metrics_path, ref_path, json);
   } catch (const dcquad::Error& e) {
     std::cerr << "dcquad: error (" << dcquad::error_kind_name(e.kind()) << "): " << e.what() << '\n';

@@ -45,3 +45,21 @@ target_include_directories(dcquad_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dcquad_core
   PUBLIC OpenMeshCore Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE dcquad_warnings dcquad_lemon PkgConfig::DCQUAD_COIN)
+# Frontal L-infinity placement (issue 7) uses CGAL 5.5 (header-only, Debian libcgal-dev): it is
+# compiled in its own object library so that only that TU gets CGAL::CGAL's -frounding-math;
+# dcquad_core takes its objects and CGAL's link libraries (GMP, MPFR).
+find_package(CGAL CONFIG REQUIRED)
+add_library(dcquad_frontal OBJECT quad/frontal_placement.cpp)
+target_include_directories(dcquad_frontal PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(dcquad_frontal PRIVATE CGAL::CGAL OpenMeshCore Eigen3::Eigen dcquad_warnings)
+target_link_libraries(dcquad_core PRIVATE dcquad_frontal $<LINK_ONLY:CGAL::CGAL>)
+# Hex-dominant volume meshing (issue 11): core/hex/. The Delaunay tetrahedralisation uses CGAL and
+# gets its own object library (as dcquad_frontal); the rest uses TBB for candidate enumeration.
+add_library(dcquad_hex OBJECT hex/volume_mesh.cpp hex/closed_surface.cpp hex/point_insertion.cpp
+  hex/recombine.cpp hex/hex_mesh.cpp hex/io_msh_volume.cpp)
+target_include_directories(dcquad_hex PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(dcquad_hex PRIVATE OpenMeshCore Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb dcquad_warnings)
+add_library(dcquad_hex_cgal OBJECT hex/tetrahedralize.cpp)
+target_include_directories(dcquad_hex_cgal PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(dcquad_hex_cgal PRIVATE CGAL::CGAL Eigen3::Eigen dcquad_warnings)
+target_link_libraries(dcquad_core PRIVATE dcquad_hex dcquad_hex_cgal $<LINK_ONLY:TBB::tbb>)

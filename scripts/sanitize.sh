@@ -3,7 +3,10 @@
 #   build-asan/  ASan + UBSan (-fno-sanitize-recover: any report fails the test) of the whole
 #                project; runs the whole ctest suite.
 #   build-tsan/  TSan of the concurrent paths (TBB arenas in remesh, gRPC server threads, the job
-#                store's workers); runs the service and reliability tests.
+#                store's workers); runs the service and reliability tests and the pipeline's
+#                multi-thread tests (thread-count determinism, the CLI with --threads 2).
+#                Tests scale their own time budgets by the sanitizer's slowdown
+#                (tests/test_util.h, kSanitizerSlowdown).
 # Usage: scripts/sanitize.sh [asan|tsan|all] (default all). Extra ctest arguments: CTEST_ARGS.
 # Expensive: each is a full build (~15-25 min on 2 cores).
 set -euo pipefail
@@ -27,10 +30,25 @@ fi
 
 if [ "$what" = tsan ] || [ "$what" = all ]; then
   flags="-fsanitize=thread -fno-omit-frame-pointer"
+  # TBB's join, invisible to TSan in Debian's uninstrumented libtbb, made visible by a wrapper of
+  # r1::execute_and_wait (scripts/sanitizers/tbb_tsan_sync.cpp says why and what it adds).
+  mkdir -p build-tsan
+  ${CXX:-c++} -std=c++17 $flags -O1 -g1 -c "$supp/tbb_tsan_sync.cpp" -o build-tsan/tbb_tsan_sync.o
+  rm -f build-tsan/libtbb_tsan_sync.a && ar rcs build-tsan/libtbb_tsan_sync.a build-tsan/tbb_tsan_sync.o
+  wrap="-Wl,--wrap=_ZN3tbb6detail2r116execute_and_waitERNS0_2d14taskERNS2_18task_group_contextERNS2_12wait_contextES6_"
   cmake -S . -B build-tsan "${common[@]}" "-DCMAKE_CXX_FLAGS=$flags" \
-    "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread" >/dev/null
-  cmake --build build-tsan -j "$jobs" --target dcquad_service_test dcquad_reliability_test dcquad-server
+    "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread $wrap" \
+    "-DCMAKE_CXX_STANDARD_LIBRARIES=$PWD/build-tsan/libtbb_tsan_sync.a -ltbb" >/dev/null
+  cmake --build build-tsan -j "$jobs" --target dcquad_service_test dcquad_reliability_test dcquad_pipeline_test \
+    dcquad-server dcquad
+  # The pipeline's TBB paths: its thread-count determinism test and the CLI on 2 threads (the RealMesh
+  # suite runs the same arenas on 15 meshes, hours under TSan).
+  tsan_tests="dcquad_(service|reliability)_test\."
+  tsan_tests+="|dcquad_pipeline_test\.(Pipeline\.OutputDoesNotDependOnThreadCount|Cli\.RemeshWritesMeshAndReport)"
+  # Not under TSan: the 67 MB single-stream upload (no concurrency in it; ASan and the normal build run
+  # it): TSan-instrumented protobuf copies made it exceed even its scaled 600 s call deadline (946 s).
+  tsan_skip="LargeUploadOf1_4MVerticesArrivesInChunks"
   TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp" \
-    ctest --test-dir build-tsan --output-on-failure -j 1 --timeout 1800 -R "dcquad_(service|reliability)_test" \
+    ctest --test-dir build-tsan --output-on-failure -j 1 --timeout 1800 -R "$tsan_tests" -E "$tsan_skip" \
     ${CTEST_ARGS:-}
 fi

@@ -11,6 +11,7 @@ packages=(
   libcgal-dev liblemon-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   openssl libssl-dev
   coinor-libcbc-dev coinor-libbonmin-dev
+  libmetis-dev                          # segmentation/balance.cpp (METIS_PartGraphKway)
   zlib1g-dev python3 chromium
   clang-14 libclang-rt-14-dev llvm-14   # fuzz/ (libFuzzer, scripts/fuzz.sh)
 )

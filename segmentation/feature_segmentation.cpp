@@ -7,7 +7,9 @@
 #include <map>
 #include <numeric>
 #include <queue>
+#include <string>
 
+#include "core/error.h"
 #include "core/mesh/partition.h"
 
 namespace dcquad {
@@ -44,19 +46,62 @@ class Segmenter {
     }
   }
 
-  SegmentationResult run() {
+  // Bisection only, from given labels: each label's connected components become the regions.
+  SegmentationResult split(std::vector<int> labels) {
+    if (labels.size() != mesh_.n_faces())
+      throw Error(ErrorKind::kInvalidInput, "split_into_bounded_discs: one label per face is needed");
+    for (int l : labels)
+      if (l < 0) throw Error(ErrorKind::kInvalidInput, "split_into_bounded_discs: negative label");
+    label_.assign(mesh_.n_faces(), -1);
+    region_count_ = 0;
+    std::vector<OpenMesh::FaceHandle> stack;
+    for (auto seed : mesh_.faces()) {
+      if (label_[seed.idx()] >= 0) continue;
+      label_[seed.idx()] = region_count_;
+      stack.push_back(seed);
+      while (!stack.empty()) {
+        const auto f = stack.back();
+        stack.pop_back();
+        for (auto g : mesh_.ff_range(f)) {
+          if (label_[g.idx()] < 0 && labels[g.idx()] == labels[f.idx()]) {
+            label_[g.idx()] = region_count_;
+            stack.push_back(g);
+          }
+        }
+      }
+      ++region_count_;
+    }
     SegmentationResult result;
-    grow_feature_regions();
     result.feature_regions = static_cast<std::size_t>(region_count_);
-    result.merged_regions = merge_small_regions();
     result.bisections = split_until_bounded_discs();
     result.submesh_count = renumber();
     result.face_label = std::move(label_);
     return result;
   }
 
+  SegmentationResult run() {
+    SegmentationResult result;
+    find_sharp_edges();
+    result.gaps_closed = close_feature_gaps();
+    result.dangling_spurs = count_dangling_ends();
+    grow_feature_regions();
+    result.feature_regions = static_cast<std::size_t>(region_count_);
+    result.merged_regions = merge_small_regions();
+    result.bisections = split_until_bounded_discs();
+    result.submesh_count = renumber();
+    if (!options_.merge_groups.empty()) {  // ids of the result so far, as the user saw them
+      SegmentationResult merged = apply_merge_list(mesh_, std::move(label_), options_.merge_groups, options_, context_);
+      result.bisections += merged.bisections;
+      result.submesh_count = merged.submesh_count;
+      label_ = std::move(merged.face_label);
+    }
+    result.face_label = std::move(label_);
+    result.sharp_edge = std::move(sharp_);
+    return result;
+  }
+
  private:
-  void grow_feature_regions() {
+  void find_sharp_edges() {
     const double cos_threshold = std::cos(options_.feature_angle_deg * kPi / 180.0);
     sharp_.assign(mesh_.n_edges(), 0);
     for (auto e : mesh_.edges()) {
@@ -65,6 +110,93 @@ class Segmenter {
       const auto& n1 = normal_[mesh_.face_handle(mesh_.halfedge_handle(e, 1)).idx()];
       sharp_[e.idx()] = OpenMesh::dot(n0, n1) < cos_threshold;
     }
+  }
+
+  int sharp_degree(OpenMesh::VertexHandle v) const {
+    int d = 0;
+    for (auto e : mesh_.ve_range(v)) d += sharp_[e.idx()];
+    return d;
+  }
+
+  // A chain end: one sharp edge, not on the open boundary.
+  bool is_chain_end(OpenMesh::VertexHandle v) const { return !mesh_.is_boundary(v) && sharp_degree(v) == 1; }
+
+  // Closes short gaps: from every chain end (ascending vertex id), Dijkstra over non-sharp edges
+  // up to the gap length; the first vertex reached that is another chain end, on another chain,
+  // or on the open boundary is joined to it by marking the path's edges sharp.
+  std::size_t close_feature_gaps() {
+    if (options_.max_gap_edges <= 0 || mesh_.n_edges() == 0) return 0;
+    double total = 0;
+    for (auto e : mesh_.edges()) total += mesh_.calc_edge_length(e);
+    const double max_gap = options_.max_gap_edges * total / static_cast<double>(mesh_.n_edges());
+    // Chains: connected components of the sharp edges, over vertices.
+    UnionFind chains(static_cast<int>(mesh_.n_vertices()));
+    for (auto e : mesh_.edges())
+      if (sharp_[e.idx()])
+        chains.unite(mesh_.to_vertex_handle(mesh_.halfedge_handle(e, 0)).idx(),
+                     mesh_.from_vertex_handle(mesh_.halfedge_handle(e, 0)).idx());
+    std::vector<double> dist(mesh_.n_vertices(), std::numeric_limits<double>::infinity());
+    std::vector<int> via(mesh_.n_vertices(), -1);  // halfedge arriving at the vertex
+    std::vector<int> touched;
+    std::size_t closed = 0;
+    for (auto v : mesh_.vertices()) {
+      if (!is_chain_end(v)) continue;
+      context_.throw_if_cancelled();
+      using Item = std::pair<double, int>;
+      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+      dist[v.idx()] = 0;
+      touched.push_back(v.idx());
+      queue.push({0.0, v.idx()});
+      int target = -1;
+      while (!queue.empty()) {
+        const auto [d, u] = queue.top();
+        queue.pop();
+        if (d > dist[u]) continue;
+        const OpenMesh::VertexHandle uh(u);
+        if (u != v.idx()) {
+          const bool other_chain = sharp_degree(uh) > 0 && chains.find(u) != chains.find(v.idx());
+          if (is_chain_end(uh) || other_chain || mesh_.is_boundary(uh)) {
+            target = u;
+            break;
+          }
+        }
+        for (auto h : mesh_.voh_range(uh)) {
+          if (sharp_[mesh_.edge_handle(h).idx()]) continue;
+          const int w = mesh_.to_vertex_handle(h).idx();
+          const double nd = d + mesh_.calc_edge_length(h);
+          if (nd <= max_gap && nd < dist[w]) {
+            if (!std::isfinite(dist[w])) touched.push_back(w);
+            dist[w] = nd;
+            via[w] = h.idx();
+            queue.push({nd, w});
+          }
+        }
+      }
+      if (target >= 0) {
+        for (int u = target; u != v.idx();) {
+          const OpenMesh::HalfedgeHandle h(via[u]);
+          sharp_[mesh_.edge_handle(h).idx()] = 1;
+          chains.unite(u, mesh_.from_vertex_handle(h).idx());
+          u = mesh_.from_vertex_handle(h).idx();
+        }
+        ++closed;
+      }
+      for (int u : touched) {
+        dist[u] = std::numeric_limits<double>::infinity();
+        via[u] = -1;
+      }
+      touched.clear();
+    }
+    return closed;
+  }
+
+  std::size_t count_dangling_ends() const {
+    std::size_t n = 0;
+    for (auto v : mesh_.vertices()) n += is_chain_end(v);
+    return n;
+  }
+
+  void grow_feature_regions() {
     label_.assign(mesh_.n_faces(), -1);
     region_count_ = 0;
     std::vector<OpenMesh::FaceHandle> stack;
@@ -190,6 +322,14 @@ class Segmenter {
     return seeds;
   }
 
+  bool is_kept_whole(const std::vector<std::uint32_t>& faces) const {
+    if (!options_.keep_cylinders) return is_topological_disc(mesh_, faces);
+    const RegionTopology t = region_topology(mesh_, faces);
+    return t.components == 1 && t.simple_boundary &&
+           ((t.euler_characteristic == 1 && t.boundary_loops == 1) ||
+            (t.euler_characteristic == 0 && t.boundary_loops == 2));
+  }
+
   bool within_caps(const std::vector<std::uint32_t>& faces) const {
     if (faces.size() > options_.max_submesh_faces) return false;
     if (options_.max_submesh_area) {
@@ -255,7 +395,7 @@ class Segmenter {
       context_.throw_if_cancelled();
       auto faces = std::move(work.back());
       work.pop_back();
-      if (faces.size() <= 1 || (within_caps(faces) && is_topological_disc(mesh_, faces))) {
+      if (faces.size() <= 1 || (within_caps(faces) && is_kept_whole(faces))) {
         done.push_back(std::move(faces));
         continue;
       }
@@ -315,16 +455,25 @@ class Segmenter {
 
 }  // namespace
 
-bool is_topological_disc(const TriMesh& mesh, const std::vector<std::uint32_t>& faces) {
-  if (faces.empty()) return false;
+SegmentationResult split_into_bounded_discs(const TriMesh& mesh, std::vector<int> face_label,
+                                            const FeatureSegmentationOptions& options, const RunContext& context) {
+  return Segmenter(mesh, options, context).split(std::move(face_label));
+}
+
+RegionTopology region_topology(const TriMesh& mesh, const std::vector<std::uint32_t>& faces) {
+  RegionTopology t;
+  if (faces.empty()) return t;
   std::vector<std::uint32_t> sorted(faces);
   std::sort(sorted.begin(), sorted.end());
-  auto inside = [&](OpenMesh::FaceHandle f) {
-    return f.is_valid() && std::binary_search(sorted.begin(), sorted.end(), static_cast<std::uint32_t>(f.idx()));
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  auto index_of = [&](OpenMesh::FaceHandle f) -> long {
+    if (!f.is_valid()) return -1;
+    const auto it = std::lower_bound(sorted.begin(), sorted.end(), static_cast<std::uint32_t>(f.idx()));
+    return it != sorted.end() && *it == static_cast<std::uint32_t>(f.idx()) ? it - sorted.begin() : -1;
   };
-  // Vertices, edges, and the boundary halfedges keyed by their start vertex (sorted vectors).
+  auto inside = [&](OpenMesh::FaceHandle f) { return index_of(f) >= 0; };
   std::vector<int> vertices;
-  std::vector<std::pair<int, int>> outgoing;  // (from vertex, halfedge)
+  std::vector<std::pair<int, int>> outgoing;  // (from vertex, boundary halfedge)
   vertices.reserve(sorted.size() * 3);
   long edges = 0;
   for (auto fi : sorted) {
@@ -338,23 +487,89 @@ bool is_topological_disc(const TriMesh& mesh, const std::vector<std::uint32_t>& 
   }
   std::sort(vertices.begin(), vertices.end());
   vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-  const long chi = static_cast<long>(vertices.size()) - edges + static_cast<long>(sorted.size());
-  if (chi != 1 || outgoing.empty()) return false;
+  t.euler_characteristic =
+      static_cast<int>(static_cast<long>(vertices.size()) - edges + static_cast<long>(sorted.size()));
   std::sort(outgoing.begin(), outgoing.end());
   for (std::size_t i = 1; i < outgoing.size(); ++i)
-    if (outgoing[i].first == outgoing[i - 1].first) return false;  // boundary touches itself
-  // Exactly one loop: follow boundary halfedges from the first one.
-  const int start = outgoing.front().second;
-  int h = start;
-  std::size_t steps = 0;
-  do {
-    const int v = mesh.to_vertex_handle(OpenMesh::HalfedgeHandle(h)).idx();
-    const auto it = std::lower_bound(outgoing.begin(), outgoing.end(), std::make_pair(v, -1));
-    if (it == outgoing.end() || it->first != v) return false;
-    h = it->second;
-    ++steps;
-  } while (h != start && steps <= outgoing.size());
-  return h == start && steps == outgoing.size();
+    if (outgoing[i].first == outgoing[i - 1].first) t.simple_boundary = false;
+  // Components: flood fill over edges shared by two member faces.
+  std::vector<char> seen(sorted.size(), 0);
+  std::vector<std::size_t> stack;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    if (seen[i]) continue;
+    ++t.components;
+    seen[i] = 1;
+    stack.push_back(i);
+    while (!stack.empty()) {
+      const std::size_t k = stack.back();
+      stack.pop_back();
+      for (auto g : mesh.ff_range(mesh.face_handle(sorted[k]))) {
+        const long j = index_of(g);
+        if (j >= 0 && !seen[j]) {
+          seen[j] = 1;
+          stack.push_back(static_cast<std::size_t>(j));
+        }
+      }
+    }
+  }
+  // Boundary loops: the next boundary halfedge turns round the end vertex inside the region.
+  std::vector<int> boundary_halfedges;
+  for (const auto& o : outgoing) boundary_halfedges.push_back(o.second);
+  std::sort(boundary_halfedges.begin(), boundary_halfedges.end());
+  std::vector<char> visited(boundary_halfedges.size(), 0);
+  auto slot = [&](OpenMesh::HalfedgeHandle h) {
+    return static_cast<std::size_t>(std::lower_bound(boundary_halfedges.begin(), boundary_halfedges.end(), h.idx()) -
+                                    boundary_halfedges.begin());
+  };
+  for (std::size_t i = 0; i < boundary_halfedges.size(); ++i) {
+    if (visited[i]) continue;
+    ++t.boundary_loops;
+    OpenMesh::HalfedgeHandle h(boundary_halfedges[i]);
+    for (std::size_t steps = 0; steps <= boundary_halfedges.size(); ++steps) {
+      const std::size_t k = slot(h);
+      if (k >= visited.size() || visited[k]) break;
+      visited[k] = 1;
+      OpenMesh::HalfedgeHandle n = mesh.next_halfedge_handle(h);
+      while (inside(mesh.face_handle(mesh.opposite_halfedge_handle(n))))
+        n = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(n));
+      h = n;
+    }
+  }
+  return t;
+}
+
+SegmentationResult apply_merge_list(const TriMesh& mesh, std::vector<int> face_label,
+                                    const std::vector<std::vector<int>>& groups,
+                                    const FeatureSegmentationOptions& caps, const RunContext& context) {
+  if (face_label.size() != mesh.n_faces())
+    throw Error(ErrorKind::kInvalidInput, "apply_merge_list: one label per face is needed");
+  int count = 0;
+  for (int l : face_label) {
+    if (l < 0) throw Error(ErrorKind::kInvalidInput, "apply_merge_list: negative label");
+    count = std::max(count, l + 1);
+  }
+  UnionFind uf(count);
+  for (const auto& group : groups)
+    for (int id : group) {
+      if (id < 0 || id >= count)
+        throw Error(ErrorKind::kInvalidInput, "segmentation: merge group names submesh " + std::to_string(id) +
+                                                  " but there are " + std::to_string(count));
+      uf.unite(group.front(), id);
+    }
+  for (auto& l : face_label) l = uf.find(l);
+  FeatureSegmentationOptions split_options = caps;
+  split_options.merge_groups.clear();
+  return split_into_bounded_discs(mesh, std::move(face_label), split_options, context);
+}
+
+bool is_topological_disc(const TriMesh& mesh, const std::vector<std::uint32_t>& faces) {
+  const RegionTopology t = region_topology(mesh, faces);
+  return t.components == 1 && t.euler_characteristic == 1 && t.boundary_loops == 1 && t.simple_boundary;
+}
+
+bool is_topological_annulus(const TriMesh& mesh, const std::vector<std::uint32_t>& faces) {
+  const RegionTopology t = region_topology(mesh, faces);
+  return t.components == 1 && t.euler_characteristic == 0 && t.boundary_loops == 2 && t.simple_boundary;
 }
 
 SegmentationResult segment_by_features(const TriMesh& mesh, const FeatureSegmentationOptions& options,

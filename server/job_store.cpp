@@ -245,7 +245,11 @@ struct JobStore::Impl {
       spdlog::log(lvl, "event=job_log job={} msg=\"{}\"", job->id, text);
     };
     try {
-      const RemeshOptions ro = to_core_options(job->spec.options(), options.threads_per_job);
+      RemeshOptions ro = to_core_options(job->spec.options(), options.threads_per_job);
+      if (options.executor_for_job) {  // coordinator: tasks go to the workers
+        ro.submesh_executor = options.executor_for_job(job->id, ro.seed, context);
+        ro.threads = std::max(ro.threads.value_or(1), options.tasks_in_flight_per_job);
+      }
       const MeshFormat out_format = output_format(job->spec.options().output_format());
       RemeshResult result = remesh(*job->input, ro, context);
       {

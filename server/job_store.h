@@ -28,6 +28,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -35,6 +36,8 @@
 
 #include "core/error.h"
 #include "core/mesh/indexed_mesh.h"
+#include "core/pipeline/remesh.h"
+#include "core/run_context.h"
 #include "proto/dcquad/v1/remesh.pb.h"
 
 namespace dcquad::server {
@@ -47,6 +50,13 @@ struct JobStoreOptions {
   std::chrono::seconds retention{3600};     // how long a terminal job and its files are kept
   bool run_jobs = true;                     // false: accept and queue only, run nothing (a
                                             // drain mode; tests of the upload path use it)
+  // Coordinator (server/task_dispatch.h): the executor of a job's submesh tasks, made per job
+  // from its id, seed and run context; unset: tasks run in the job's own pool.
+  std::function<SubmeshExecutor(const std::string& job_id, std::uint64_t seed, const RunContext& context)>
+      executor_for_job;
+  // With executor_for_job: a job runs at least this many threads, so that this many tasks are
+  // in flight at once (the extra threads wait on the network, not on the CPU).
+  unsigned tasks_in_flight_per_job = 8;
 };
 
 // New events of a job since a sequence number (see JobStore::wait_events).

@@ -3,6 +3,18 @@
 //                 [--threads-per-job T] [--max-input-mb M] [--retention S] [--shutdown-grace S]
 //                 [--tls-cert F --tls-key F [--tls-client-ca F]] [--token-file F] [--log-level L]
 //   dcquad-server --version
+// Roles (issue 10; deploy/README.md):
+//   --role standalone    the default: jobs run in this process
+//   --role coordinator   --workers dns:///dcquad-workers:50051 | ip:port,ip:port  [--task-deadline-ms MS]
+//                        [--task-attempts N] [--tasks-per-job N] [--worker-token-file F]
+//                        [--worker-tls-ca F [--worker-tls-name NAME]]: submesh tasks go to workers
+//                        (round_robin, deadline, retries elsewhere, local when none answers)
+//   --role worker        [--worker-slots N]: serves the internal TaskService only (no spool)
+//   --metrics-port P [--metrics-host H]: Prometheus text at http://H:P/metrics (every role)
+//   --health-listen H:P: plaintext grpc.health.v1 only (kubelet probes; TLS on the main port)
+//   --health-check H:P: client mode for container health checks, exit 0 iff SERVING
+//   --debug-stall-ms MS: TEST ONLY (worker) — each task sleeps MS first, to exercise deadlines
+// stdout carries one line, "dcquad-server listening on port N[ metrics port M]"; logs go to stderr.
 // Serves grpc.health.v1.Health and reflection (v1alpha). SIGTERM or SIGINT stop it gracefully:
 // new jobs are refused, running ones get --shutdown-grace seconds, then are cancelled and stay
 // queued in the spool for the next start. Exit codes: 0 clean stop, 1 usage error, 7 I/O error.
@@ -18,8 +30,10 @@
 #include <thread>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "client/remote/remote_client.h"
 #include "core/error.h"
 #include "server/server.h"
 
@@ -70,6 +84,42 @@ int run(int argc, char** argv) {
   app.add_option("--token-file", token_file, "file holding the bearer token clients must send")
       ->check(CLI::ExistingFile);
   app.add_option("--log-level", log_level, "debug, info, warn or error")->capture_default_str();
+  std::string role = "standalone";
+  app.add_option("--role", role, "standalone, coordinator or worker")
+      ->check(CLI::IsMember({"standalone", "coordinator", "worker"}))->capture_default_str();
+  app.add_option("--workers", config.dispatch.workers,
+                 "coordinator: dns:///name:port or a comma list of ip:port (round_robin over them)");
+  long long task_deadline_ms = config.dispatch.task_deadline.count();
+  app.add_option("--task-deadline-ms", task_deadline_ms, "coordinator: deadline of one remote task attempt, ms")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--task-attempts", config.dispatch.max_attempts,
+                 "coordinator: remote attempts per task before running it locally")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--tasks-per-job", config.store.tasks_in_flight_per_job,
+                 "coordinator: submesh tasks of one job in flight at once")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  std::optional<std::string> worker_token_file, worker_tls_ca;
+  app.add_option("--worker-token-file", worker_token_file,
+                 "coordinator: bearer token for the workers (default: the --token-file token)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--worker-tls-ca", worker_tls_ca, "coordinator: TLS to the workers, trusting this CA (PEM)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--worker-tls-name", config.dispatch.tls_target_name,
+                 "coordinator: name to verify the workers' certificate against");
+  config.task.max_running = hw;
+  app.add_option("--worker-slots", config.task.max_running, "worker: tasks computed at once")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  long long stall_ms = 0;
+  app.add_option("--debug-stall-ms", stall_ms, "TEST ONLY (worker): every task sleeps this long first")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--metrics-port", config.metrics_port, "serve Prometheus metrics on this port (0: any free one)")
+      ->check(CLI::Range(0, 65535));
+  app.add_option("--metrics-host", config.metrics_host, "address the metrics listener binds")->capture_default_str();
+  app.add_option("--health-listen", config.health_listen,
+                 "host:port of a plaintext listener serving only grpc.health.v1 (for kubelet probes)");
+  std::optional<std::string> health_check;
+  app.add_option("--health-check", health_check,
+                 "do not serve: ask host:port's grpc.health.v1 (plaintext) and exit 0 if SERVING, else 1");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -83,6 +133,29 @@ int run(int argc, char** argv) {
     std::cerr << "dcquad-server: --tls-client-ca needs --tls-cert and --tls-key\n";
     return 1;
   }
+  if (health_check) {  // the container HEALTHCHECK: no server, one bounded call
+    dcquad::remote::ConnectOptions connect;
+    connect.address = *health_check;
+    connect.deadline = std::chrono::seconds(3);
+    try {
+      const bool serving = dcquad::remote::RemoteClient(connect).healthy();
+      std::cout << (serving ? "SERVING" : "NOT_SERVING (or unreachable)") << std::endl;
+      return serving ? 0 : 1;
+    } catch (const std::exception& e) {
+      std::cout << "UNREACHABLE: " << e.what() << std::endl;
+      return 1;
+    }
+  }
+  config.role = role == "coordinator" ? dcquad::server::ServerRole::kCoordinator
+                : role == "worker"      ? dcquad::server::ServerRole::kWorker
+                                        : dcquad::server::ServerRole::kStandalone;
+  if ((config.role == dcquad::server::ServerRole::kCoordinator) != !config.dispatch.workers.empty()) {
+    std::cerr << "dcquad-server: --workers goes with --role coordinator, and it needs them\n";
+    return 1;
+  }
+  config.dispatch.task_deadline = std::chrono::milliseconds(task_deadline_ms);
+  config.task.debug_stall = std::chrono::milliseconds(stall_ms);
+  spdlog::set_default_logger(spdlog::stderr_color_mt("dcquad-server"));
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e%z level=%l %v");
   try {
@@ -101,6 +174,13 @@ int run(int argc, char** argv) {
         return 1;
       }
     }
+    if (worker_token_file) {
+      config.dispatch.token = trim(read_text(*worker_token_file));
+    } else {
+      config.dispatch.token = config.service.token;
+    }
+    if (worker_tls_ca) config.dispatch.tls_ca_pem = read_text(*worker_tls_ca);
+    signal(SIGPIPE, SIG_IGN);  // a closed stdout (the parent read the port line) must not kill us
     // Block the stop signals in every thread; this one waits for them.
     sigset_t stop;
     sigemptyset(&stop);
@@ -113,7 +193,9 @@ int run(int argc, char** argv) {
     mallopt(M_MMAP_THRESHOLD, 256 * 1024);
     mallopt(M_ARENA_MAX, 2);
     auto server = dcquad::server::RunningServer::start(config);
-    std::cout << "dcquad-server listening on port " << server->port() << std::endl;
+    std::cout << "dcquad-server listening on port " << server->port();
+    if (server->metrics_port() > 0) std::cout << " metrics port " << server->metrics_port();
+    std::cout << std::endl;
     int sig = 0;
     sigwait(&stop, &sig);
     spdlog::info("event=signal signal={}", sig == SIGTERM ? "SIGTERM" : "SIGINT");

@@ -50,7 +50,10 @@ ServerProcess spawn_server(const std::string& binary, const std::vector<std::str
     waitpid(pid, nullptr, 0);
     throw std::runtime_error("dcquad-server did not report its port: '" + line + "'");
   }
-  return {pid, std::stoi(line.substr(at + 18))};
+  ServerProcess child{pid, std::stoi(line.substr(at + 18)), 0};
+  const std::size_t metrics_at = line.find("metrics port ");
+  if (metrics_at != std::string::npos) child.metrics_port = std::stoi(line.substr(metrics_at + 13));
+  return child;
 }
 
 int stop_server(ServerProcess& server, int signal) {

@@ -14,6 +14,7 @@ namespace dcquad::server {
 struct ServerProcess {
   pid_t pid = -1;
   int port = 0;
+  int metrics_port = 0;  // from "... metrics port M" on the same line; 0 if absent
 };
 
 struct SpawnOptions {

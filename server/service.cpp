@@ -5,12 +5,12 @@
 #include <memory>
 #include <new>
 
-#include <openssl/crypto.h>
 #include <openssl/evp.h>
 #include <spdlog/spdlog.h>
 
 #include "core/error.h"
 #include "core/mesh/repair.h"
+#include "server/auth.h"
 #include "server/convert.h"
 #include "server/status_mapping.h"
 #include "server/upload.h"
@@ -23,17 +23,7 @@ std::string peer_of(const grpc::ServerContext& context) { return context.peer();
 }  // namespace
 
 grpc::Status RemesherService::authorize(const grpc::ServerContext& context) const {
-  if (!options_.token) return grpc::Status::OK;
-  const auto& md = context.client_metadata();
-  const auto it = md.find("authorization");
-  if (it == md.end()) return {grpc::StatusCode::UNAUTHENTICATED, "missing bearer token (authorization metadata)"};
-  const std::string expected = "Bearer " + *options_.token;
-  const std::string got(it->second.data(), it->second.size());
-  if (got.size() != expected.size() || CRYPTO_memcmp(got.data(), expected.data(), got.size()) != 0) {
-    spdlog::warn("event=auth_refused peer={}", peer_of(context));
-    return {grpc::StatusCode::UNAUTHENTICATED, "invalid bearer token"};
-  }
-  return grpc::Status::OK;
+  return check_bearer_token(context, options_.token);
 }
 
 grpc::Status RemesherService::Submit(grpc::ServerContext* context, grpc::ServerReader<v1::UploadRequest>* reader,

@@ -25,17 +25,27 @@ foreach(module io repair metrics stitching quad param)
   dcquad_add_test(dcquad_${module}_test SOURCES ${module}_test.cpp LIBS dcquad::core)
 endforeach()
 dcquad_add_test(dcquad_segmentation_test SOURCES segmentation_test.cpp LIBS dcquad::segmentation)
+dcquad_add_test(dcquad_segmentation_sdf_test SOURCES segmentation_sdf_test.cpp LIBS dcquad::segmentation)
 dcquad_add_test(dcquad_pipeline_test SOURCES pipeline_test.cpp LIBS dcquad::pipeline)
 add_dependencies(dcquad_pipeline_test dcquad)  # the CLI tests run build/bin/dcquad
 dcquad_add_test(dcquad_stitching_miqp_test SOURCES stitching_miqp_test.cpp LIBS dcquad::core)
 dcquad_add_test(dcquad_fields_test SOURCES fields_test.cpp LIBS dcquad::core)
 dcquad_add_test(dcquad_template_test SOURCES template_test.cpp LIBS dcquad::core)
+dcquad_add_test(dcquad_frontal_test SOURCES frontal_test.cpp LIBS dcquad::pipeline)
+dcquad_add_test(dcquad_hex_test SOURCES hex_test.cpp LIBS dcquad::core)  # issue 11: core/hex
 if(DCQUAD_BUILD_SERVICE)
   dcquad_add_test(dcquad_service_test SOURCES service_test.cpp LIBS dcquad_server_lib dcquad::remote_client spdlog::spdlog)
   add_dependencies(dcquad_service_test dcquad)  # attach --html runs build/bin/dcquad
   dcquad_add_test(dcquad_reliability_test SOURCES reliability_test.cpp LIBS dcquad_server_lib dcquad::server_process dcquad::remote_client spdlog::spdlog)
   add_dependencies(dcquad_reliability_test dcquad-server)  # the SIGKILL test runs build/bin/dcquad-server
+  # issue 10: coordinator + worker processes of build/bin/dcquad-server on loopback
+  dcquad_add_test(dcquad_distributed_test SOURCES distributed_test.cpp LIBS dcquad_server_lib dcquad::server_process dcquad::remote_client)
+  add_dependencies(dcquad_distributed_test dcquad-server)
 endif()
+
+# deploy/k8s renders with kustomize (issue 10); skipped (code 77) when kubectl is absent.
+add_test(NAME dcquad_deploy_kustomize_test COMMAND bash ${PROJECT_SOURCE_DIR}/deploy/check_manifests.sh)
+set_tests_properties(dcquad_deploy_kustomize_test PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 
 # The HTML report in a real browser (issue 12): headless Debian chromium opens the report of a
 # fandisk job via the DevTools pipe (tests/html_report_test.py, Python standard library only).

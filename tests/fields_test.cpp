@@ -24,6 +24,19 @@ TEST(CrossField, PlaneIsConstantWithoutSingularities) {
   EXPECT_EQ(cf.total_index, 0.0);
 }
 
+// Regression: on a flat region that is not axis-aligned, acos of a round-off cosine gave tiny
+// dihedral angles that counted as reliable curvature and twisted the field away from the boundary.
+TEST(CrossField, TiltedPlaneIsAlignedToItsBoundary) {
+  IndexedMesh grid = testing::make_grid(12, 9, true);
+  const Eigen::Matrix3d rotation =
+      (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()) * Eigen::AngleAxisd(0.3, Vec3::UnitX())).toRotationMatrix();
+  for (auto& p : grid.points) p = rotation * p;
+  const CrossField cf = compute_cross_field(grid);
+  const Vec3 ex = rotation * Vec3::UnitX(), ey = rotation * Vec3::UnitY();
+  for (const auto& d : cf.direction) EXPECT_NEAR(alignment(d, ex, ey), 1.0, 1e-6);
+  EXPECT_TRUE(cf.singularities.empty());
+}
+
 TEST(CrossField, CubeIsEdgeAlignedWithEightQuarterSingularities) {
   const IndexedMesh cube = testing::make_cube(4, true);
   const CrossField cf = compute_cross_field(cube);  // the 90-degree edges are features

@@ -58,8 +58,15 @@ TEST_P(RealMesh, RemeshesToAWatertightConformingAllQuadMesh) {
   }
   std::size_t quads = 0;
   for (const auto& s : result.report.submeshes) {
-    EXPECT_EQ(s.method, "blossom");
-    EXPECT_EQ(s.cls, "misc");
+    // A template ran only for a submesh classified as a template shape; everything else is Blossom.
+    if (s.method.rfind("template-", 0) == 0) {
+      EXPECT_EQ(s.cls, "matched");
+      ASSERT_TRUE(s.tmpl.has_value());
+      EXPECT_EQ(s.method, "template-" + *s.tmpl);
+    } else {
+      EXPECT_EQ(s.method, "blossom");
+    }
+    EXPECT_EQ(s.cls == "matched", s.tmpl.has_value());
     quads += s.quads;
   }
   EXPECT_EQ(quads, result.mesh.num_faces());

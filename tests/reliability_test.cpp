@@ -231,7 +231,7 @@ server::ServerConfig test_config(const fs::path& spool) {
 remote::ConnectOptions connect_to(int port) {
   remote::ConnectOptions c;
   c.address = "127.0.0.1:" + std::to_string(port);
-  c.deadline = std::chrono::seconds(120);  // bounds every call of a broken test
+  c.deadline = testing::scaled_time(std::chrono::seconds(120));  // bounds every call of a broken test
   return c;
 }
 
@@ -372,6 +372,7 @@ using Child = server::ServerProcess;
 Child start_server_process(const fs::path& spool) {
   server::SpawnOptions options;
   options.quiet_stderr = true;
+  options.timeout = testing::scaled_time(std::chrono::seconds(30));
   return server::spawn_server(std::string(DCQUAD_BIN_DIR) + "/dcquad-server",
                               {"--listen", "127.0.0.1:0", "--spool", spool.string(), "--max-concurrent", "1",
                                "--threads-per-job", "1", "--log-level", "warn"},

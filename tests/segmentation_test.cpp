@@ -1,11 +1,21 @@
 // Segmentation and partition: sharp-feature regions, disc bisection, the curve network.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
 #include <set>
 
+#include "core/fields/size_field.h"
+#include "core/mesh/io.h"
 #include "core/mesh/mesh_types.h"
 #include "core/mesh/partition.h"
+#include "core/mesh/repair.h"
+#include "segmentation/classify.h"
 #include "segmentation/feature_segmentation.h"
+#include "segmentation/repeats.h"
+#include "segmentation/submesh_extract.h"
 #include "tests/test_util.h"
 
 namespace dcquad {
@@ -147,6 +157,464 @@ TEST(Partition, CylinderRimsAreClosedCurves) {
     EXPECT_EQ(c.vertices.size(), 17u);
   }
   EXPECT_EQ(p.submeshes[0].loops.size(), 2u);
+}
+
+// ---- CAD segmentation, classification, repeats, interfaces (issue 3, part A) ----------------
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A closed cylinder of radius 1 and height h: the open side (nu x nv) plus two caps, each a ring
+// at radius 0.5 and a fan to the centre.
+IndexedMesh make_capped_cylinder(int nu, int nv, double height) {
+  IndexedMesh m = testing::make_open_cylinder(nu, nv, height);
+  auto rim = [&](int i, int j) { return static_cast<std::uint32_t>(j * nu + (i % nu)); };
+  for (int cap = 0; cap < 2; ++cap) {
+    const double z = cap == 0 ? 0.0 : height;
+    const int j = cap == 0 ? 0 : nv;
+    const auto inner0 = static_cast<std::uint32_t>(m.points.size());
+    for (int i = 0; i < nu; ++i) m.points.emplace_back(0.5 * std::cos(2 * kPi * i / nu), 0.5 * std::sin(2 * kPi * i / nu), z);
+    const auto centre = static_cast<std::uint32_t>(m.points.size());
+    m.points.emplace_back(0, 0, z);
+    auto inner = [&](int i) { return inner0 + static_cast<std::uint32_t>(i % nu); };
+    for (int i = 0; i < nu; ++i) {
+      std::array<std::array<std::uint32_t, 3>, 3> tris{{{rim(i, j), rim(i + 1, j), inner(i + 1)},
+                                                         {rim(i, j), inner(i + 1), inner(i)},
+                                                         {centre, inner(i), inner(i + 1)}}};
+      for (auto t : tris) {
+        if (cap == 0) std::swap(t[1], t[2]);  // the bottom cap faces -z
+        m.add_face({t[0], t[1], t[2]});
+      }
+    }
+  }
+  return m;
+}
+
+// A plate [0,n]x[0,1]x[0,1] with n round holes of radius 0.25 (16 segments) through it, one per
+// unit cell; hole walls have `layers` rows of triangles.
+IndexedMesh make_plate_with_holes(int n, int layers) {
+  IndexedMesh m;
+  std::map<std::array<int, 3>, std::uint32_t> welded;  // (4x, 4y, layer) of square points
+  auto square_point = [&](int cell, int k, int layer) {
+    int ix = 0, iy = 0;
+    if (k < 4) { ix = k; iy = 0; }
+    else if (k < 8) { ix = 4; iy = k - 4; }
+    else if (k < 12) { ix = 4 - (k - 8); iy = 4; }
+    else { ix = 0; iy = 4 - (k - 12); }
+    const std::array<int, 3> key{4 * cell + ix, iy, layer};
+    const auto it = welded.find(key);
+    if (it != welded.end()) return it->second;
+    const auto id = static_cast<std::uint32_t>(m.points.size());
+    m.points.emplace_back(key[0] / 4.0, key[1] / 4.0, layer == 0 ? 0.0 : 1.0);
+    welded.emplace(key, id);
+    return id;
+  };
+  for (int c = 0; c < n; ++c) {
+    // Circle points: ring r (0 = bottom .. layers = top), angle of square point k.
+    const auto circle0 = static_cast<std::uint32_t>(m.points.size());
+    for (int r = 0; r <= layers; ++r)
+      for (int k = 0; k < 16; ++k) {
+        const double a = -0.75 * kPi + 2 * kPi * k / 16;
+        m.points.emplace_back(c + 0.5 + 0.25 * std::cos(a), 0.5 + 0.25 * std::sin(a), static_cast<double>(r) / layers);
+      }
+    auto circle = [&](int k, int r) { return circle0 + static_cast<std::uint32_t>(r * 16 + (k % 16)); };
+    for (int k = 0; k < 16; ++k) {
+      const int k1 = (k + 1) % 16;
+      for (int top = 0; top < 2; ++top) {
+        const int layer = top;
+        const std::uint32_t s0 = square_point(c, k, layer), s1 = square_point(c, k1, layer);
+        const std::uint32_t c0 = circle(k, top ? layers : 0), c1 = circle(k1, top ? layers : 0);
+        if (top) {
+          m.add_face({s0, s1, c1});
+          m.add_face({s0, c1, c0});
+        } else {
+          m.add_face({s0, c1, s1});
+          m.add_face({s0, c0, c1});
+        }
+      }
+      for (int r = layers; r > 0; --r) {  // hole wall, facing the hole's axis
+        m.add_face({circle(k, r), circle(k1, r), circle(k1, r - 1)});
+        m.add_face({circle(k, r), circle(k1, r - 1), circle(k, r - 1)});
+      }
+      const bool outer = k < 4 || (k >= 8 && k < 12) || (k >= 4 && k < 8 && c == n - 1) || (k >= 12 && c == 0);
+      if (outer) {
+        const std::uint32_t t0 = square_point(c, k, 1), t1 = square_point(c, k1, 1);
+        const std::uint32_t b0 = square_point(c, k, 0), b1 = square_point(c, k1, 0);
+        m.add_face({t1, t0, b0});
+        m.add_face({t1, b0, b1});
+      }
+    }
+  }
+  return m;
+}
+
+struct Analysis {
+  SegmentationResult segmentation;
+  Partition partition;
+  ClassificationResult classes;
+  RepeatResult repeats;
+};
+
+Analysis analyse(const TriMesh& mesh, const FeatureSegmentationOptions& options) {
+  Analysis a;
+  a.segmentation = segment_by_features(mesh, options);
+  a.partition = build_partition(mesh, a.segmentation.face_label);
+  a.classes = classify_submeshes(mesh, a.partition);
+  a.repeats = find_repeats(mesh, a.partition);
+  return a;
+}
+
+// Every face in exactly one submesh, the partition's lists agree with the labels.
+void expect_faces_partitioned(const TriMesh& mesh, const Partition& p) {
+  std::vector<int> seen(mesh.n_faces(), 0);
+  for (std::size_t s = 0; s < p.submeshes.size(); ++s)
+    for (auto f : p.submeshes[s].faces) {
+      ++seen[f];
+      EXPECT_EQ(p.face_label[f], static_cast<int>(s));
+    }
+  for (std::size_t f = 0; f < seen.size(); ++f) EXPECT_EQ(seen[f], 1) << "face " << f;
+}
+
+// Both sides of every interface see the same curves: the chain has a on its left and b on its
+// right edge by edge, and each submesh's loops use the curve in the matching direction.
+void expect_interfaces_consistent(const TriMesh& mesh, const Partition& p) {
+  const auto interfaces = build_interfaces(p);
+  std::set<std::uint32_t> listed;
+  for (const auto& face : interfaces) {
+    const int a = face.submeshes[0], b = face.submeshes[1];
+    ASSERT_LT(a, b);
+    ASSERT_EQ(face.chains.size(), face.curves.size());
+    for (std::size_t k = 0; k < face.curves.size(); ++k) {
+      listed.insert(face.curves[k]);
+      const auto& chain = face.chains[k];
+      ASSERT_GE(chain.size(), 2u);
+      EXPECT_EQ(face.ends[k][0], chain.front());
+      EXPECT_EQ(face.ends[k][1], chain.back());
+      for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
+        const auto h = mesh.find_halfedge(mesh.vertex_handle(static_cast<int>(chain[i])),
+                                          mesh.vertex_handle(static_cast<int>(chain[i + 1])));
+        ASSERT_TRUE(h.is_valid());
+        ASSERT_TRUE(mesh.face_handle(h).is_valid());
+        EXPECT_EQ(p.face_label[mesh.face_handle(h).idx()], a);
+        EXPECT_EQ(p.face_label[mesh.opposite_face_handle(h).idx()], b);
+      }
+      // a walks the curve with a on the left: forward iff the curve's left is a.
+      const bool a_is_left = p.curves[face.curves[k]].submeshes[0] == a;
+      int uses_a = 0, uses_b = 0;
+      for (const auto& loop : p.submeshes[a].loops)
+        for (const auto& u : loop)
+          if (u.curve == face.curves[k]) {
+            ++uses_a;
+            EXPECT_EQ(u.reversed, !a_is_left);
+          }
+      for (const auto& loop : p.submeshes[b].loops)
+        for (const auto& u : loop)
+          if (u.curve == face.curves[k]) {
+            ++uses_b;
+            EXPECT_EQ(u.reversed, a_is_left);
+          }
+      EXPECT_EQ(uses_a, 1);
+      EXPECT_EQ(uses_b, 1);
+    }
+  }
+  for (std::uint32_t c = 0; c < p.curves.size(); ++c)
+    if (p.curves[c].submeshes[1] != kOpenBoundary && p.curves[c].submeshes[0] != p.curves[c].submeshes[1]) {
+      EXPECT_EQ(listed.count(c), 1u) << "curve " << c << " is in no interface";
+    }
+}
+
+// Extracted submeshes keep their maps and their topology (loops = boundary loops).
+void expect_extraction_consistent(const TriMesh& mesh, const Partition& p) {
+  for (std::size_t s = 0; s < p.submeshes.size(); ++s) {
+    const ExtractedSubmesh sub = extract_submesh(mesh, p.submeshes[s].faces);
+    ASSERT_EQ(sub.mesh.n_faces(), p.submeshes[s].faces.size());
+    ASSERT_EQ(sub.mesh.n_vertices(), sub.vertex_to_parent.size());
+    for (auto f : sub.mesh.faces()) {
+      const auto parent = mesh.face_handle(static_cast<int>(sub.face_to_parent[f.idx()]));
+      EXPECT_EQ(p.face_label[parent.idx()], static_cast<int>(s));
+      std::vector<int> lv, pv;
+      for (auto v : sub.mesh.fv_range(f)) lv.push_back(static_cast<int>(sub.vertex_to_parent[v.idx()]));
+      for (auto v : mesh.fv_range(parent)) pv.push_back(v.idx());
+      EXPECT_EQ(lv, pv);  // same corners in the same order: the orientation is kept
+    }
+    std::size_t boundary_loops = 0;
+    std::vector<char> seen(sub.mesh.n_halfedges(), 0);
+    for (auto h : sub.mesh.halfedges()) {
+      if (!sub.mesh.is_boundary(h) || seen[h.idx()]) continue;
+      ++boundary_loops;
+      for (auto g = h; !seen[g.idx()]; g = sub.mesh.next_halfedge_handle(g)) seen[g.idx()] = 1;
+    }
+    EXPECT_EQ(boundary_loops, p.submeshes[s].loops.size()) << "submesh " << s;
+  }
+}
+
+TEST(Classify, CubeGivesSixRectanglesWithTheCubeCornersAndOneRepeatedGroup) {
+  const TriMesh mesh = to_trimesh(testing::make_cube(4, true));
+  const Analysis a = analyse(mesh, {});
+  ASSERT_EQ(a.partition.submeshes.size(), 6u);
+  EXPECT_EQ(a.classes.rectangles, 6u);
+  for (std::size_t s = 0; s < 6; ++s) {
+    const auto& shape = a.classes.submeshes[s];
+    ASSERT_EQ(shape.kind, TemplateKind::kRectangle);
+    ASSERT_EQ(shape.corners.size(), 4u);
+    ASSERT_EQ(shape.sides.size(), 4u);
+    EXPECT_EQ(*std::min_element(shape.corners.begin(), shape.corners.end()), shape.corners.front());
+    for (std::size_t i = 0; i < 4; ++i) {
+      const auto p = mesh.point(mesh.vertex_handle(static_cast<int>(shape.corners[i])));
+      for (int k = 0; k < 3; ++k) EXPECT_TRUE(p[k] == 0.0 || p[k] == 1.0);  // a cube corner
+      // Side i runs from corner i to corner i+1.
+      ASSERT_EQ(shape.sides[i].size(), 1u);
+      const auto& use = shape.sides[i].front();
+      const auto& vs = a.partition.curves[use.curve].vertices;
+      EXPECT_EQ(use.reversed ? vs.back() : vs.front(), shape.corners[i]);
+      EXPECT_EQ(use.reversed ? vs.front() : vs.back(), shape.corners[(i + 1) % 4]);
+    }
+    EXPECT_EQ(submesh_class(shape.kind, a.repeats.representative[s] >= 0), ReportClass::kMatched);
+  }
+  ASSERT_EQ(a.repeats.groups.size(), 1u);
+  EXPECT_EQ(a.repeats.groups[0].representative, 0);
+  EXPECT_EQ(a.repeats.groups[0].instances.size(), 5u);
+  for (const auto& inst : a.repeats.groups[0].instances) {
+    EXPECT_LT(inst.error, 1e-6);
+    EXPECT_NEAR(inst.rotation.determinant(), 1.0, 1e-9);
+  }
+  expect_faces_partitioned(mesh, a.partition);
+  expect_interfaces_consistent(mesh, a.partition);
+  expect_extraction_consistent(mesh, a.partition);
+}
+
+TEST(Classify, CappedCylinderIsOneOpenCylinderAndTwoDiscsWithKeepCylinders) {
+  const TriMesh mesh = to_trimesh(make_capped_cylinder(24, 4, 2.0));
+  FeatureSegmentationOptions options;
+  options.keep_cylinders = true;
+  const Analysis a = analyse(mesh, options);
+  ASSERT_EQ(a.partition.submeshes.size(), 3u);
+  EXPECT_EQ(a.classes.cylinders, 1u);
+  EXPECT_EQ(a.classes.discs, 2u);
+  for (std::size_t s = 0; s < 3; ++s) {
+    const auto& shape = a.classes.submeshes[s];
+    EXPECT_TRUE(shape.corners.empty());
+    if (shape.kind == TemplateKind::kCylinder) {
+      ASSERT_EQ(shape.sides.size(), 2u);
+      for (const auto& side : shape.sides) {
+        ASSERT_EQ(side.size(), 1u);
+        EXPECT_TRUE(a.partition.curves[side[0].curve].closed);
+      }
+    }
+  }
+  // The two caps are one repeated group (a rotation by pi maps one onto the other).
+  ASSERT_EQ(a.repeats.groups.size(), 1u);
+  EXPECT_EQ(a.repeats.groups[0].instances.size(), 1u);
+  expect_faces_partitioned(mesh, a.partition);
+  expect_interfaces_consistent(mesh, a.partition);
+  expect_extraction_consistent(mesh, a.partition);
+
+  // Without keep_cylinders (the pipeline default) every submesh is a disc.
+  const Analysis discs = analyse(mesh, {});
+  EXPECT_EQ(discs.classes.cylinders, 0u);
+  for (const auto& s : discs.partition.submeshes) EXPECT_EQ(s.loops.size(), 1u);
+}
+
+TEST(Repeats, PlateHoleWallsAreOneRepeatedGroupOfN) {
+  constexpr int kHoles = 4;
+  const TriMesh mesh = to_trimesh(make_plate_with_holes(kHoles, 2));
+  FeatureSegmentationOptions options;
+  options.keep_cylinders = true;
+  const Analysis a = analyse(mesh, options);
+  // The hole walls: cylinders whose points all lie at distance 0.25 from a hole axis.
+  std::vector<int> walls;
+  for (std::size_t s = 0; s < a.partition.submeshes.size(); ++s)
+    if (a.classes.submeshes[s].kind == TemplateKind::kCylinder) walls.push_back(static_cast<int>(s));
+  ASSERT_EQ(walls.size(), static_cast<std::size_t>(kHoles));
+  const RepeatGroup* group = nullptr;
+  for (const auto& g : a.repeats.groups)
+    if (g.representative == walls.front()) group = &g;
+  ASSERT_NE(group, nullptr);
+  ASSERT_EQ(group->instances.size(), static_cast<std::size_t>(kHoles - 1));
+  for (std::size_t i = 0; i < group->instances.size(); ++i) {
+    const auto& inst = group->instances[i];
+    EXPECT_EQ(inst.submesh, walls[i + 1]);
+    EXPECT_EQ(a.repeats.representative[static_cast<std::size_t>(inst.submesh)], walls.front());
+    EXPECT_LT(inst.error, 1e-3);
+    // Every wall vertex maps onto a representative vertex under the stored motion.
+    ASSERT_EQ(inst.vertices.size(), inst.matched.size());
+    for (std::size_t k = 0; k < inst.vertices.size(); ++k) {
+      const Vec3 x = to_eigen(mesh.point(mesh.vertex_handle(static_cast<int>(inst.vertices[k]))));
+      const Vec3 y = to_eigen(mesh.point(mesh.vertex_handle(static_cast<int>(inst.matched[k]))));
+      EXPECT_LT((inst.rotation * x + inst.translation - y).norm(), 1e-3);
+    }
+  }
+  for (const auto& g : a.repeats.groups)  // no other group holds a wall
+    if (&g != group) {
+      for (const auto& inst : g.instances)
+        EXPECT_NE(a.classes.submeshes[static_cast<std::size_t>(inst.submesh)].kind, TemplateKind::kCylinder);
+    }
+  expect_faces_partitioned(mesh, a.partition);
+  expect_interfaces_consistent(mesh, a.partition);
+  expect_extraction_consistent(mesh, a.partition);
+}
+
+TEST(Repeats, DifferentShapesAreNotGrouped) {
+  // Two cylinders of different heights side by side would pass no signature; here one mesh of a
+  // cylinder and its caps: the caps (discs) and the side (annulus) must never share a group.
+  const TriMesh mesh = to_trimesh(make_capped_cylinder(16, 3, 1.0));
+  FeatureSegmentationOptions options;
+  options.keep_cylinders = true;
+  const Analysis a = analyse(mesh, options);
+  for (const auto& g : a.repeats.groups)
+    for (const auto& inst : g.instances)
+      EXPECT_EQ(a.classes.submeshes[static_cast<std::size_t>(inst.submesh)].kind,
+                a.classes.submeshes[static_cast<std::size_t>(g.representative)].kind);
+}
+
+TEST(Segmentation, MergeListJoinsTheNamedSubmeshes) {
+  const TriMesh mesh = to_trimesh(testing::make_cube(3, true));
+  FeatureSegmentationOptions options;
+  const auto plain = segment_by_features(mesh, options);
+  ASSERT_EQ(plain.submesh_count, 6);
+  // Find two adjacent faces of the cube (share a curve) and merge them.
+  const Partition p = build_partition(mesh, plain.face_label);
+  const auto& c = p.curves.front();
+  options.merge_groups = {{c.submeshes[0], c.submeshes[1]}};
+  const auto merged = segment_by_features(mesh, options);
+  EXPECT_EQ(merged.submesh_count, 5);
+  // The faces of both named submeshes now share one label, the others keep theirs apart.
+  std::set<int> labels;
+  for (std::size_t f = 0; f < mesh.n_faces(); ++f)
+    if (plain.face_label[f] == c.submeshes[0] || plain.face_label[f] == c.submeshes[1]) labels.insert(merged.face_label[f]);
+  EXPECT_EQ(labels.size(), 1u);
+  options.merge_groups = {{0, 9}};
+  EXPECT_THROW(segment_by_features(mesh, options), Error);
+  // The same merge on the finished labels of the unmerged run.
+  const auto after = apply_merge_list(mesh, plain.face_label, {{c.submeshes[0], c.submeshes[1]}});
+  EXPECT_EQ(after.face_label, merged.face_label);
+  EXPECT_THROW(apply_merge_list(mesh, plain.face_label, {{0, 6}}), Error);
+}
+
+// A 12x12 grid with a V groove (depth 0.5, one vertex wide: 53 degree valley, 27 degree rims)
+// along x = 6 over the rows j in `rows`.
+TriMesh make_grooved_grid(const std::vector<int>& rows) {
+  IndexedMesh m = testing::make_grid(12, 12, true);
+  for (int j : rows) m.points[static_cast<std::size_t>(j * 13 + 6)].z() = -0.5;
+  return to_trimesh(m);
+}
+
+TEST(Segmentation, ShortFeatureGapIsClosed) {
+  // Groove from the bottom edge to row 4 and from row 7 to the top edge: a gap of two rows.
+  const TriMesh mesh = make_grooved_grid({0, 1, 2, 3, 4, 7, 8, 9, 10, 11, 12});
+  FeatureSegmentationOptions options;
+  options.max_gap_edges = 0;
+  const auto open = segment_by_features(mesh, options);
+  EXPECT_EQ(open.gaps_closed, 0u);
+  EXPECT_EQ(open.dangling_spurs, 2u);
+  EXPECT_EQ(open.feature_regions, 1u);  // the faces still connect through the gap
+  options.max_gap_edges = 4;
+  const auto closed = segment_by_features(mesh, options);
+  EXPECT_EQ(closed.gaps_closed, 1u);
+  EXPECT_EQ(closed.dangling_spurs, 0u);
+  EXPECT_EQ(closed.feature_regions, 2u);  // the closed line cuts the grid in two
+  const Partition p = build_partition(mesh, closed.face_label);
+  expect_interfaces_consistent(mesh, p);
+}
+
+TEST(Segmentation, DanglingSpurStaysInsideItsRegion) {
+  // Groove from the bottom edge to the centre: its end is far from everything.
+  const TriMesh mesh = make_grooved_grid({0, 1, 2, 3, 4, 5, 6});
+  const auto seg = segment_by_features(mesh);
+  EXPECT_EQ(seg.gaps_closed, 0u);
+  EXPECT_EQ(seg.dangling_spurs, 1u);
+  EXPECT_EQ(seg.submesh_count, 1);
+  std::size_t internal = 0;
+  for (auto e : mesh.edges()) internal += seg.sharp_edge[e.idx()] && !mesh.is_boundary(e);
+  EXPECT_GT(internal, 0u);  // the spur's sharp edges are there, inside the one region
+  const Partition p = build_partition(mesh, seg.face_label);
+  ASSERT_EQ(p.submeshes.size(), 1u);
+  EXPECT_EQ(p.submeshes[0].loops.size(), 1u);
+  for (const auto& c : p.curves) EXPECT_EQ(c.submeshes[1], kOpenBoundary);  // no curve along the spur
+}
+
+// Regions are bounded exactly by feature curves: on fandisk (CAD, creases), with caps that never
+// bisect, an edge between two submeshes is always a feature edge, and a feature edge inside a
+// submesh only occurs on a dangling spur.
+TEST(Segmentation, FandiskRegionsAreBoundedExactlyByFeatureCurves) {
+  if (!testing::mesh_exists("fandisk.off")) GTEST_SKIP() << "fandisk.off not present";
+  const RepairResult repaired = repair_mesh(read_mesh(testing::mesh_path("fandisk.off")));
+  const TriMesh mesh = to_trimesh(repaired.mesh);
+  FeatureSegmentationOptions options;
+  options.max_submesh_faces = mesh.n_faces();
+  const auto seg = segment_by_features(mesh, options);
+  ASSERT_EQ(seg.bisections, 0u);
+  ASSERT_EQ(seg.sharp_edge.size(), mesh.n_edges());
+  std::size_t internal_feature_edges = 0;
+  for (auto e : mesh.edges()) {
+    if (mesh.is_boundary(e)) continue;
+    const int a = seg.face_label[mesh.face_handle(mesh.halfedge_handle(e, 0)).idx()];
+    const int b = seg.face_label[mesh.face_handle(mesh.halfedge_handle(e, 1)).idx()];
+    if (a != b) {
+      EXPECT_TRUE(seg.sharp_edge[e.idx()]) << "edge " << e.idx() << " separates " << a << "|" << b;
+    }
+    if (a == b && seg.sharp_edge[e.idx()]) ++internal_feature_edges;
+  }
+  if (seg.dangling_spurs == 0) {
+    EXPECT_EQ(internal_feature_edges, 0u);
+  }
+  EXPECT_GE(seg.submesh_count, 10);  // fandisk has more than ten smooth patches
+  const Partition p = build_partition(mesh, seg.face_label);
+  for (const auto& c : p.curves) EXPECT_TRUE(c.feature);
+  expect_faces_partitioned(mesh, p);
+  expect_interfaces_consistent(mesh, p);
+}
+
+// Every shared mesh: segmentation as the pipeline sets it up (caps from the size field), with
+// annuli kept; every submesh is a disc or an annulus within the caps; classification and the
+// repeat search run; faces are partitioned and interfaces agree.
+TEST(Segmentation, EverySharedMeshGivesDiscsOrAnnuliWithinTheCaps) {
+  const std::string dir = DCQUAD_MESH_DIR;
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string ext = entry.path().extension().string();
+    if (ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".STL") files.push_back(entry.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_FALSE(files.empty());
+  std::size_t segmented = 0;
+  for (const auto& file : files) {
+    SCOPED_TRACE(file);
+    RepairResult repaired;
+    try {
+      repaired = repair_mesh(read_mesh(file));
+    } catch (const Error& e) {  // the input policy refuses it (e.g. non-manifold): not segmented
+      ASSERT_TRUE(e.kind() == ErrorKind::kTopology || e.kind() == ErrorKind::kInvalidInput) << e.what();
+      std::cout << "[ refused  ] " << file << ": " << e.what() << "\n";
+      continue;
+    }
+    ++segmented;
+    const TriMesh mesh = to_trimesh(repaired.mesh);
+    const SizeField size = compute_size_field(repaired.mesh);
+    const double h = size.edge_length;
+    FeatureSegmentationOptions options;
+    options.min_region_area = 0.5 * h * h;
+    options.max_submesh_area = 2500 * h * h;
+    options.keep_cylinders = true;
+    const auto seg = segment_by_features(mesh, options);
+    const Partition p = build_partition(mesh, seg.face_label);
+    for (std::size_t s = 0; s < p.submeshes.size(); ++s) {
+      const auto& info = p.submeshes[s];
+      const bool disc = info.loops.size() == 1 && info.euler_characteristic == 1;
+      const bool annulus = info.loops.size() == 2 && info.euler_characteristic == 0;
+      EXPECT_TRUE(disc || annulus) << "submesh " << s << ": " << info.loops.size() << " loops, chi " << info.euler_characteristic;
+      if (info.faces.size() > 1) {
+        EXPECT_LE(info.faces.size(), options.max_submesh_faces);
+        EXPECT_LE(info.area, *options.max_submesh_area * (1 + 1e-9));
+      }
+    }
+    const auto classes = classify_submeshes(mesh, p);
+    EXPECT_EQ(classes.rectangles + classes.discs + classes.cylinders + classes.unmatched, p.submeshes.size());
+    const auto repeats = find_repeats(mesh, p);
+    for (const auto& g : repeats.groups)
+      for (const auto& inst : g.instances) EXPECT_LE(inst.error, RepeatOptions{}.max_alignment_error);
+    expect_faces_partitioned(mesh, p);
+  }
+  EXPECT_GT(segmented, files.size() / 2);
 }
 
 }  // namespace

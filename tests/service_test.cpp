@@ -60,7 +60,7 @@ server::ServerConfig test_config(const fs::path& spool) {
 remote::ConnectOptions connect_to(const server::RunningServer& s) {
   remote::ConnectOptions c;
   c.address = "127.0.0.1:" + std::to_string(s.port());
-  c.deadline = std::chrono::seconds(60);  // bounds every call of a broken test
+  c.deadline = testing::scaled_time(std::chrono::seconds(60));  // bounds every call of a broken test
   return c;
 }
 
@@ -176,7 +176,7 @@ TEST_F(ServiceTest, BadInputsGetTheRightStatusAndTheServerKeepsServing) {
   // A raw upload: spec, `chunks` bytes of the payload, optionally the end marker.
   auto raw_upload = [&](const std::string& sha, std::size_t bytes_sent, bool send_end) {
     grpc::ClientContext context;
-    context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
+    context.set_deadline(std::chrono::system_clock::now() + testing::scaled_time(std::chrono::seconds(30)));
     v1::JobId id;
     auto writer = stub->Submit(&context, &id);
     v1::UploadRequest m;
@@ -284,7 +284,7 @@ remote::JobRequest long_job() {
 
 // Waits (bounded) until the job reports one of the given stages.
 void wait_for_stage(RemoteClient& client, const std::string& id, const std::vector<std::string>& stages) {
-  const auto until = Clock::now() + std::chrono::seconds(30);
+  const auto until = Clock::now() + testing::scaled_time(std::chrono::seconds(30));
   while (Clock::now() < until) {
     for (const auto& j : client.list())
       if (j.id == id && std::find(stages.begin(), stages.end(), j.stage) != stages.end()) return;
@@ -300,7 +300,7 @@ TEST_F(ServiceTest, CancelStopsARunningJobPromptly) {
   const auto t0 = Clock::now();
   EXPECT_EQ(client_->cancel(id), "cancelled");
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  EXPECT_LT(seconds, 2.0);
+  EXPECT_LT(seconds, testing::scaled_seconds(2.0));
   const remote::JobEvent last = client_->watch(id);
   EXPECT_EQ(last.stage, "cancelled");
   EXPECT_EQ(last.error_kind, "cancelled");
@@ -310,7 +310,8 @@ TEST_F(ServiceTest, CancelStopsARunningJobPromptly) {
 TEST_F(ServiceTest, JobTimeoutStopsItPromptly) {
   start();
   remote::JobRequest job = long_job();
-  job.timeout_seconds = 0.5;  // amo at 60K quads runs several seconds on one thread
+  job.timeout_seconds = 0.5;  // amo at 60K quads runs several seconds on one thread (not scaled: slower
+                              // builds exceed it sooner)
   const auto t0 = Clock::now();
   const std::string id = client_->submit(job);
   const remote::JobEvent last = client_->watch(id);
@@ -318,18 +319,18 @@ TEST_F(ServiceTest, JobTimeoutStopsItPromptly) {
   EXPECT_EQ(last.stage, "cancelled");
   EXPECT_EQ(last.error_kind, "deadline_exceeded");
   EXPECT_GE(seconds, 0.5);
-  EXPECT_LT(seconds, 0.5 + 2.0);
+  EXPECT_LT(seconds, 0.5 + testing::scaled_seconds(2.0));
 }
 
 TEST_F(ServiceTest, CallDeadlineEndsTheCallNotTheJob) {
   start();
   const std::string id = client_->submit(long_job());
   remote::ConnectOptions impatient = connect_to(*server_);
-  impatient.deadline = std::chrono::milliseconds(300);
+  impatient.deadline = std::chrono::milliseconds(300);  // must be exceeded: not scaled
   RemoteClient watcher(impatient);
   const auto t0 = Clock::now();
   expect_code([&] { watcher.watch(id); }, grpc::StatusCode::DEADLINE_EXCEEDED);
-  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 2.0);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), testing::scaled_seconds(2.0));
   const auto jobs = client_->list();
   ASSERT_EQ(jobs.size(), 1u);
   EXPECT_NE(jobs[0].stage, "cancelled");
@@ -431,7 +432,7 @@ TEST_F(ServiceTest, TlsWithATestCertificate) {
   // A plaintext client cannot talk to the TLS port.
   remote::ConnectOptions plain = connect_to(*server_);
   plain.token = "tls-token";
-  plain.deadline = std::chrono::seconds(3);
+  plain.deadline = testing::scaled_time(std::chrono::seconds(3));
   RemoteClient insecure(plain);
   EXPECT_THROW(insecure.list(), RemoteError);
   std::error_code ec;

@@ -145,14 +145,14 @@ std::vector<CurveStart> rectangle_curves(const IndexedMesh& m, const std::array<
 
 TemplateSpec rectangle_spec(const BoundarySamplingResult& s) {
   TemplateSpec spec;
-  spec.kind = TemplateKind::kRectangle;
+  spec.kind = QuadTemplate::kRectangle;
   spec.corners = s.curve_first_sample;
   return spec;
 }
 
 TEST(TemplateStrips, RectangleDiscAndCylinderStrips) {
   TemplateSpec rect;
-  rect.kind = TemplateKind::kRectangle;
+  rect.kind = QuadTemplate::kRectangle;
   const auto r = template_strips(rect, {{3, 2, 3, 2}});
   EXPECT_EQ(r.n_strips, 2u);
   ASSERT_EQ(r.sides.size(), 1u);
@@ -164,7 +164,7 @@ TEST(TemplateStrips, RectangleDiscAndCylinderStrips) {
   EXPECT_THROW(template_strips(rect, {{3, 2, 4, 2}}), Error);
 
   TemplateSpec disc;
-  disc.kind = TemplateKind::kDisc;
+  disc.kind = QuadTemplate::kDisc;
   const auto d = template_strips(disc, {{7}});
   EXPECT_EQ(d.n_strips, 3u);
   ASSERT_EQ(d.sigma.size(), 3u);
@@ -176,7 +176,7 @@ TEST(TemplateStrips, RectangleDiscAndCylinderStrips) {
   EXPECT_THROW(template_strips(disc, {{1}}), Error);
 
   TemplateSpec cyl;
-  cyl.kind = TemplateKind::kOpenCylinder;
+  cyl.kind = QuadTemplate::kOpenCylinder;
   const auto c = template_strips(cyl, {{5}, {5}});
   EXPECT_EQ(c.n_strips, 2u);
   EXPECT_EQ(c.sides[0][0][0].strip, c.sides[1][0][0].strip);
@@ -321,7 +321,7 @@ TEST(TemplateQuad, DiscCapHasFourValenceThreeVertices) {
       SharedIds ids;
       const auto s = sample(m, {{vertex_near(m, Vec3(1, 0, 0)), gaps}}, ids, 2 * kPi / (2 * gaps));
       TemplateSpec spec;
-      spec.kind = TemplateKind::kDisc;
+      spec.kind = QuadTemplate::kDisc;
       const SubmeshQuads q = quadrangulate_template(s.task, spec);
       EXPECT_EQ(q.method, "template-disc");
       expect_boundary_is_task(q, s.task);
@@ -354,7 +354,7 @@ TEST(TemplateQuad, OpenCylinderWallIsARingGrid) {
     // Loop 0 at z = 0 (starts at angle 0), loop 1 at the top, starting elsewhere (a twist to undo).
     const auto s = sample(m, {{vertex_near(m, Vec3(1, 0, 0)), gaps}, {vertex_near(m, Vec3(0, 1, height)), gaps}}, ids, edge);
     TemplateSpec spec;
-    spec.kind = TemplateKind::kOpenCylinder;
+    spec.kind = QuadTemplate::kOpenCylinder;
     const SubmeshQuads q = quadrangulate_template(s.task, spec);
     EXPECT_EQ(q.method, "template-cylinder");
     expect_boundary_is_task(q, s.task);
@@ -380,7 +380,7 @@ TEST(TemplateQuad, OpenCylinderHeightOption) {
   SharedIds ids;
   const auto s = sample(m, {{0, 5}, {24 * 4, 5}}, ids, 0.5);
   TemplateSpec spec;
-  spec.kind = TemplateKind::kOpenCylinder;
+  spec.kind = QuadTemplate::kOpenCylinder;
   TemplateOptions options;
   options.cylinder_height = 3;
   EXPECT_EQ(quadrangulate_template(s.task, spec, options).quads.size(), 3u * 10);
@@ -414,7 +414,7 @@ TEST(TemplateQuad, ValidityCheckRefusesBadSpecs) {
   }
   // Wrong template kinds: a disc is no annulus; a rectangle needs 4 corners.
   TemplateSpec cyl;
-  cyl.kind = TemplateKind::kOpenCylinder;
+  cyl.kind = QuadTemplate::kOpenCylinder;
   EXPECT_THROW(quadrangulate_template(s.task, cyl), Error);
   TemplateSpec three = rectangle_spec(s);
   three.corners[0].pop_back();
@@ -453,7 +453,7 @@ TEST(Transfer, CountMismatchNamesTheLoop) {
   const IndexedMesh m = testing::make_open_cylinder(24, 6, 1.0);
   SharedIds ids;
   TemplateSpec spec;
-  spec.kind = TemplateKind::kOpenCylinder;
+  spec.kind = QuadTemplate::kOpenCylinder;
   const auto rep = sample(m, {{0, 6}, {24 * 6, 6}}, ids, 0.5);
   const SubmeshQuads rep_quads = quadrangulate_template(rep.task, spec);
   RigidTransform shift;
@@ -483,7 +483,7 @@ TEST(TemplateQuad, BothMapWeightsGiveTheTemplate) {
   SharedIds ids;
   const auto s = sample(m, {{vertex_near(m, Vec3(1, 0, 0)), 10}}, ids, 0.3);
   TemplateSpec spec;
-  spec.kind = TemplateKind::kDisc;
+  spec.kind = QuadTemplate::kDisc;
   TemplateOptions lu;
   lu.map_weights = TemplateMapWeights::kMeanValue;
   lu.disc_ring_depth = 2;
@@ -504,7 +504,7 @@ TEST(TemplateQuad, DeterministicForTheSameTask) {
   SharedIds ids;
   const auto s = sample(m, {{vertex_near(m, Vec3(1, 0, 0)), 10}}, ids, 0.3);
   TemplateSpec spec;
-  spec.kind = TemplateKind::kDisc;
+  spec.kind = QuadTemplate::kDisc;
   const SubmeshQuads a = quadrangulate_template(s.task, spec), b = quadrangulate_template(s.task, spec);
   EXPECT_EQ(a.quads, b.quads);
   EXPECT_EQ(a.points, b.points);

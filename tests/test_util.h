@@ -1,9 +1,18 @@
 #pragma once
 // Small procedural shapes and helpers shared by the tests.
 
+#include <chrono>
 #include <string>
 
 #include "core/mesh/indexed_mesh.h"
+
+// Which sanitizer instruments this test binary: GCC defines __SANITIZE_THREAD__ /
+// __SANITIZE_ADDRESS__, clang answers __has_feature(thread_sanitizer / address_sanitizer).
+#if defined(__has_feature)
+#define DCQUAD_TEST_HAS_FEATURE(x) __has_feature(x)
+#else
+#define DCQUAD_TEST_HAS_FEATURE(x) 0
+#endif
 
 namespace dcquad::testing {
 
@@ -20,5 +29,28 @@ IndexedMesh make_cube(int n, bool triangles = false);
 IndexedMesh make_icosphere(int level);
 // An open cylinder (no caps) of radius 1, height h: nu segments around, nv along, triangles.
 IndexedMesh make_open_cylinder(int nu, int nv, double height);
+
+// ---- time budgets under sanitizers ----------------------------------------------------------
+// How many times slower this binary runs than a plain build: ThreadSanitizer 10 (its documented
+// slowdown is 5-15x), AddressSanitizer 3 (~2x documented), otherwise 1. Every time budget a test
+// sets for itself (call deadlines, bounded waits for a server, a stage or a port, "promptly" upper
+// bounds) goes through scaled_time(), so a sanitizer build fails on a report, never on the clock. A budget the
+// test must see EXCEEDED (a job timeout, a short call deadline) is NOT scaled: a slower build only
+// exceeds it sooner, so the test still proves the same thing.
+#if defined(__SANITIZE_THREAD__) || DCQUAD_TEST_HAS_FEATURE(thread_sanitizer)
+inline constexpr int kSanitizerSlowdown = 10;
+#elif defined(__SANITIZE_ADDRESS__) || DCQUAD_TEST_HAS_FEATURE(address_sanitizer)
+inline constexpr int kSanitizerSlowdown = 3;
+#else
+inline constexpr int kSanitizerSlowdown = 1;
+#endif
+
+// `budget` times kSanitizerSlowdown, in the same duration type.
+template <class Rep, class Period>
+constexpr std::chrono::duration<Rep, Period> scaled_time(std::chrono::duration<Rep, Period> budget) {
+  return budget * kSanitizerSlowdown;
+}
+// The same for a budget in seconds.
+constexpr double scaled_seconds(double seconds) { return seconds * kSanitizerSlowdown; }
 
 }  // namespace dcquad::testing

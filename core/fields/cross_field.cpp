@@ -81,8 +81,12 @@ CrossField compute_cross_field(const IndexedMesh& mesh, const std::vector<std::a
       const double ag = fr.angle(g, d);
       duals.push_back({f, g, std::polar(1.0, 4 * (ag - af))});
       // Signed dihedral angle times length: the discrete shape operator along this edge.
-      const double sign = fr.normal[f].cross(fr.normal[g]).dot(d) >= 0 ? 1.0 : -1.0;
-      const double beta = sign * std::acos(c) * d.norm();
+      // atan2 of the cross and dot products: exact near 0, where acos(1 - eps) would turn round-off
+      // on a flat (not axis-aligned) region into a spurious, 'reliable' curvature direction.
+      const Vec3 nxn = fr.normal[f].cross(fr.normal[g]);
+      const double sign = nxn.dot(d) >= 0 ? 1.0 : -1.0;
+      const double angle = std::atan2(nxn.norm(), fr.normal[f].dot(fr.normal[g]));
+      const double beta = angle < 1e-9 ? 0.0 : sign * angle * d.norm();
       curvature[f] += beta * std::polar(1.0, 2 * af);
       curvature[g] += beta * std::polar(1.0, 2 * ag);
       curvature_abs[f] += std::abs(beta);

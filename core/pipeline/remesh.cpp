@@ -19,6 +19,8 @@
 #include "core/mesh/partition.h"
 #include "core/stitching/curve_sampling.h"
 #include "core/stitching/stitching.h"
+#include "core/quad/template_quad.h"
+#include "segmentation/classify.h"
 #include "segmentation/feature_segmentation.h"
 
 namespace dcquad {
@@ -82,6 +84,49 @@ CurveNetwork discretise_curves(const TriMesh& mesh, const Partition& partition, 
     }
   }
   return net;
+}
+
+// A template result must be a patch whose only open edges are the task's boundary (2 per sample
+// gap, between shared points) and that stays within the task's deviation from the surface.
+// \throw Error(kInternal) naming what is wrong (the caller falls back to the general path).
+void check_template_result(const SubmeshQuads& q, const SubmeshTask& task) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+  for (const auto& f : q.quads)
+    for (int k = 0; k < 4; ++k) {
+      const std::uint32_t a = f[k], b = f[(k + 1) % 4];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  std::size_t open = 0, expected = 0;
+  for (const auto& [edge, n] : uses) {
+    if (n > 2) throw Error(ErrorKind::kInternal, "template result has a non-manifold edge");
+    if (n == 1) {
+      ++open;
+      if (q.global_id[edge.first] < 0 || q.global_id[edge.second] < 0)
+        throw Error(ErrorKind::kInternal, "template result has an open edge inside the submesh (a crack)");
+    }
+  }
+  for (const auto& loop : task.loops) expected += 2 * loop.size();
+  if (open != expected)
+    throw Error(ErrorKind::kInternal, "template result has " + std::to_string(open) + " open edges, the boundary " +
+                                          std::to_string(expected));
+  // Within the allowed deviation: every quad's centre and edge midpoints close to the input surface
+  // (a template's quads are as large as its side counts make them, whatever the curvature inside).
+  if (task.max_deviation > 0) {
+    const TriangleBVH surface(task.surface);
+    for (std::size_t f = 0; f < q.quads.size(); ++f) {
+      const auto& quad = q.quads[f];
+      Vec3 centre = Vec3::Zero();
+      for (int k = 0; k < 4; ++k) centre += 0.25 * q.points[quad[k]];
+      double worst = (surface.closest_point(centre).point - centre).norm();
+      for (int k = 0; k < 4; ++k) {
+        const Vec3 mid = 0.5 * (q.points[quad[k]] + q.points[quad[(k + 1) % 4]]);
+        worst = std::max(worst, (surface.closest_point(mid).point - mid).norm());
+      }
+      if (worst > task.max_deviation)
+        throw Error(ErrorKind::kInternal, "template quad " + std::to_string(f) + " lies " + std::to_string(worst) +
+                                              " from the surface (allowed " + std::to_string(task.max_deviation) + ")");
+    }
+  }
 }
 
 // The self-contained task of one submesh: its triangles in local ids and its boundary samples.
@@ -223,12 +268,39 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     const int cap = std::max(1, static_cast<int>(c.vertices.size()));
     stitch_input.min_segments.push_back(min_segments_within(curve_polyline(mesh, c), options.max_deviation * diagonal, cap));
   }
-  for (const auto& s : partition.submeshes)
-    for (const auto& loop : s.loops) {
+  // Classification (sec. 3.1): a rectangle whose 4 sides are single curves is matched to the
+  // one-quad template, so its opposite curves get equal counts (eq. 5); a disc needs only an even
+  // loop of at least 4 edges, which every-curve-even stitching already gives.
+  std::vector<SubmeshShape> shapes(partition.submeshes.size());
+  if (options.templates == TemplateMode::kOn) {
+    ClassifyOptions classify_options;
+    classify_options.corner_angle_deg = options.corner_angle_deg;
+    shapes = classify_submeshes(mesh, partition, classify_options).submeshes;
+  }
+  auto rectangle_curves = [&](std::size_t s) -> std::optional<std::array<std::uint32_t, 4>> {
+    const SubmeshShape& shape = shapes[s];
+    if (shape.kind != TemplateKind::kRectangle || shape.sides.size() != 4) return std::nullopt;
+    std::array<std::uint32_t, 4> c{};
+    for (std::size_t k = 0; k < 4; ++k) {
+      if (shape.sides[k].size() != 1) return std::nullopt;
+      c[k] = shape.sides[k][0].curve;
+    }
+    return c;
+  };
+  for (std::size_t s = 0; s < partition.submeshes.size(); ++s) {
+    StitchingSubmesh sub;
+    for (const auto& loop : partition.submeshes[s].loops) {
       StitchingLoop l;
       for (const auto& use : loop) l.curves.push_back(use.curve);
-      stitch_input.loops.push_back(std::move(l));
+      sub.loops.push_back(std::move(l));
     }
+    if (const auto c = rectangle_curves(s)) {
+      sub.kind = SubmeshClass::kMatched;
+      sub.n_strips = 2;
+      sub.matched_curves = {{(*c)[0], {{0, 1}}}, {(*c)[1], {{1, 1}}}, {(*c)[2], {{0, 1}}}, {(*c)[3], {{1, 1}}}};
+    }
+    stitch_input.submeshes.push_back(std::move(sub));
+  }
   const StitchingResult stitching = solve_stitching(stitch_input);
   report.stitching = {stitching.solver, stitching.n_integer_vars, stitching.objective, stitching.solve_ms,
                       stitching.demoted.size()};
@@ -249,10 +321,34 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       tasks.back().max_deviation = options.max_deviation * diagonal;
     }
   }
+  // The template of each matched submesh: its corners as sample indices of its loop (a side
+  // starts where its first curve starts; every curve contributes kappa / 2 samples).
+  std::vector<std::optional<TemplateSpec>> specs(n_sub);
+  std::vector<std::string> demoted_reason(n_sub);
+  for (const auto& d : stitching.demoted) demoted_reason[d.submesh] = d.reason;
+  for (std::size_t s = 0; s < n_sub && options.templates == TemplateMode::kOn; ++s) {
+    const auto& loop = partition.submeshes[s].loops[0];
+    if (shapes[s].kind == TemplateKind::kDisc && tasks[s].loops[0].size() >= 2) {
+      specs[s] = TemplateSpec{QuadTemplate::kDisc, {{}}};
+    } else if (rectangle_curves(s) && demoted_reason[s].empty()) {
+      std::vector<std::uint32_t> start(loop.size(), 0);
+      for (std::size_t j = 1; j < loop.size(); ++j)
+        start[j] = start[j - 1] + static_cast<std::uint32_t>(stitching.kappa[loop[j - 1].curve] / 2);
+      std::vector<std::uint32_t> corners;
+      for (const auto& side : shapes[s].sides)
+        for (std::size_t j = 0; j < loop.size(); ++j)
+          if (loop[j].curve == side[0].curve && loop[j].reversed == side[0].reversed) corners.push_back(start[j]);
+      std::sort(corners.begin(), corners.end());
+      if (corners.size() == 4) specs[s] = TemplateSpec{QuadTemplate::kRectangle, {corners}};
+    }
+  }
   std::vector<SubmeshQuads> parts(n_sub);
   std::vector<std::string> errors(n_sub);
   report.submeshes.resize(n_sub);
   std::atomic<std::size_t> done{0};
+  const auto run_task = [&options](const SubmeshTask& task, const SubmeshQuadOptions& quad) {
+    return options.submesh_executor ? options.submesh_executor(task, quad) : quadrangulate_submesh(task, quad);
+  };
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_sub, 1), [&](const tbb::blocked_range<std::size_t>& range) {
       for (std::size_t s = range.begin(); s != range.end(); ++s) {
@@ -261,20 +357,42 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
         SubmeshReport& sr = report.submeshes[s];
         sr.id = static_cast<int>(s);
         sr.faces = partition.submeshes[s].faces.size();
-        try {
-          parts[s] = quadrangulate_submesh(tasks[s], options.quad);
-        } catch (const Error& first) {
-          // Fallback: the same method with twice the remeshing rounds; reported per submesh.
-          sr.fallback = std::string("blossom retried with more remeshing rounds: ") + first.what();
-          SubmeshQuadOptions retry = options.quad;
-          retry.remesh_iterations *= 2;
+        if (shapes[s].kind != TemplateKind::kNone) {
+          sr.tmpl = template_kind_name(shapes[s].kind);
+          sr.cls = "matched";
+        }
+        if (!demoted_reason[s].empty()) sr.fallback = "template demoted by the stitching: " + demoted_reason[s];
+        auto general_path = [&] {
           try {
-            parts[s] = quadrangulate_submesh(tasks[s], retry);
-          } catch (const Error& second) {
-            errors[s] = second.what();
+            parts[s] = run_task(tasks[s], options.quad);
+          } catch (const Error& first) {
+            // Fallback: the same method with twice the remeshing rounds; reported per submesh.
+            sr.fallback = (sr.fallback ? *sr.fallback + "; " : std::string()) +
+                          "blossom retried with more remeshing rounds: " + first.what();
+            SubmeshQuadOptions retry = options.quad;
+            retry.remesh_iterations *= 2;
+            try {
+              parts[s] = run_task(tasks[s], retry);
+            } catch (const Error& second) {
+              errors[s] = second.what();
+            }
+          }
+        };
+        if (!specs[s]) {
+          general_path();
+        } else {
+          try {
+            parts[s] = quadrangulate_template(tasks[s], *specs[s]);
+            check_template_result(parts[s], tasks[s]);
+          } catch (const Error& e) {
+            sr.fallback = std::string("template refused, general path: ") + e.what();
+            general_path();
           }
         }
         sr.method = parts[s].method;
+        sr.placement = parts[s].placement;  // a frontal placement that fell back says why
+        if (parts[s].placement_fallback)
+          sr.fallback = sr.fallback ? *sr.fallback + "; " + *parts[s].placement_fallback : *parts[s].placement_fallback;
         sr.quads = parts[s].quads.size();
         sr.coarse_triangles = parts[s].coarse_triangles;
         sr.matched_pairs = parts[s].matched_pairs;

@@ -6,6 +6,7 @@
 // Thread-safety: re-entrant; runs its own tbb::task_arena of `threads` workers.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +22,17 @@
 
 namespace dcquad {
 
+// Runs one submesh task: a pure function of its arguments (the default is quadrangulate_submesh
+// in the pipeline's TBB pool; dcquad-server's coordinator sends tasks to remote workers). It must
+// return exactly what quadrangulate_submesh returns, and throw Error as it does; it is called
+// concurrently from the pool's threads.
+using SubmeshExecutor = std::function<SubmeshQuads(const SubmeshTask&, const SubmeshQuadOptions&)>;
+
+// Matched submeshes (sec. 3.4): remeshed as subdivided quad templates (core/quad/template_quad.h)
+// when the classification (segmentation/classify.h) finds a rectangle or a disc, or all by the
+// general path.
+enum class TemplateMode { kOff, kOn };
+
 struct RemeshOptions {
   std::optional<std::size_t> target_quads;       // output quads wanted; unset: from the input size
   std::optional<unsigned> threads;               // worker threads; unset: all hardware threads
@@ -33,9 +45,11 @@ struct RemeshOptions {
   double max_deviation = 0.005;                  // allowed surface deviation, x bounding-box diagonal
   RepairOptions repair;                          // input validation policy
   SubmeshQuadOptions quad;                       // per-submesh quadrangulation
+  TemplateMode templates = TemplateMode::kOn;    // template path for matched submeshes
   SmoothOptions smooth;                          // global smoothing
   bool compute_quality = true;                   // fill report.quality (with Hausdorff)
   QualityOptions quality;                        // quality sampling
+  SubmeshExecutor submesh_executor;              // runs each submesh task; unset: locally
 };
 
 struct RemeshResult {

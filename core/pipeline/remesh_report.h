@@ -20,6 +20,7 @@ struct SubmeshReport {
   std::string cls = "misc";             // matched | repeated | misc
   std::optional<std::string> tmpl;      // rectangle | disc | cylinder
   std::string method = "blossom";       // template | wave | blossom | transfer
+  std::string placement = "isotropic";  // blossom's coarse points: linf (frontal) | isotropic
   std::optional<std::string> fallback;  // why the first method was abandoned
   std::size_t quads = 0;
   double ms = 0;

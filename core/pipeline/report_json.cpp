@@ -26,6 +26,7 @@ nlohmann::json report_to_json(const RemeshReport& r) {
                     {"class", s.cls},
                     {"template", optional_json(s.tmpl)},
                     {"method", s.method},
+                    {"placement", s.placement},
                     {"fallback", optional_json(s.fallback)},
                     {"quads", s.quads},
                     {"ms", s.ms},

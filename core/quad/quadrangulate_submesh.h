@@ -1,7 +1,13 @@
 #pragma once
-// Quadrangulation of one submesh by the foundation's full-quad path: isotropic remeshing at twice
-// the target size with the boundary fixed to the task's samples, Blossom-Quad recombination, and
-// full-quad refinement. The result has exactly two output edges per gap between boundary samples.
+// Quadrangulation of one submesh by the foundation's full-quad path: a coarse triangulation at
+// twice the target size with the boundary fixed to the task's samples, Blossom-Quad
+// recombination, and full-quad refinement. The result has exactly two output edges per gap
+// between boundary samples. The coarse triangulation comes from one of two placements:
+//  - kIsotropic: isotropic remeshing of the submesh (remesh_with_fixed_boundary);
+//  - kLinfFrontal: Remacle's frontal L-infinity point placement along the cross field in a
+//    parameterisation of the disc (place_frontal, core/quad/frontal_placement.h), whose right
+//    triangle pairs recombine into near-square quads. If it fails a validity check, the
+//    isotropic placement runs instead and SubmeshQuads.placement_fallback says why.
 // A pure function of the task and options: deterministic, re-entrant, no global state.
 
 #include "core/quad/blossom_quad.h"
@@ -9,9 +15,21 @@
 
 namespace dcquad {
 
+enum class Placement {
+  kLinfFrontal,  // frontal L-infinity packing along the cross field (Remacle et al. 2013)
+  kIsotropic,    // isotropic remeshing with the boundary fixed (Botsch & Kobbelt 2004)
+};
+
 struct SubmeshQuadOptions {
   int remesh_iterations = 10;  // isotropic remeshing rounds before recombination
   BlossomQuadOptions blossom;  // pairing weights
+  Placement placement = Placement::kIsotropic;  // how the coarse points are placed
+  // L-infinity exclusion half-width of the frontal placement, x the coarse size (0.5..1); see
+  // FrontalPlacementOptions::linf_k for why 0.7.
+  double linf_k = 0.7;
+  // Skip the full-quad split: the result is the recombined coarse mesh (quads and unpaired
+  // triangles, one edge per sample gap). The pipeline's merge and curve counts expect the split.
+  bool quad_dominant = false;
 };
 
 // \throw Error(kInternal) if the boundary cannot be conformed; the caller records the failure.

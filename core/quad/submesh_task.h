@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,13 +40,18 @@ struct SubmeshTask {
 };
 
 // The submesh's all-quad result. Points with a global id are shared curve points; the others
-// belong to this submesh only.
+// belong to this submesh only. In quad-dominant mode (no full-quad split) the result is the
+// recombined coarse mesh: quads plus the unpaired `triangles`, one edge per boundary sample gap
+// (the task's midpoints are not used); otherwise `triangles` is empty.
 struct SubmeshQuads {
   std::vector<Vec3> points;
   std::vector<std::int64_t> global_id;  // per point: shared id, or -1
   std::vector<std::array<std::uint32_t, 4>> quads;
+  std::vector<std::array<std::uint32_t, 3>> triangles;  // quad-dominant mode only
   // What happened, for the job report.
   std::string method = "blossom";
+  std::string placement = "isotropic";             // coarse points: "linf" (frontal) or "isotropic"
+  std::optional<std::string> placement_fallback;   // why the frontal placement was abandoned
   std::size_t coarse_triangles = 0;
   std::size_t matched_pairs = 0;
   std::size_t unmatched_triangles = 0;

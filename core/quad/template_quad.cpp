@@ -24,11 +24,11 @@ namespace {
   throw Error(kind, "quadrangulate_template: " + what);
 }
 
-const char* kind_name(TemplateKind kind) {
+const char* kind_name(QuadTemplate kind) {
   switch (kind) {
-    case TemplateKind::kRectangle: return "rectangle";
-    case TemplateKind::kDisc: return "disc";
-    case TemplateKind::kOpenCylinder: return "cylinder";
+    case QuadTemplate::kRectangle: return "rectangle";
+    case QuadTemplate::kDisc: return "disc";
+    case QuadTemplate::kOpenCylinder: return "cylinder";
   }
   return "?";
 }
@@ -743,7 +743,7 @@ Mapped layout_rectangle_or_disc(const SubmeshTask& task, const TemplateSpec& spe
   const std::size_t g0 = task.loops[0].size();
   std::array<std::size_t, 4> corner_out{};
   std::array<std::size_t, 4> side_edges{};
-  if (spec.kind == TemplateKind::kRectangle) {
+  if (spec.kind == QuadTemplate::kRectangle) {
     if (spec.corners.size() != 1 || spec.corners[0].size() != 4)
       fail(ErrorKind::kInvalidInput, "a rectangle needs 4 corners on loop 0");
     const auto& c = spec.corners[0];
@@ -772,7 +772,7 @@ Mapped layout_rectangle_or_disc(const SubmeshTask& task, const TemplateSpec& spe
   for (std::size_t k = 0; k < n; ++k) layout.add(rect.out_uv[k], static_cast<std::int64_t>(k));
   std::array<Side, 4> outer;
   for (int k = 0; k < 4; ++k) outer[k] = boundary_side(layout, 0, n, corner_out[k], side_edges[k]);
-  if (spec.kind == TemplateKind::kRectangle) {
+  if (spec.kind == QuadTemplate::kRectangle) {
     add_patch(layout, outer[0], outer[1], reversed(outer[2]), reversed(outer[3]));
     return mapped;
   }
@@ -866,7 +866,7 @@ Mapped layout_cylinder(const SubmeshTask& task, const TemplateSpec& spec, const 
 
 // Template vertices lifted to the surface (boundary vertices: the task's points exactly), and
 // the validity check of every quad.
-SubmeshQuads lift_and_check(Mapped& mapped, TemplateKind kind, const TemplateOptions& options) {
+SubmeshQuads lift_and_check(Mapped& mapped, QuadTemplate kind, const TemplateOptions& options) {
   Layout& layout = mapped.layout;
   std::vector<std::size_t> offset{0};
   for (const auto& o : mapped.outs) offset.push_back(offset.back() + o.size());
@@ -911,7 +911,7 @@ TemplateStrips template_strips(const TemplateSpec& spec, const std::vector<std::
       if (g < 1) bad("a side has no sample gap");
   TemplateStrips strips;
   switch (spec.kind) {
-    case TemplateKind::kRectangle: {
+    case QuadTemplate::kRectangle: {
       if (side_gaps.size() != 1 || side_gaps[0].size() != 4) bad("a rectangle has 4 sides on one loop");
       const auto& g = side_gaps[0];
       if (g[0] != g[2] || g[1] != g[3])
@@ -922,7 +922,7 @@ TemplateStrips template_strips(const TemplateSpec& spec, const std::vector<std::
       strips.sigma = {2 * g[0], 2 * g[1]};
       break;
     }
-    case TemplateKind::kDisc: {
+    case QuadTemplate::kDisc: {
       if (side_gaps.size() != 1 || side_gaps[0].size() != 1) bad("a disc has one loop taken as one side");
       const int g = side_gaps[0][0];
       if (g < 2) bad("a disc needs at least 2 sample gaps");
@@ -931,7 +931,7 @@ TemplateStrips template_strips(const TemplateSpec& spec, const std::vector<std::
       strips.sigma = {(g + 1) / 2, g / 2, std::nullopt};
       break;
     }
-    case TemplateKind::kOpenCylinder: {
+    case QuadTemplate::kOpenCylinder: {
       if (side_gaps.size() != 2 || side_gaps[0].size() != 1 || side_gaps[1].size() != 1)
         bad("a cylinder has two loops, each one side");
       if (side_gaps[0][0] != side_gaps[1][0])
@@ -953,9 +953,9 @@ SubmeshQuads quadrangulate_template(const SubmeshTask& task, const TemplateSpec&
     fail(ErrorKind::kInvalidInput, "disc_ring_fraction outside (0, 0.5)");
   if ((options.disc_ring_depth && *options.disc_ring_depth < 1) || (options.cylinder_height && *options.cylinder_height < 1))
     fail(ErrorKind::kInvalidInput, "a free strip needs at least 1 edge");
-  check_task(task, spec.kind == TemplateKind::kOpenCylinder ? 2 : 1);
+  check_task(task, spec.kind == QuadTemplate::kOpenCylinder ? 2 : 1);
 
-  Mapped mapped = spec.kind == TemplateKind::kOpenCylinder ? layout_cylinder(task, spec, options)
+  Mapped mapped = spec.kind == QuadTemplate::kOpenCylinder ? layout_cylinder(task, spec, options)
                                                              : layout_rectangle_or_disc(task, spec, options);
   return lift_and_check(mapped, spec.kind, options);
 }

@@ -38,14 +38,14 @@
 
 namespace dcquad {
 
-enum class TemplateKind {
+enum class QuadTemplate {
   kRectangle,     // one loop, 4 corners
   kDisc,          // one loop, no corners given (chosen by count)
   kOpenCylinder,  // two loops, no corners
 };
 
 struct TemplateSpec {
-  TemplateKind kind = TemplateKind::kRectangle;
+  QuadTemplate kind = QuadTemplate::kRectangle;
   // Per boundary loop of the task: indices into task.loops[l] of the samples at the template's
   // corners, increasing. kRectangle: 4 on loop 0; kDisc and kOpenCylinder: none.
   std::vector<std::vector<std::uint32_t>> corners;

@@ -1,0 +1,70 @@
+// dcquad-hex-bench [MESH] [--vertices N] [--threads T] [--report R.json] — issue 11: times the
+// hex-dominant mesher (core/hex/hex_mesh.h) on a volume of about N vertices (default 130,000,
+// the size of the slides' CUBO / BLADES examples). The size h is chosen from the enclosed volume:
+// h = cbrt(V / (N - surface vertices)), one uniform size. Prints the slides' columns and the time
+// per stage; exits 1 if a mesh is invalid (inverted elements).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#include "core/error.h"
+#include "core/hex/closed_surface.h"
+#include "core/hex/hex_mesh.h"
+#include "core/mesh/io.h"
+#include "core/mesh/repair.h"
+
+int main(int argc, char** argv) {
+  std::string path = std::string(DCQUAD_MESH_DIR) + "/fandisk.off";
+  double vertices = 130000;
+  unsigned threads = 0;
+  std::string report;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--vertices") && i + 1 < argc) {
+      vertices = std::atof(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) {
+      threads = static_cast<unsigned>(std::atoi(argv[++i]));
+    } else if (!std::strcmp(argv[i], "--report") && i + 1 < argc) {
+      report = argv[++i];
+    } else {
+      path = argv[i];
+    }
+  }
+  try {
+    const dcquad::IndexedMesh surface = dcquad::read_mesh(path);
+    const dcquad::RepairResult repaired = dcquad::repair_mesh(surface);
+    const dcquad::ClosedSurface domain(repaired.mesh);
+    const double interior = std::max(vertices - static_cast<double>(repaired.mesh.num_vertices()), 1000.0);
+    dcquad::HexMeshOptions options;
+    options.size = std::cbrt(domain.enclosed_volume() / interior);
+    options.recombine.threads = threads;
+    const dcquad::HexMeshResult r = dcquad::hex_dominant_mesh(surface, options);
+    const nlohmann::json j = dcquad::hex_mesh_report_json(r);
+    std::printf("hex-dominant mesh of %s, h = %.5g (target %.0f vertices), threads %s\n", path.c_str(), r.size, vertices,
+                threads ? std::to_string(threads).c_str() : "all");
+    std::printf("%-28s %10s %7s %7s %7s %7s %9s\n", "mesh", "#vertices", "%hex", "%prism", "%pyr", "%tet", "cpu(s)");
+    const auto pct = [&](const char* t, const char* by) { return j["elements"][t][by].get<double>(); };
+    std::printf("%-28s %10zu %7.2f %7.2f %7.2f %7.2f %9.2f   (by volume)\n", path.substr(path.rfind('/') + 1).c_str(),
+                r.mesh.points.size(), pct("hexahedron", "percent_volume"), pct("prism", "percent_volume"),
+                pct("pyramid", "percent_volume"), pct("tetrahedron", "percent_volume"), r.timings_ms.total / 1000);
+    std::printf("%-28s %10s %7.2f %7.2f %7.2f %7.2f   (by count)\n", "", "", pct("hexahedron", "percent_count"),
+                pct("prism", "percent_count"), pct("pyramid", "percent_count"), pct("tetrahedron", "percent_count"));
+    std::printf("min scaled Jacobian: hex %.3f prism %.3f pyramid %.3f tet %.3f; inverted %zu; volume error %.4f%%\n",
+                pct("hexahedron", "min_scaled_jacobian"), pct("prism", "min_scaled_jacobian"),
+                pct("pyramid", "min_scaled_jacobian"), pct("tetrahedron", "min_scaled_jacobian"), r.inverted.count,
+                100 * r.volume_error);
+    const auto& t = r.timings_ms;
+    std::printf("stages (ms): validate %.0f, points %.0f, tetrahedralize %.0f, recombine %.0f (hex %.0f, prism %.0f, "
+                "pyramid %.0f), check %.0f\n",
+                t.validate, t.points, t.tetrahedralize, t.recombine, t.hexahedra, t.prisms, t.pyramids, t.check);
+    std::printf("slides (Remacle et al. 2014, Gmsh): CUBO 133,436 vertices 89.74%% hex 247 s; BLADES 133,678 83.65%% "
+                "268 s; CV745 102,946 78.55%% 225 s\n");
+    if (!report.empty()) std::ofstream(report) << j.dump(2) << '\n';
+    return r.inverted.count == 0 ? 0 : 1;
+  } catch (const dcquad::Error& e) {
+    std::fprintf(stderr, "dcquad-hex-bench: %s: %s\n", dcquad::error_kind_name(e.kind()), e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,195 @@
+#include "core/hex/hex_mesh.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <tuple>
+#include <utility>
+
+#include "core/error.h"
+#include "core/geometry/triangle_bvh.h"
+#include "core/hex/tetrahedralize.h"
+#include "core/mesh/repair.h"
+
+namespace dcquad {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Repairs `surface` and refuses what the mesher cannot take (see hex_mesh.h).
+IndexedMesh validated_surface(const IndexedMesh& surface) {
+  RepairResult repaired = repair_mesh(surface);
+  for (const Repair& r : repaired.repairs)
+    if (r.kind == "split_nonmanifold_vertices")
+      throw Error(ErrorKind::kTopology, "hex mesh: the surface has " + std::to_string(r.count) +
+                                            " non-manifold vertices; a closed manifold surface is required");
+  const IndexedMesh& m = repaired.mesh;
+  // repair_mesh splits pinch points into copies of one position (counted as welds when the input
+  // held unwelded copies): two vertices at one position mean a non-manifold input vertex.
+  std::vector<std::uint32_t> order(m.points.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto less = [&](std::uint32_t a, std::uint32_t b) {
+    const Vec3 &p = m.points[a], &q = m.points[b];
+    return std::tie(p.x(), p.y(), p.z()) < std::tie(q.x(), q.y(), q.z());
+  };
+  std::sort(order.begin(), order.end(), less);
+  for (std::size_t i = 1; i < order.size(); ++i)
+    if (m.points[order[i]] == m.points[order[i - 1]]) {
+      const Vec3& p = m.points[order[i]];
+      throw Error(ErrorKind::kTopology, "hex mesh: non-manifold vertex at (" + std::to_string(p.x()) + ", " +
+                                            std::to_string(p.y()) + ", " + std::to_string(p.z()) +
+                                            "); a closed manifold surface is required");
+    }
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edge_use;
+  for (std::size_t f = 0; f < m.num_faces(); ++f) {
+    const std::uint32_t* v = m.face_begin(f);
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = v[k], b = v[(k + 1) % 3];
+      ++edge_use[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  std::size_t open = 0;
+  std::pair<std::uint32_t, std::uint32_t> first{0, 0};
+  for (const auto& [e, n] : edge_use)
+    if (n != 2 && open++ == 0) first = e;
+  if (open > 0) {
+    const Vec3 mid = (m.points[first.first] + m.points[first.second]) / 2;
+    throw Error(ErrorKind::kTopology, "hex mesh: the surface is not closed: " + std::to_string(open) +
+                                          " boundary edges; first at (" + std::to_string(mid.x()) + ", " +
+                                          std::to_string(mid.y()) + ", " + std::to_string(mid.z()) + ")");
+  }
+  return std::move(repaired.mesh);
+}
+
+}  // namespace
+
+HexMeshResult hex_dominant_mesh(const IndexedMesh& surface, const HexMeshOptions& options, const RunContext& context) {
+  const auto start = Clock::now();
+  HexMeshResult out;
+  auto t0 = Clock::now();
+  const IndexedMesh boundary = validated_surface(surface);
+  const ClosedSurface domain(boundary);
+  out.enclosed_volume = domain.enclosed_volume();
+  if (!(out.enclosed_volume > 0))
+    throw Error(ErrorKind::kTopology, "hex mesh: the surface encloses no positive volume");
+  const double diagonal = (domain.hi() - domain.lo()).norm();
+  out.size = options.size.value_or(diagonal / 20);
+  if (!(out.size > 0) || !std::isfinite(out.size))
+    throw Error(ErrorKind::kInvalidInput, "hex mesh: the size must be positive and finite");
+  out.timings_ms.validate = ms_since(t0);
+  context.throw_if_cancelled();
+
+  t0 = Clock::now();
+  out.frame = compute_volume_frame(boundary, options.frame);
+  out.timings_ms.frame = ms_since(t0);
+
+  t0 = Clock::now();
+  const TriangleBVH bvh(boundary);
+  PointInsertionOptions po;
+  po.size = out.size;
+  po.seeding = options.seeding;
+  po.box_factor = options.box_factor;
+  po.surface_factor = options.surface_factor;
+  po.max_points = options.max_points;
+  PointInsertionResult points = insert_points_frontal(boundary, domain, bvh, out.frame, po);
+  out.surface_vertices = points.surface_points;
+  out.interior_points = points.points.size() - points.surface_points;
+  out.timings_ms.points = ms_since(t0);
+  context.report("points", 1);
+  context.throw_if_cancelled();
+
+  t0 = Clock::now();
+  auto tets = delaunay_tetrahedra(points.points, [&](const Vec3& c) { return domain.inside(c); });
+  // Slivers of 4 (nearly) coplanar surface vertices lie on a flat part of the boundary: their
+  // volume is below what doubles resolve, so they would count as inverted. They are dropped.
+  const auto flat_on_boundary = [&](const Tetrahedron& t) {
+    if (std::any_of(t.begin(), t.end(), [&](std::uint32_t v) { return v >= points.surface_points; })) return false;
+    const Vec3 *p[4] = {&points.points[t[0]], &points.points[t[1]], &points.points[t[2]], &points.points[t[3]]};
+    double longest = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) longest = std::max(longest, (*p[i] - *p[j]).norm());
+    const Vec3 a = *p[1] - *p[0], b = *p[2] - *p[0], c = *p[3] - *p[0];
+    return a.cross(b).dot(c) <= 1e-9 * longest * longest * longest;
+  };
+  const std::size_t before = tets.size();
+  tets.erase(std::remove_if(tets.begin(), tets.end(), flat_on_boundary), tets.end());
+  out.flat_boundary_tets = before - tets.size();
+  out.tetrahedra = tets.size();
+  out.timings_ms.tetrahedralize = ms_since(t0);
+  context.report("tetrahedralize", 1);
+  context.throw_if_cancelled();
+
+  t0 = Clock::now();
+  RecombineResult rec = recombine_tetrahedra(points.points, tets, options.recombine);
+  out.timings_ms.recombine = ms_since(t0);
+  out.timings_ms.hexahedra = rec.hex_ms;
+  out.timings_ms.prisms = rec.prism_ms;
+  out.timings_ms.pyramids = rec.pyramid_ms;
+  out.hex_candidates = rec.hex_candidates;
+  out.prism_candidates = rec.prism_candidates;
+  out.pyramid_candidates = rec.pyramid_candidates;
+  out.nonconforming_quad_faces = rec.nonconforming_quad_faces;
+  context.report("recombine", 1);
+
+  t0 = Clock::now();
+  out.mesh = std::move(rec.mesh);
+  std::array<bool, kElementTypeCount> seen{};
+  for (std::size_t i = 0; i < out.mesh.elements.size(); ++i) {
+    const VolumeElement& e = out.mesh.elements[i];
+    ElementTypeStats& s = out.by_type[static_cast<std::size_t>(e.type)];
+    const double q = scaled_jacobian(out.mesh, e);
+    s.min_scaled_jacobian = seen[static_cast<std::size_t>(e.type)] ? std::min(s.min_scaled_jacobian, q) : q;
+    seen[static_cast<std::size_t>(e.type)] = true;
+    ++s.count;
+    s.volume += rec.element_volume[i];
+    out.meshed_volume += rec.element_volume[i];
+  }
+  out.volume_error = std::abs(out.meshed_volume - out.enclosed_volume) / out.enclosed_volume;
+  out.inverted = find_inverted_elements(out.mesh);
+  out.timings_ms.check = ms_since(t0);
+  out.timings_ms.total = ms_since(start);
+  return out;
+}
+
+nlohmann::json hex_mesh_report_json(const HexMeshResult& r) {
+  nlohmann::json j;
+  j["vertices"] = r.mesh.points.size();
+  j["size"] = r.size;
+  std::size_t total = 0;
+  for (const ElementTypeStats& s : r.by_type) total += s.count;
+  nlohmann::json elements;
+  for (int t = 0; t < kElementTypeCount; ++t) {
+    const ElementTypeStats& s = r.by_type[static_cast<std::size_t>(t)];
+    elements[element_type_name(static_cast<ElementType>(t))] = {
+        {"count", s.count},
+        {"percent_count", total ? 100.0 * static_cast<double>(s.count) / static_cast<double>(total) : 0.0},
+        {"volume", s.volume},
+        {"percent_volume", r.meshed_volume > 0 ? 100.0 * s.volume / r.meshed_volume : 0.0},
+        {"min_scaled_jacobian", s.min_scaled_jacobian}};
+  }
+  j["elements"] = elements;
+  j["element_count"] = total;
+  j["enclosed_volume"] = r.enclosed_volume;
+  j["meshed_volume"] = r.meshed_volume;
+  j["volume_error"] = r.volume_error;
+  j["inverted_elements"] = r.inverted.count;
+  j["nonconforming_quad_faces"] = r.nonconforming_quad_faces;
+  j["flat_boundary_tets_dropped"] = r.flat_boundary_tets;
+  j["candidates"] = {{"hexahedra", r.hex_candidates}, {"prisms", r.prism_candidates}, {"pyramids", r.pyramid_candidates}};
+  j["points"] = {{"surface", r.surface_vertices}, {"interior", r.interior_points}, {"tetrahedra", r.tetrahedra}};
+  j["frame"] = {{r.frame(0, 0), r.frame(1, 0), r.frame(2, 0)}, {r.frame(0, 1), r.frame(1, 1), r.frame(2, 1)},
+                {r.frame(0, 2), r.frame(1, 2), r.frame(2, 2)}};
+  const auto& t = r.timings_ms;
+  j["timings_ms"] = {{"validate", t.validate}, {"frame", t.frame}, {"points", t.points},
+                     {"tetrahedralize", t.tetrahedralize}, {"recombine", t.recombine}, {"recombine_hexahedra", t.hexahedra},
+                     {"recombine_prisms", t.prisms}, {"recombine_pyramids", t.pyramids}, {"check", t.check},
+                     {"total", t.total}};
+  return j;
+}
+
+}  // namespace dcquad

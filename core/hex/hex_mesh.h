@@ -1,0 +1,79 @@
+#pragma once
+// hex_dominant_mesh: indirect hex-dominant volume meshing of a closed surface (issue 11; Remacle
+// et al., "A frontal approach to hex-dominant mesh generation", 2014). Stages, each timed:
+//   1. validate: repair_mesh (core/mesh/repair.h); refused unless the repaired surface is closed
+//      (no boundary edge), manifold and oriented outward, with positive enclosed volume;
+//   2. frame: one global frame (core/hex/point_insertion.h, compute_volume_frame);
+//   3. points: L-infinity insertion at the uniform size h (insert_points_frontal, `seeding`);
+//   4. tetrahedralize: Delaunay of the surface vertices and the points, tetrahedra with their
+//      centroid inside the surface kept (core/hex/tetrahedralize.h);
+//   5. recombine: hexahedra, then prisms, then pyramids (core/hex/recombine.h);
+//   6. check: inverted elements (core/hex/volume_mesh.h) and the meshed volume against the
+//      enclosed volume.
+// Limits: the boundary is the input triangulation, used as it is (no surface remeshing), and it is
+// not enforced in the tetrahedralisation: where the Delaunay tetrahedra do not contain a surface
+// triangle, the meshed volume differs from the enclosed one (reported as volume_error).
+// \throw Error(kInvalidInput) (bad size, empty), Error(kTopology) (open, non-manifold,
+// non-orientable, or not enclosing a positive volume), Error(kResourceExhausted) (too many points),
+// Error(kCancelled) via `context`.
+// Thread-safety: re-entrant; enumeration in recombine uses a TBB arena of options.threads.
+
+#include <array>
+#include <cstddef>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "core/hex/point_insertion.h"
+#include "core/hex/recombine.h"
+#include "core/hex/volume_mesh.h"
+#include "core/mesh/indexed_mesh.h"
+#include "core/run_context.h"
+
+namespace dcquad {
+
+struct HexMeshOptions {
+  // Target edge length h, surface units; unset = diagonal of the bounding box / 20.
+  std::optional<double> size;
+  VolumeFrameKind frame = VolumeFrameKind::kPrincipalNormals;  // global frame of the points
+  PointSeeding seeding = PointSeeding::kLattice;  // one lattice front, or every surface vertex
+  double box_factor = 0.7;      // L-inf exclusion half-width of point insertion, units of h
+  double surface_factor = 0.5;  // interior points keep this distance to the surface, units of h
+  std::size_t max_points = 5'000'000;  // limit on points (Error(kResourceExhausted) above)
+  RecombineOptions recombine;  // qualities, prisms/pyramids on, threads (0 = all cores)
+};
+
+struct ElementTypeStats {
+  std::size_t count = 0;
+  double volume = 0;
+  double min_scaled_jacobian = 0;  // over elements of the type (0 when there are none)
+};
+
+struct HexMeshResult {
+  VolumeMesh mesh;
+  double size = 0;                      // h used
+  Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();
+  std::size_t surface_vertices = 0, interior_points = 0;
+  std::size_t tetrahedra = 0;           // before recombination
+  std::size_t flat_boundary_tets = 0;   // slivers of 4 surface vertices with |det| <= 1e-9 l^3, dropped
+  std::array<ElementTypeStats, kElementTypeCount> by_type{};  // indexed by ElementType
+  double enclosed_volume = 0, meshed_volume = 0;
+  double volume_error = 0;              // |meshed - enclosed| / enclosed
+  InvertedElements inverted;
+  std::size_t nonconforming_quad_faces = 0;  // see RecombineResult
+  std::size_t hex_candidates = 0, prism_candidates = 0, pyramid_candidates = 0;
+  struct Timings {
+    double validate = 0, frame = 0, points = 0, tetrahedralize = 0, recombine = 0, check = 0, total = 0;
+    double hexahedra = 0, prisms = 0, pyramids = 0;  // parts of recombine
+  } timings_ms;
+};
+
+HexMeshResult hex_dominant_mesh(const IndexedMesh& surface, const HexMeshOptions& options = {},
+                                const RunContext& context = {});
+
+// The report: {vertices, size, elements: {type: {count, percent_count, volume, percent_volume,
+// min_scaled_jacobian}}, enclosed_volume, meshed_volume, volume_error, inverted_elements,
+// nonconforming_quad_faces, candidates: {...}, points: {...}, timings_ms: {...}}.
+nlohmann::json hex_mesh_report_json(const HexMeshResult& result);
+
+}  // namespace dcquad

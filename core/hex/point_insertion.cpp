@@ -1,0 +1,157 @@
+#include "core/hex/point_insertion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <unordered_map>
+
+#include <Eigen/Eigenvalues>
+
+#include "core/error.h"
+
+namespace dcquad {
+namespace {
+
+// Points bucketed on a uniform grid in frame coordinates, cell = the exclusion half-width.
+class LinfGrid {
+ public:
+  explicit LinfGrid(double cell) : cell_(cell) {}
+  bool any_within(const Vec3& u, double r) const {
+    const std::int64_t cx = coord(u.x()), cy = coord(u.y()), cz = coord(u.z());
+    for (std::int64_t dz = -1; dz <= 1; ++dz)
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dx = -1; dx <= 1; ++dx) {
+          const auto it = cells_.find(key(cx + dx, cy + dy, cz + dz));
+          if (it == cells_.end()) continue;
+          for (const Vec3& q : it->second)
+            if ((q - u).cwiseAbs().maxCoeff() < r) return true;
+        }
+    return false;
+  }
+  void add(const Vec3& u) { cells_[key(coord(u.x()), coord(u.y()), coord(u.z()))].push_back(u); }
+
+ private:
+  std::int64_t coord(double x) const { return static_cast<std::int64_t>(std::floor(x / cell_)); }
+  static std::uint64_t key(std::int64_t x, std::int64_t y, std::int64_t z) {
+    const auto m = [](std::int64_t v) { return static_cast<std::uint64_t>(v + (1 << 20)) & 0x1FFFFF; };
+    return m(x) | (m(y) << 21) | (m(z) << 42);
+  }
+  double cell_;
+  std::unordered_map<std::uint64_t, std::vector<Vec3>> cells_;
+};
+
+}  // namespace
+
+Eigen::Matrix3d compute_volume_frame(const IndexedMesh& surface, VolumeFrameKind kind) {
+  if (kind == VolumeFrameKind::kAxisAligned) return Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d tensor = Eigen::Matrix3d::Zero();
+  for (std::size_t f = 0; f < surface.num_faces(); ++f) {
+    const std::uint32_t* v = surface.face_begin(f);
+    Vec3 area = Vec3::Zero();  // vector area of the polygon (fan)
+    for (std::uint32_t k = 1; k + 1 < surface.face_degree(f); ++k)
+      area += (surface.points[v[k]] - surface.points[v[0]]).cross(surface.points[v[k + 1]] - surface.points[v[0]]) / 2;
+    const double a = area.norm();
+    if (a > 0) tensor += area * area.transpose() / a;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(tensor);
+  const Vec3 lambda = eig.eigenvalues();
+  const double gap = 0.1 * std::max(lambda.cwiseAbs().maxCoeff(), 1e-300);
+  const bool distinct[3] = {lambda[1] - lambda[0] > gap && lambda[2] - lambda[0] > gap,
+                            lambda[1] - lambda[0] > gap && lambda[2] - lambda[1] > gap,
+                            lambda[2] - lambda[1] > gap && lambda[2] - lambda[0] > gap};
+  // Keep the well-separated eigenvectors; complete with world axes (Gram-Schmidt, in axis order).
+  std::vector<Vec3> axes;
+  for (int i = 2; i >= 0; --i) {
+    if (!distinct[i]) continue;
+    Vec3 e = eig.eigenvectors().col(i);
+    int big = 0;
+    e.cwiseAbs().maxCoeff(&big);
+    if (e[big] < 0) e = -e;
+    axes.push_back(e);
+  }
+  if (axes.size() == 3) axes.pop_back();  // the third follows from the first two
+  for (int k = 0; k < 3 && axes.size() < 2; ++k) {
+    Vec3 e = Vec3::Unit(k);
+    for (const Vec3& a : axes) e -= e.dot(a) * a;
+    if (e.norm() > 0.3) axes.push_back(e.normalized());
+  }
+  Eigen::Matrix3d frame;
+  frame.col(0) = axes[0];
+  frame.col(1) = axes[1];
+  frame.col(2) = axes[0].cross(axes[1]).normalized();
+  return frame;
+}
+
+PointInsertionResult insert_points_frontal(const IndexedMesh& surface, const ClosedSurface& domain,
+                                           const TriangleBVH& bvh, const Eigen::Matrix3d& frame,
+                                           const PointInsertionOptions& options) {
+  const double h = options.size;
+  if (!(h > 0) || !std::isfinite(h))
+    throw Error(ErrorKind::kInvalidInput, "hex mesh: the size h must be positive and finite");
+  const double box = options.box_factor * h;
+  const double near2 = options.surface_factor * h * options.surface_factor * h;
+  PointInsertionResult out;
+  out.points = surface.points;
+  out.surface_points = surface.points.size();
+  LinfGrid grid(box);
+  const Eigen::Matrix3d to_frame = frame.transpose();
+  std::deque<std::uint32_t> queue;
+  for (std::uint32_t i = 0; i < out.points.size(); ++i) {
+    grid.add(to_frame * out.points[i]);
+    if (options.seeding == PointSeeding::kSurfaceVertices) queue.push_back(i);
+  }
+  std::optional<std::uint32_t> hint;
+  // Rules (1)-(3) on a proposal; keeps it and returns true if it passes.
+  const auto propose = [&](const Vec3& c) {
+    ++out.proposed;
+    const Vec3 u = to_frame * c;
+    if (grid.any_within(u, box)) {
+      ++out.rejected_box;
+      return false;
+    }
+    if (!domain.inside(c)) {
+      ++out.rejected_outside;
+      return false;
+    }
+    const ClosestPoint cp = bvh.closest_point(c, hint);
+    hint = cp.triangle;
+    if (cp.squared_distance < near2) {
+      ++out.rejected_near_surface;
+      return false;
+    }
+    if (out.points.size() >= options.max_points)
+      throw Error(ErrorKind::kResourceExhausted,
+                  "hex mesh: more than " + std::to_string(options.max_points) + " points; use a larger size");
+    grid.add(u);
+    out.points.push_back(c);
+    return true;
+  };
+  if (options.seeding == PointSeeding::kLattice && !out.points.empty()) {
+    Vec3 lo = to_frame * out.points[0], hi = lo;
+    for (const Vec3& p : out.points) {
+      lo = lo.cwiseMin(to_frame * p);
+      hi = hi.cwiseMax(to_frame * p);
+    }
+    const Vec3 span = (hi - lo) / h;
+    if (span.maxCoeff() > 1e6) throw Error(ErrorKind::kResourceExhausted, "hex mesh: size too small for the domain");
+    const auto n = [&](int k) { return static_cast<long>(std::floor(span[k])) + 1; };
+    for (long k = 0; k < n(2); ++k)
+      for (long j = 0; j < n(1); ++j)
+        for (long i = 0; i < n(0); ++i)
+          propose(frame * (lo + h * Vec3(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k))));
+  }
+  while (!queue.empty()) {
+    const Vec3 p = out.points[queue.front()];
+    queue.pop_front();
+    for (int axis = 0; axis < 3; ++axis) {
+      for (const double sign : {1.0, -1.0}) {
+        if (propose(p + sign * h * frame.col(axis)))
+          queue.push_back(static_cast<std::uint32_t>(out.points.size() - 1));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace dcquad

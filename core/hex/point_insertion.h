@@ -1,0 +1,70 @@
+#pragma once
+// Frontal L-infinity point insertion in a closed volume (Remacle et al., "A frontal approach to
+// hex-dominant mesh generation", 2014, sec. 3; slides "A frontal approach to quad- and
+// hex-meshing"), with one global frame and a uniform size h.
+//
+// The frame (compute_volume_frame): kAxisAligned is the identity; kPrincipalNormals takes the
+// eigenvectors of the area-weighted normal tensor sum(A_f n_f n_f^T) of the surface (a box-like CAD
+// part gives its face directions), falling back to world axes for eigenvalues closer than 10% of
+// the largest (a cube, a sphere: no preferred direction). A global frame is the simplest
+// defensible field: it is exact for parts whose faces are aligned with three directions and it
+// cannot have singularities; curved parts get a frame that does not follow their boundary.
+//
+// insert_points_frontal: the surface vertices are kept as points. With kSurfaceVertices they seed
+// a FIFO queue (in index order); with kLattice the lattice points (k, j, i order) are proposed
+// instead and the queue stays empty. Each popped point p proposes p +- h*axis_i (i = 0, 1, 2, in that order); a proposal is
+// kept when (1) no kept point q has |frame^T (p' - q)|_inf < box_factor * h (uniform grid hash),
+// (2) it is inside the surface (ClosedSurface), (3) its distance to the surface is at least
+// surface_factor * h (TriangleBVH). Kept points are pushed on the queue. The result is
+// deterministic: one sequential pass in a fixed order.
+// \throw Error(kInvalidInput) if size <= 0 or not finite; Error(kResourceExhausted) if more than
+// max_points points would be kept.
+// Thread-safety: re-entrant (reads its inputs only).
+
+#include <cstddef>
+
+#include <Eigen/Core>
+
+#include "core/geometry/triangle_bvh.h"
+#include "core/hex/closed_surface.h"
+#include "core/mesh/indexed_mesh.h"
+
+namespace dcquad {
+
+enum class VolumeFrameKind {
+  kAxisAligned,       // the world axes
+  kPrincipalNormals,  // eigenvectors of the surface's normal tensor (see above)
+};
+
+// Orthonormal, right-handed frame: the columns are the three directions.
+Eigen::Matrix3d compute_volume_frame(const IndexedMesh& surface, VolumeFrameKind kind);
+
+enum class PointSeeding {
+  kLattice,          // one front for the whole volume: the frame's lattice anchored at the
+                     // bounding box corner (what a frontal pass from one seed per connected piece
+                     // produces with a global frame), filtered by rules (1)-(3)
+  kSurfaceVertices,  // the paper's front: every surface vertex seeds the queue
+};
+
+struct PointInsertionOptions {
+  PointSeeding seeding = PointSeeding::kLattice;  // see above
+  double size = 1;                 // h: target edge length, in the surface's units (> 0)
+  double box_factor = 0.7;         // k: L-inf exclusion half-width, in units of h, (0, 1)
+  double surface_factor = 0.5;     // minimum distance of an interior point to the surface, units of h
+  std::size_t max_points = 5'000'000;  // limit on kept points (surface vertices included)
+};
+
+struct PointInsertionResult {
+  std::vector<Vec3> points;        // surface vertices first (same indices), then interior points
+  std::size_t surface_points = 0;  // how many of `points` are surface vertices
+  std::size_t proposed = 0;        // proposals made
+  std::size_t rejected_box = 0;    // by rule (1)
+  std::size_t rejected_outside = 0;  // by rule (2)
+  std::size_t rejected_near_surface = 0;  // by rule (3)
+};
+
+PointInsertionResult insert_points_frontal(const IndexedMesh& surface, const ClosedSurface& domain,
+                                           const TriangleBVH& bvh, const Eigen::Matrix3d& frame,
+                                           const PointInsertionOptions& options);
+
+}  // namespace dcquad

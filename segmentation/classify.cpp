@@ -1,0 +1,157 @@
+#include "segmentation/classify.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dcquad {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The vertices of a curve use in walking order.
+std::vector<std::uint32_t> walk_of(const Partition& p, const CurveUse& use) {
+  std::vector<std::uint32_t> vs = p.curves[use.curve].vertices;
+  if (use.reversed) std::reverse(vs.begin(), vs.end());
+  return vs;
+}
+
+// The first vertex at least `length` along the walk from its start (or its last vertex).
+OpenMesh::Vec3d point_along(const TriMesh& mesh, const std::vector<std::uint32_t>& walk, double length) {
+  double acc = 0;
+  for (std::size_t i = 1; i < walk.size(); ++i) {
+    acc += (mesh.point(mesh.vertex_handle(walk[i])) - mesh.point(mesh.vertex_handle(walk[i - 1]))).norm();
+    if (acc >= length) return mesh.point(mesh.vertex_handle(walk[i]));
+  }
+  return mesh.point(mesh.vertex_handle(walk.back()));
+}
+
+// Turn (degrees) where use `a` ends and use `b` starts.
+double turn_deg(const TriMesh& mesh, const Partition& p, const CurveUse& a, const CurveUse& b, double fraction) {
+  std::vector<std::uint32_t> in = walk_of(p, a);
+  std::reverse(in.begin(), in.end());  // from the junction backwards
+  const std::vector<std::uint32_t> out = walk_of(p, b);
+  const double len = fraction * std::min(p.curves[a.curve].length, p.curves[b.curve].length);
+  const auto v = mesh.point(mesh.vertex_handle(out.front()));
+  const auto d0 = v - point_along(mesh, in, len);
+  const auto d1 = point_along(mesh, out, len) - v;
+  const double n0 = d0.norm(), n1 = d1.norm();
+  if (n0 <= 0 || n1 <= 0) return 0;
+  return std::acos(std::clamp(OpenMesh::dot(d0, d1) / (n0 * n1), -1.0, 1.0)) * 180.0 / kPi;
+}
+
+std::uint32_t start_vertex(const Partition& p, const CurveUse& use) {
+  const auto& vs = p.curves[use.curve].vertices;
+  return use.reversed ? vs.back() : vs.front();
+}
+
+// Indices i of the loop's uses that start at a corner (the junction of use i-1 and use i).
+std::vector<std::size_t> corner_uses(const TriMesh& mesh, const Partition& p, const std::vector<CurveUse>& loop,
+                                     const ClassifyOptions& options) {
+  std::vector<std::size_t> out;
+  if (loop.size() < 2) return out;  // one closed curve: no junction
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const auto& prev = loop[(i + loop.size() - 1) % loop.size()];
+    if (turn_deg(mesh, p, prev, loop[i], options.tangent_fraction) > options.corner_angle_deg) out.push_back(i);
+  }
+  return out;
+}
+
+// The loop rotated to start at use `first`.
+std::vector<CurveUse> rotated(const std::vector<CurveUse>& loop, std::size_t first) {
+  std::vector<CurveUse> out(loop.begin() + static_cast<long>(first), loop.end());
+  out.insert(out.end(), loop.begin(), loop.begin() + static_cast<long>(first));
+  return out;
+}
+
+// Index of the use whose start vertex has the lowest id, among `candidates` (all uses if empty).
+std::size_t lowest_start(const Partition& p, const std::vector<CurveUse>& loop, const std::vector<std::size_t>& candidates) {
+  std::size_t best = candidates.empty() ? 0 : candidates.front();
+  auto consider = [&](std::size_t i) {
+    if (start_vertex(p, loop[i]) < start_vertex(p, loop[best])) best = i;
+  };
+  if (candidates.empty())
+    for (std::size_t i = 0; i < loop.size(); ++i) consider(i);
+  else
+    for (auto i : candidates) consider(i);
+  return best;
+}
+
+SubmeshShape classify_one(const TriMesh& mesh, const Partition& p, const SubmeshInfo& info,
+                          const ClassifyOptions& options) {
+  SubmeshShape shape;
+  std::vector<std::vector<std::size_t>> corners;
+  for (const auto& loop : info.loops) {
+    corners.push_back(corner_uses(mesh, p, loop, options));
+    const std::size_t first = corners.back().empty() ? 0 : lowest_start(p, loop, corners.back());
+    // Corners listed in loop order from the lowest-id corner of this loop.
+    const auto& c = corners.back();
+    const auto at = std::find(c.begin(), c.end(), first);
+    for (std::size_t k = 0; k < c.size(); ++k)
+      shape.corners.push_back(start_vertex(p, loop[c[(static_cast<std::size_t>(at - c.begin()) + k) % c.size()]]));
+  }
+  const bool disc = info.loops.size() == 1 && info.euler_characteristic == 1;
+  const bool annulus = info.loops.size() == 2 && info.euler_characteristic == 0;
+  if (disc && corners[0].size() == 4) {
+    shape.kind = TemplateKind::kRectangle;
+    const auto& loop = info.loops[0];
+    const std::size_t first = lowest_start(p, loop, corners[0]);
+    const auto walk = rotated(loop, first);
+    std::vector<char> is_corner(loop.size(), 0);
+    for (auto i : corners[0]) is_corner[i] = 1;
+    for (std::size_t k = 0; k < walk.size(); ++k) {
+      if (is_corner[(first + k) % loop.size()]) shape.sides.emplace_back();
+      shape.sides.back().push_back(walk[k]);
+    }
+  } else if (disc && static_cast<int>(corners[0].size()) <= options.max_disc_corners) {
+    shape.kind = TemplateKind::kDisc;
+    shape.sides.push_back(rotated(info.loops[0], lowest_start(p, info.loops[0], corners[0])));
+  } else if (annulus && corners[0].empty() && corners[1].empty()) {
+    shape.kind = TemplateKind::kCylinder;
+    for (const auto& loop : info.loops) shape.sides.push_back(rotated(loop, lowest_start(p, loop, {})));
+  }
+  return shape;
+}
+
+}  // namespace
+
+const char* template_kind_name(TemplateKind kind) {
+  switch (kind) {
+    case TemplateKind::kRectangle: return "rectangle";
+    case TemplateKind::kDisc: return "disc";
+    case TemplateKind::kCylinder: return "cylinder";
+    case TemplateKind::kNone: break;
+  }
+  return "none";
+}
+
+const char* submesh_class_name(ReportClass c) {
+  switch (c) {
+    case ReportClass::kMatched: return "matched";
+    case ReportClass::kRepeated: return "repeated";
+    case ReportClass::kMisc: break;
+  }
+  return "misc";
+}
+
+ReportClass submesh_class(TemplateKind kind, bool in_repeated_group) {
+  if (kind != TemplateKind::kNone) return ReportClass::kMatched;
+  return in_repeated_group ? ReportClass::kRepeated : ReportClass::kMisc;
+}
+
+ClassificationResult classify_submeshes(const TriMesh& mesh, const Partition& partition,
+                                        const ClassifyOptions& options) {
+  ClassificationResult result;
+  result.submeshes.reserve(partition.submeshes.size());
+  for (const auto& info : partition.submeshes) {
+    result.submeshes.push_back(classify_one(mesh, partition, info, options));
+    switch (result.submeshes.back().kind) {
+      case TemplateKind::kRectangle: ++result.rectangles; break;
+      case TemplateKind::kDisc: ++result.discs; break;
+      case TemplateKind::kCylinder: ++result.cylinders; break;
+      case TemplateKind::kNone: ++result.unmatched; break;
+    }
+  }
+  return result;
+}
+
+}  // namespace dcquad

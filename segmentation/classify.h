@@ -1,0 +1,58 @@
+#pragma once
+// Template classification of the submeshes of a Partition (Zhang et al., sec. 3.1 and sec. 6,
+// Fig. 7: the rectangle, disc and open-cylinder templates of CAD models).
+//
+// Corners: a vertex where two consecutive curves of a boundary loop meet (a partition node) is a
+// corner when the boundary turns there by more than corner_angle_deg. The turn is the angle
+// between the incoming and the outgoing direction, each measured over tangent_fraction of the
+// shorter of the two curves (at least one edge). Turns inside a curve are not corners: the
+// partition already ends sharp curves at their corners (PartitionOptions::corner_angle_deg).
+//   rectangle: a disc (one loop, Euler characteristic 1) with exactly 4 corners; corners listed in
+//              loop order from the lowest vertex id, sides[i] = the curves from corner i to i+1;
+//   disc:      a disc with at most max_disc_corners corners; sides = {the loop, from its lowest
+//              corner or, with none, from the curve whose first vertex has the lowest id};
+//   cylinder:  an annulus (two loops, Euler characteristic 0) with no corner; sides = the loops;
+//   none:      anything else (misc, unless it is repeated: see repeats.h).
+// Thread-safety: re-entrant; no global state.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh/mesh_types.h"
+#include "core/mesh/partition.h"
+
+namespace dcquad {
+
+enum class TemplateKind { kNone, kRectangle, kDisc, kCylinder };
+
+// The report's names: "rectangle", "disc", "cylinder"; "none" for kNone.
+const char* template_kind_name(TemplateKind kind);
+
+// The report's class of a submesh: matched to a template, else repeated, else misc.
+enum class ReportClass { kMatched, kRepeated, kMisc };
+const char* submesh_class_name(ReportClass c);  // "matched", "repeated", "misc"
+ReportClass submesh_class(TemplateKind kind, bool in_repeated_group);
+
+struct ClassifyOptions {
+  double corner_angle_deg = 40;   // boundary turn at a curve junction that makes a corner (degrees, 0-180)
+  double tangent_fraction = 0.1;  // length over which a boundary direction is measured (x shorter curve)
+  int max_disc_corners = 2;       // a disc may have up to this many corners (>= 0, < 4)
+};
+
+struct SubmeshShape {
+  TemplateKind kind = TemplateKind::kNone;
+  std::vector<std::uint32_t> corners;        // input vertex ids of the corners, loop order (all loops)
+  std::vector<std::vector<CurveUse>> sides;  // see above; empty for kNone
+};
+
+struct ClassificationResult {
+  std::vector<SubmeshShape> submeshes;  // by submesh id
+  std::size_t rectangles = 0, discs = 0, cylinders = 0, unmatched = 0;
+};
+
+// \pre partition was built from this mesh (build_partition). Never throws for a valid partition.
+ClassificationResult classify_submeshes(const TriMesh& mesh, const Partition& partition,
+                                        const ClassifyOptions& options = {});
+
+}  // namespace dcquad

@@ -1,0 +1,367 @@
+#include "segmentation/repeats.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <optional>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <Eigen/Geometry>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include "core/error.h"
+#include "core/geometry/triangle_bvh.h"
+
+namespace dcquad {
+namespace {
+
+// One submesh's geometry in local ids, its signature, and lazily its spectrum and BVH.
+struct Shape {
+  std::vector<std::uint32_t> vertices;  // input ids, ascending
+  std::vector<Vec3> points;             // local
+  std::vector<std::uint32_t> triangles; // local, 3 per face
+  std::vector<double> vertex_area;      // lumped mass
+  std::size_t loops = 0, uses = 0;  // uses: boundary sides
+  std::vector<double> relative_lengths;  // sorted
+  double area = 0, diagonal = 0;
+  Vec3 centroid = Vec3::Zero();
+  Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();  // PCA axes as columns, λ descending
+  Eigen::Vector3d lambda = Eigen::Vector3d::Zero();
+  std::optional<std::vector<double>> spectrum;
+  std::unique_ptr<TriangleBVH> bvh;
+};
+
+Shape make_shape(const TriMesh& mesh, const Partition& p, const SubmeshInfo& info, const SubmeshShape& shape) {
+  Shape s;
+  if (info.faces.empty()) return s;  // matches nothing (signatures need 3 points)
+  for (auto f : info.faces)
+    for (auto v : mesh.fv_range(mesh.face_handle(static_cast<int>(f)))) s.vertices.push_back(static_cast<std::uint32_t>(v.idx()));
+  std::sort(s.vertices.begin(), s.vertices.end());
+  s.vertices.erase(std::unique(s.vertices.begin(), s.vertices.end()), s.vertices.end());
+  auto local = [&](int v) {
+    return static_cast<std::uint32_t>(std::lower_bound(s.vertices.begin(), s.vertices.end(), static_cast<std::uint32_t>(v)) -
+                                      s.vertices.begin());
+  };
+  for (auto v : s.vertices) s.points.push_back(to_eigen(mesh.point(mesh.vertex_handle(static_cast<int>(v)))));
+  s.vertex_area.assign(s.points.size(), 0);
+  Vec3 lo = s.points.front(), hi = lo;
+  for (const auto& q : s.points) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  s.diagonal = (hi - lo).norm();
+  for (auto f : info.faces) {
+    std::array<std::uint32_t, 3> t{};
+    int k = 0;
+    for (auto v : mesh.fv_range(mesh.face_handle(static_cast<int>(f)))) t[k++] = local(v.idx());
+    const double a = 0.5 * (s.points[t[1]] - s.points[t[0]]).cross(s.points[t[2]] - s.points[t[0]]).norm();
+    for (auto v : t) {
+      s.triangles.push_back(v);
+      s.vertex_area[v] += a / 3;
+    }
+    s.area += a;
+  }
+  // Sides: runs of curves between corners.
+  double total = 0;
+  const std::vector<std::uint32_t>& corners = shape.corners;
+  for (const auto& loop : info.loops) {
+    ++s.loops;
+    std::size_t first = 0;  // a use starting at a corner, if any
+    bool any = false;
+    for (std::size_t i = 0; i < loop.size() && !any; ++i) {
+      const auto& vs = p.curves[loop[i].curve].vertices;
+      const std::uint32_t start = loop[i].reversed ? vs.back() : vs.front();
+      if (std::find(corners.begin(), corners.end(), start) != corners.end()) {
+        first = i;
+        any = true;
+      }
+    }
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const auto& use = loop[(first + k) % loop.size()];
+      const auto& vs = p.curves[use.curve].vertices;
+      const std::uint32_t start = use.reversed ? vs.back() : vs.front();
+      if (k == 0 || std::find(corners.begin(), corners.end(), start) != corners.end()) {
+        ++s.uses;
+        s.relative_lengths.push_back(0);
+      }
+      s.relative_lengths.back() += p.curves[use.curve].length;
+      total += p.curves[use.curve].length;
+    }
+  }
+  for (auto& l : s.relative_lengths) l = total > 0 ? l / total : 0;
+  std::sort(s.relative_lengths.begin(), s.relative_lengths.end());
+  // Area-weighted PCA.
+  double w = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    s.centroid += s.vertex_area[i] * s.points[i];
+    w += s.vertex_area[i];
+  }
+  if (w <= 0) return s;
+  s.centroid /= w;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    const Vec3 d = s.points[i] - s.centroid;
+    cov += s.vertex_area[i] * d * d.transpose();
+  }
+  cov /= w;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  for (int k = 0; k < 3; ++k) {  // ascending -> descending
+    s.lambda[k] = std::max(0.0, eig.eigenvalues()[2 - k]);
+    s.frame.col(k) = eig.eigenvectors().col(2 - k);
+  }
+  if (s.frame.determinant() < 0) s.frame.col(2) = -s.frame.col(2);
+  return s;
+}
+
+bool signatures_match(const Shape& a, const Shape& b, const RepeatOptions& o) {
+  if (a.loops != b.loops || a.uses != b.uses || a.points.size() < 3 || b.points.size() < 3) return false;
+  if (std::abs(a.area - b.area) > o.area_tolerance * std::max(a.area, b.area)) return false;
+  for (std::size_t i = 0; i < a.relative_lengths.size(); ++i)
+    if (std::abs(a.relative_lengths[i] - b.relative_lengths[i]) > o.length_tolerance) return false;
+  if (a.lambda[0] <= 0 || b.lambda[0] <= 0) return false;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(a.lambda[k] / a.lambda[0] - b.lambda[k] / b.lambda[0]) > o.pca_tolerance) return false;
+  return true;
+}
+
+const TriangleBVH& bvh_of(Shape& s) {
+  if (!s.bvh) s.bvh = std::make_unique<TriangleBVH>(s.points, s.triangles);
+  return *s.bvh;
+}
+
+// The 24 rotations that permute and flip the coordinate axes.
+std::vector<Eigen::Matrix3d> axis_rotations() {
+  std::vector<Eigen::Matrix3d> out;
+  std::array<int, 3> perm{0, 1, 2};
+  do {
+    for (int signs = 0; signs < 8; ++signs) {
+      Eigen::Matrix3d q = Eigen::Matrix3d::Zero();
+      for (int r = 0; r < 3; ++r) q(r, perm[r]) = (signs >> r) & 1 ? -1.0 : 1.0;
+      if (q.determinant() > 0) out.push_back(q);
+    }
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  return out;
+}
+
+struct Rigid {
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  double rms = std::numeric_limits<double>::infinity();
+};
+
+// ICP of `samples` (instance points) onto the target surface.
+Rigid icp(const std::vector<Vec3>& samples, const TriangleBVH& target, Rigid x, int iterations) {
+  const long n = static_cast<long>(samples.size());
+  Eigen::Matrix3Xd src(3, n), dst(3, n);
+  for (long i = 0; i < n; ++i) src.col(i) = samples[static_cast<std::size_t>(i)];
+  for (int it = 0; it <= iterations; ++it) {
+    double sum = 0;
+    for (long i = 0; i < n; ++i) {
+      const ClosestPoint cp = target.closest_point(x.r * src.col(i) + x.t);
+      dst.col(i) = cp.point;
+      sum += cp.squared_distance;
+    }
+    x.rms = std::sqrt(sum / static_cast<double>(n));
+    if (it == iterations) break;
+    const Eigen::Matrix4d m = Eigen::umeyama(src, dst, false);
+    x.r = m.topLeftCorner<3, 3>();
+    x.t = m.topRightCorner<3, 1>();
+  }
+  return x;
+}
+
+// Lowest non-zero eigenvalues of the cotangent Laplacian (L x = λ M x), by shifted subspace
+// iteration with a Rayleigh-Ritz step; deterministic start vectors.
+std::vector<double> laplace_spectrum(const Shape& s, int k) {
+  const int n = static_cast<int>(s.points.size());
+  const int want = std::min(k + 1, n);  // including the zero eigenvalue
+  std::vector<Eigen::Triplet<double>> trip;
+  for (std::size_t f = 0; f + 2 < s.triangles.size(); f += 3) {
+    for (int c = 0; c < 3; ++c) {
+      const auto i = s.triangles[f + static_cast<std::size_t>(c)];
+      const auto j = s.triangles[f + static_cast<std::size_t>((c + 1) % 3)];
+      const auto o = s.triangles[f + static_cast<std::size_t>((c + 2) % 3)];
+      const Vec3 u = s.points[i] - s.points[o], v = s.points[j] - s.points[o];
+      const double cr = u.cross(v).norm();
+      if (cr <= 0) continue;
+      const double w = 0.5 * u.dot(v) / cr;
+      trip.emplace_back(static_cast<int>(i), static_cast<int>(j), -w);
+      trip.emplace_back(static_cast<int>(j), static_cast<int>(i), -w);
+      trip.emplace_back(static_cast<int>(i), static_cast<int>(i), w);
+      trip.emplace_back(static_cast<int>(j), static_cast<int>(j), w);
+    }
+  }
+  Eigen::SparseMatrix<double> lap(n, n);
+  lap.setFromTriplets(trip.begin(), trip.end());
+  Eigen::VectorXd mass(n);
+  for (int i = 0; i < n; ++i) mass[i] = std::max(s.vertex_area[static_cast<std::size_t>(i)], 1e-300);
+  const int p = std::min(n, 2 * want + 2);
+  std::vector<double> out;
+  if (n <= 64 || p == n) {  // small: dense generalized problem
+    Eigen::MatrixXd dense(lap);
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(dense, Eigen::MatrixXd(mass.asDiagonal()));
+    if (eig.info() != Eigen::Success) return {};
+    for (int i = 1; i < want; ++i) out.push_back(eig.eigenvalues()[i]);
+    return out;
+  }
+  const double shift = 1e-6 * lap.diagonal().sum() / mass.sum();
+  Eigen::SparseMatrix<double> shifted = lap;
+  for (int i = 0; i < n; ++i) shifted.coeffRef(i, i) += shift * mass[i];
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(shifted);
+  if (solver.info() != Eigen::Success) return {};  // no spectrum: the check rejects
+  Eigen::MatrixXd x(n, p);
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;
+  for (int c = 0; c < p; ++c)
+    for (int i = 0; i < n; ++i) {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      x(i, c) = static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;
+    }
+  Eigen::VectorXd values;
+  for (int it = 0; it < 40; ++it) {
+    const Eigen::MatrixXd solved = solver.solve(mass.asDiagonal() * x);
+    const Eigen::MatrixXd y = Eigen::HouseholderQR<Eigen::MatrixXd>(solved).householderQ() * Eigen::MatrixXd::Identity(n, p);
+    const Eigen::MatrixXd a = y.transpose() * (lap * y);
+    const Eigen::MatrixXd b = y.transpose() * mass.asDiagonal() * y;
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(a, b);
+    if (eig.info() != Eigen::Success) return {};
+    x = y * eig.eigenvectors();
+    x.colwise().normalize();
+    values = eig.eigenvalues();
+  }
+  for (int i = 1; i < want; ++i) out.push_back(values[i]);
+  return out;
+}
+
+class RepeatFinder {
+ public:
+  RepeatFinder(const TriMesh& mesh, const Partition& p, const RepeatOptions& o, const RunContext& c)
+      : mesh_(mesh), partition_(p), options_(o), context_(c), rotations_(axis_rotations()) {}
+
+  RepeatResult run() {
+    RepeatResult result;
+    const std::size_t n = partition_.submeshes.size();
+    shapes_.reserve(n);
+    const ClassificationResult classes = classify_submeshes(mesh_, partition_, options_.corners);
+    for (std::size_t s = 0; s < n; ++s)
+      shapes_.push_back(make_shape(mesh_, partition_, partition_.submeshes[s], classes.submeshes[s]));
+    std::vector<RepeatGroup> groups;
+    for (std::size_t s = 0; s < n; ++s) {
+      context_.throw_if_cancelled();
+      std::size_t tried = 0;
+      bool joined = false;
+      for (auto& g : groups) {
+        if (tried >= options_.max_candidates) break;
+        Shape& rep = shapes_[static_cast<std::size_t>(g.representative)];
+        if (!signatures_match(rep, shapes_[s], options_)) continue;
+        ++result.signature_matches;
+        ++tried;
+        ++result.alignments;
+        auto instance = confirm(rep, shapes_[s], &result);
+        if (!instance) continue;
+        instance->submesh = static_cast<int>(s);
+        g.instances.push_back(std::move(*instance));
+        joined = true;
+        break;
+      }
+      if (!joined) {
+        groups.emplace_back();
+        groups.back().representative = static_cast<int>(s);
+      }
+    }
+    result.representative.assign(n, -1);
+    for (auto& g : groups) {
+      if (g.instances.empty()) continue;
+      result.representative[static_cast<std::size_t>(g.representative)] = g.representative;
+      for (const auto& inst : g.instances) result.representative[static_cast<std::size_t>(inst.submesh)] = g.representative;
+      result.groups.push_back(std::move(g));
+    }
+    return result;
+  }
+
+ private:
+  std::optional<RepeatInstance> confirm(Shape& rep, Shape& inst, RepeatResult* stats) {
+    const TriangleBVH& target = bvh_of(rep);
+    std::vector<Vec3> samples;
+    const std::size_t stride = std::max<std::size_t>(1, inst.points.size() / std::max<std::size_t>(1, options_.max_samples));
+    for (std::size_t i = 0; i < inst.points.size(); i += stride) samples.push_back(inst.points[i]);
+    // The 24 starts on a sparser subset (a quarter of the samples, at least 32).
+    std::vector<Vec3> coarse;
+    const std::size_t coarse_stride = std::max<std::size_t>(1, samples.size() / std::max<std::size_t>(32, samples.size() / 4));
+    for (std::size_t i = 0; i < samples.size(); i += coarse_stride) coarse.push_back(samples[i]);
+    Rigid best;
+    for (const auto& q : rotations_) {
+      Rigid start;
+      start.r = rep.frame * q * inst.frame.transpose();
+      start.t = rep.centroid - start.r * inst.centroid;
+      const Rigid r = icp(coarse, target, start, options_.coarse_iterations);
+      if (r.rms < best.rms) best = r;  // ties keep the earlier start
+    }
+    best = icp(samples, target, best, options_.fine_iterations);
+    // Two-sided maximum distance, all vertices.
+    double worst = 0;
+    RepeatInstance out;
+    out.rotation = best.r;
+    out.translation = best.t;
+    out.vertices = inst.vertices;
+    out.matched.reserve(inst.points.size());
+    for (const auto& q : inst.points) {
+      const ClosestPoint cp = target.closest_point(best.r * q + best.t);
+      worst = std::max(worst, std::sqrt(cp.squared_distance));
+      std::uint32_t nearest = rep.triangles[3 * cp.triangle];
+      double nd = std::numeric_limits<double>::infinity();
+      for (int c = 0; c < 3; ++c) {
+        const std::uint32_t v = rep.triangles[3 * cp.triangle + static_cast<std::uint32_t>(c)];
+        const double d = (rep.points[v] - cp.point).squaredNorm();
+        if (d < nd) {
+          nd = d;
+          nearest = v;
+        }
+      }
+      out.matched.push_back(rep.vertices[nearest]);
+    }
+    const TriangleBVH& back = bvh_of(inst);
+    const Eigen::Matrix3d rt = best.r.transpose();
+    for (const auto& q : rep.points)
+      worst = std::max(worst, std::sqrt(back.closest_point(rt * (q - best.t)).squared_distance));
+    out.error = rep.diagonal > 0 ? worst / rep.diagonal : 0;
+    if (out.error > options_.max_alignment_error) {
+      ++stats->rejected_alignment;
+      return std::nullopt;
+    }
+    if (options_.spectrum_size > 0) {
+      if (!rep.spectrum) rep.spectrum = laplace_spectrum(rep, options_.spectrum_size);
+      if (!inst.spectrum) inst.spectrum = laplace_spectrum(inst, options_.spectrum_size);
+      const auto& a = *rep.spectrum;
+      const auto& b = *inst.spectrum;
+      for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+        const double scale = std::max(std::abs(a[i]), std::abs(b[i]));
+        if (scale > 0) out.spectrum_difference = std::max(out.spectrum_difference, std::abs(a[i] - b[i]) / scale);
+      }
+      if (a.empty() || a.size() != b.size() || out.spectrum_difference > options_.spectrum_tolerance) {
+        ++stats->rejected_spectrum;
+        return std::nullopt;
+      }
+    }
+    return out;
+  }
+
+  const TriMesh& mesh_;
+  const Partition& partition_;
+  RepeatOptions options_;
+  const RunContext& context_;
+  std::vector<Eigen::Matrix3d> rotations_;
+  std::vector<Shape> shapes_;
+};
+
+}  // namespace
+
+RepeatResult find_repeats(const TriMesh& mesh, const Partition& partition, const RepeatOptions& options,
+                          const RunContext& context) {
+  return RepeatFinder(mesh, partition, options, context).run();
+}
+
+}  // namespace dcquad

@@ -1,0 +1,85 @@
+#pragma once
+// Repeated submeshes: groups of submeshes with the same shape up to a rigid motion (Zhang et al.,
+// sec. 3.1 and sec. 6 "Segmentation and analysis": cheap shape characteristics first, then a 1-1
+// mapping; here the mapping is an explicit rigid alignment confirmed by a spectral check).
+//
+// 1. Signatures (cheap): same number of boundary loops and of boundary *sides* (the runs of curves
+//    between two corners of classify.h, a loop without corners being one side: unlike partition
+//    curves, sides do not depend on how the neighbours were cut); the sides' lengths relative to
+//    the whole boundary, sorted, equal within length_tolerance; areas equal within a
+//    relative area_tolerance; PCA aspect ratios λ2/λ1 and λ3/λ1 (area-weighted vertex covariance,
+//    λ1 >= λ2 >= λ3) equal within pca_tolerance.
+// 2. Alignment: the instance is moved onto the representative by PCA frames under each of the 24
+//    proper axis permutations/sign flips, each start refined by coarse_iterations of ICP on a
+//    quarter of the samples (closest points on the representative's triangles, Eigen::umeyama
+//    without scaling); the start with the lowest RMS is refined by fine_iterations on all samples.
+//    The error is the two-sided maximum vertex-to-surface distance over the representative's
+//    bounding-box diagonal; accepted when <= max_alignment_error. Mirror images are not repeats.
+// 3. Spectral check: the spectrum_size lowest non-zero eigenvalues of the cotangent
+//    Laplace-Beltrami operator (lumped mass, Neumann boundary) agree within spectrum_tolerance
+//    (relative), computed by shifted subspace iteration (SimplicialLDLT, 40 sweeps, Rayleigh-Ritz)
+//    or densely below 65 vertices. It is intrinsic, so it rejects alignments of shapes that
+//    differ in ways the alignment's error bound missed.
+// Submeshes are visited in id order; each is compared with the representatives of the groups
+// found so far (lowest id first, at most max_candidates that pass the signatures) and joins the
+// first that it matches, else starts its own. The representative of a group is its lowest id.
+// Groups of one are dropped. The result does not depend on anything but the inputs.
+// Thread-safety: re-entrant; no global state.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/mesh/mesh_types.h"
+#include "core/mesh/partition.h"
+#include "core/run_context.h"
+#include "segmentation/classify.h"
+
+namespace dcquad {
+
+struct RepeatOptions {
+  double length_tolerance = 0.03;      // relative boundary curve lengths (absolute difference, 0-1)
+  double area_tolerance = 0.03;        // relative area difference
+  double pca_tolerance = 0.05;         // absolute difference of λ2/λ1 and λ3/λ1
+  double max_alignment_error = 0.01;   // two-sided max distance after ICP, x representative diagonal
+  int coarse_iterations = 6;           // ICP iterations per start (24 starts)
+  int fine_iterations = 30;            // ICP iterations for the best start
+  std::size_t max_samples = 300;       // instance vertices used by ICP (evenly strided)
+  int spectrum_size = 6;               // Laplace-Beltrami eigenvalues compared (0: no spectral check)
+  double spectrum_tolerance = 0.05;    // relative eigenvalue difference
+  std::size_t max_candidates = 8;      // alignments tried per submesh
+  ClassifyOptions corners;             // what a corner is (the sides of the signature)
+};
+
+struct RepeatInstance {
+  int submesh = -1;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // x_rep ≈ rotation * x + translation
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  double error = 0;                     // alignment error, x representative bounding-box diagonal
+  double spectrum_difference = 0;       // largest relative eigenvalue difference
+  std::vector<std::uint32_t> vertices;  // the instance's input vertex ids, ascending
+  std::vector<std::uint32_t> matched;   // per vertex: the representative's vertex (input id) nearest to
+                                        // the closest point of its surface (a corner of that triangle)
+};
+
+struct RepeatGroup {
+  int representative = -1;               // lowest submesh id of the group
+  std::vector<RepeatInstance> instances; // the other members, ascending id
+};
+
+struct RepeatResult {
+  std::vector<RepeatGroup> groups;   // by representative id
+  std::vector<int> representative;   // #S: its group's representative, -1 when in no group
+  std::size_t signature_matches = 0; // pairs that passed the signatures
+  std::size_t alignments = 0;        // pairs aligned (ICP runs, 24 starts each)
+  std::size_t rejected_alignment = 0, rejected_spectrum = 0;
+};
+
+// \pre partition was built from this mesh. \throw Error(kCancelled) when asked (between submeshes).
+// A spectrum that cannot be computed (a failed factorisation) rejects the pair; it never throws.
+RepeatResult find_repeats(const TriMesh& mesh, const Partition& partition, const RepeatOptions& options = {},
+                          const RunContext& context = {});
+
+}  // namespace dcquad

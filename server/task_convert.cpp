@@ -1,0 +1,197 @@
+#include "server/task_convert.h"
+
+#include <array>
+
+namespace dcquad::server {
+namespace {
+
+Error invalid(const std::string& message) { return Error(ErrorKind::kInvalidInput, "task: " + message); }
+
+void put(v1::TaskSharedPoint* out, const SharedPoint& p) {
+  out->set_x(p.position.x());
+  out->set_y(p.position.y());
+  out->set_z(p.position.z());
+  out->set_global_id(p.global_id);
+}
+
+SharedPoint get(const v1::TaskSharedPoint& p) { return {Vec3(p.x(), p.y(), p.z()), p.global_id()}; }
+
+template <class Repeated>
+std::vector<Vec3> get_points(const Repeated& xyz, const char* field) {
+  if (xyz.size() % 3 != 0) throw invalid(std::string(field) + " is not a multiple of 3 long");
+  std::vector<Vec3> points;
+  points.reserve(static_cast<std::size_t>(xyz.size() / 3));
+  for (int i = 0; i < xyz.size(); i += 3) points.emplace_back(xyz[i], xyz[i + 1], xyz[i + 2]);
+  return points;
+}
+
+}  // namespace
+
+ErrorKind error_kind_from_name(const std::string& name) {
+  for (ErrorKind kind : {ErrorKind::kInvalidInput, ErrorKind::kTopology, ErrorKind::kResourceExhausted,
+                         ErrorKind::kSolver, ErrorKind::kCancelled, ErrorKind::kIo, ErrorKind::kInternal})
+    if (name == error_kind_name(kind)) return kind;
+  return ErrorKind::kInternal;
+}
+
+v1::SubmeshTaskRequest to_wire(const SubmeshTask& task, const SubmeshQuadOptions& options, std::uint64_t seed,
+                               const std::string& job_id) {
+  v1::SubmeshTaskRequest out;
+  out.set_format(v1::TASK_FORMAT_V1);
+  out.set_job_id(job_id);
+  out.set_submesh_id(task.id);
+  out.mutable_points()->Reserve(static_cast<int>(3 * task.surface.points.size()));
+  for (const Vec3& p : task.surface.points) {
+    out.add_points(p.x());
+    out.add_points(p.y());
+    out.add_points(p.z());
+  }
+  for (std::size_t f = 0; f < task.surface.num_faces(); ++f) {
+    if (task.surface.face_degree(f) != 3) throw Error(ErrorKind::kInternal, "task: submesh face is not a triangle");
+    const std::uint32_t* v = task.surface.face_begin(f);
+    for (int k = 0; k < 3; ++k) out.add_triangles(v[k]);
+  }
+  for (std::size_t l = 0; l < task.loops.size(); ++l) {
+    v1::TaskLoop* loop = out.add_loops();
+    for (const BoundarySample& s : task.loops[l]) {
+      v1::TaskBoundarySample* w = loop->add_samples();
+      put(w->mutable_point(), s.point);
+      w->set_from(s.from);
+      w->set_to(s.to);
+      w->set_t(s.t);
+    }
+    if (l < task.midpoints.size())
+      for (const SharedPoint& m : task.midpoints[l]) put(loop->add_midpoints(), m);
+  }
+  out.set_edge_length(task.edge_length);
+  out.set_max_deviation(task.max_deviation);
+  v1::TaskQuadOptions* o = out.mutable_options();
+  o->set_remesh_iterations(options.remesh_iterations);
+  o->set_pair_weight(options.blossom.pair_weight);
+  o->set_quality_weight(options.blossom.quality_weight);
+  o->set_min_quality(options.blossom.min_quality);
+  o->set_min_corner_split_deg(options.blossom.min_corner_split_deg);
+  o->set_placement(options.placement == Placement::kLinfFrontal ? v1::TASK_PLACEMENT_LINF_FRONTAL
+                                                                : v1::TASK_PLACEMENT_ISOTROPIC);
+  o->set_linf_k(options.linf_k);
+  o->set_quad_dominant(options.quad_dominant);
+  out.set_seed(seed);
+  return out;
+}
+
+WireTask from_wire(const v1::SubmeshTaskRequest& in) {
+  if (in.format() != v1::TASK_FORMAT_V1)
+    throw invalid("format " + std::to_string(static_cast<int>(in.format())) + " is not TASK_FORMAT_V1");
+  WireTask out;
+  out.job_id = in.job_id();
+  out.seed = in.seed();
+  SubmeshTask& task = out.task;
+  task.id = in.submesh_id();
+  task.surface.points = get_points(in.points(), "points");
+  const auto n = static_cast<std::uint32_t>(task.surface.points.size());
+  if (in.triangles_size() % 3 != 0) throw invalid("triangles is not a multiple of 3 long");
+  for (int i = 0; i < in.triangles_size(); i += 3) {
+    for (int k = 0; k < 3; ++k)
+      if (in.triangles(i + k) >= n) throw invalid("triangles[" + std::to_string(i + k) + "] is out of range");
+    task.surface.add_face({in.triangles(i), in.triangles(i + 1), in.triangles(i + 2)});
+  }
+  for (const v1::TaskLoop& loop : in.loops()) {
+    if (loop.midpoints_size() != loop.samples_size()) throw invalid("a loop has not one midpoint per sample");
+    std::vector<BoundarySample> samples;
+    std::vector<SharedPoint> mids;
+    for (const v1::TaskBoundarySample& s : loop.samples()) {
+      if (s.from() >= n || s.to() >= n) throw invalid("a boundary sample's edge is out of range");
+      samples.push_back({get(s.point()), s.from(), s.to(), s.t()});
+    }
+    for (const v1::TaskSharedPoint& m : loop.midpoints()) mids.push_back(get(m));
+    task.loops.push_back(std::move(samples));
+    task.midpoints.push_back(std::move(mids));
+  }
+  task.edge_length = in.edge_length();
+  task.max_deviation = in.max_deviation();
+  const v1::TaskQuadOptions& o = in.options();
+  out.options.remesh_iterations = o.remesh_iterations();
+  out.options.blossom.pair_weight = o.pair_weight();
+  out.options.blossom.quality_weight = o.quality_weight();
+  out.options.blossom.min_quality = o.min_quality();
+  out.options.blossom.min_corner_split_deg = o.min_corner_split_deg();
+  switch (o.placement()) {
+    case v1::TASK_PLACEMENT_LINF_FRONTAL: out.options.placement = Placement::kLinfFrontal; break;
+    case v1::TASK_PLACEMENT_ISOTROPIC: out.options.placement = Placement::kIsotropic; break;
+    default: throw invalid("options.placement is unspecified or unknown");
+  }
+  out.options.linf_k = o.linf_k();
+  out.options.quad_dominant = o.quad_dominant();
+  return out;
+}
+
+v1::SubmeshTaskResult to_wire(std::uint32_t submesh_id, const SubmeshQuads& quads) {
+  v1::SubmeshTaskResult out;
+  out.set_submesh_id(submesh_id);
+  out.mutable_points()->Reserve(static_cast<int>(3 * quads.points.size()));
+  for (const Vec3& p : quads.points) {
+    out.add_points(p.x());
+    out.add_points(p.y());
+    out.add_points(p.z());
+  }
+  for (std::int64_t id : quads.global_id) out.add_global_id(id);
+  for (const auto& q : quads.quads)
+    for (std::uint32_t v : q) out.add_quads(v);
+  for (const auto& t : quads.triangles)
+    for (std::uint32_t v : t) out.add_triangles(v);
+  out.set_method(quads.method);
+  out.set_placement(quads.placement);
+  if (quads.placement_fallback) out.set_placement_fallback(*quads.placement_fallback);
+  out.set_coarse_triangles(quads.coarse_triangles);
+  out.set_matched_pairs(quads.matched_pairs);
+  out.set_unmatched_triangles(quads.unmatched_triangles);
+  out.set_inserted_for_deviation(quads.inserted_for_deviation);
+  out.set_forced_collapses(quads.forced_collapses);
+  return out;
+}
+
+v1::SubmeshTaskResult to_wire_error(std::uint32_t submesh_id, const Error& error) {
+  v1::SubmeshTaskResult out;
+  out.set_submesh_id(submesh_id);
+  out.mutable_error()->set_kind(error_kind_name(error.kind()));
+  out.mutable_error()->set_message(error.what());
+  return out;
+}
+
+SubmeshQuads from_wire(const v1::SubmeshTaskResult& in) {
+  if (in.has_error()) throw Error(error_kind_from_name(in.error().kind()), in.error().message());
+  SubmeshQuads out;
+  out.points = get_points(in.points(), "result points");
+  if (static_cast<std::size_t>(in.global_id_size()) != out.points.size())
+    throw invalid("result global_id has not one entry per point");
+  out.global_id.assign(in.global_id().begin(), in.global_id().end());
+  if (in.quads_size() % 4 != 0) throw invalid("result quads is not a multiple of 4 long");
+  for (int i = 0; i < in.quads_size(); i += 4) {
+    std::array<std::uint32_t, 4> q{};
+    for (int k = 0; k < 4; ++k) {
+      q[static_cast<std::size_t>(k)] = in.quads(i + k);
+      if (q[static_cast<std::size_t>(k)] >= out.points.size()) throw invalid("result quad index out of range");
+    }
+    out.quads.push_back(q);
+  }
+  if (in.triangles_size() % 3 != 0) throw invalid("result triangles is not a multiple of 3 long");
+  for (int i = 0; i < in.triangles_size(); i += 3) {
+    std::array<std::uint32_t, 3> t{};
+    for (int k = 0; k < 3; ++k) {
+      t[static_cast<std::size_t>(k)] = in.triangles(i + k);
+      if (t[static_cast<std::size_t>(k)] >= out.points.size()) throw invalid("result triangle index out of range");
+    }
+    out.triangles.push_back(t);
+  }
+  out.method = in.method();
+  out.placement = in.placement();
+  if (in.has_placement_fallback()) out.placement_fallback = in.placement_fallback();
+  out.coarse_triangles = in.coarse_triangles();
+  out.matched_pairs = in.matched_pairs();
+  out.unmatched_triangles = in.unmatched_triangles();
+  out.inserted_for_deviation = in.inserted_for_deviation();
+  out.forced_collapses = in.forced_collapses();
+  return out;
+}
+
+}  // namespace dcquad::server

@@ -1,0 +1,288 @@
+// Frontal L-infinity point placement (issue 7) and its use by the per-submesh Blossom-Quad path.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "core/error.h"
+#include "core/mesh/io.h"
+#include "core/param/harmonic_map.h"
+#include "core/pipeline/remesh.h"
+#include "core/quad/blossom_quad.h"
+#include "core/quad/frontal_placement.h"
+#include "core/quad/quadrangulate_submesh.h"
+#include "tests/test_util.h"
+
+namespace dcquad {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A task over a disc: every `stride`-th boundary vertex (from the loop's first) is a coarse sample
+// on its outgoing boundary edge, the boundary vertex halfway to the next sample is the midpoint.
+// \pre the loop length is a multiple of stride, stride even.
+SubmeshTask task_from_disc(const IndexedMesh& disc, std::size_t stride) {
+  const std::vector<std::uint32_t> loop = disc_boundary_loop(disc);
+  SubmeshTask task;
+  task.surface = disc;
+  task.loops.emplace_back();
+  task.midpoints.emplace_back();
+  double gaps = 0;
+  const std::size_t n = loop.size();
+  for (std::size_t k = 0; k < n; k += stride) {
+    const std::uint32_t id = static_cast<std::uint32_t>(task.loops[0].size());
+    task.loops[0].push_back({{disc.points[loop[k]], id}, loop[k], loop[(k + 1) % n], 0.0});
+    task.midpoints[0].push_back({disc.points[loop[(k + stride / 2) % n]], 100000 + id});
+    gaps += (disc.points[loop[(k + stride) % n]] - disc.points[loop[k]]).norm();
+  }
+  task.edge_length = 0.5 * gaps / static_cast<double>(task.loops[0].size());
+  task.max_deviation = 0.1 * task.edge_length;
+  return task;
+}
+
+// The 6x6 square [0, 6]^2 meshed by 0.5-triangles, through `transform` (a rigid motion).
+IndexedMesh square(const Eigen::Matrix3d& rotation = Eigen::Matrix3d::Identity(), const Vec3& shift = Vec3::Zero()) {
+  IndexedMesh m = testing::make_grid(12, 12, /*triangles=*/true);
+  for (auto& p : m.points) p = rotation * (0.5 * p) + shift;
+  return m;
+}
+
+// Corner angles of a triangle, degrees, sorted.
+std::array<double, 3> angles(const Vec3& a, const Vec3& b, const Vec3& c) {
+  auto angle = [](const Vec3& o, const Vec3& p, const Vec3& q) {
+    return std::acos(std::clamp((p - o).normalized().dot((q - o).normalized()), -1.0, 1.0)) * 180 / kPi;
+  };
+  std::array<double, 3> r{angle(a, b, c), angle(b, c, a), angle(c, a, b)};
+  std::sort(r.begin(), r.end());
+  return r;
+}
+
+Vec3 point(const TriMesh& m, std::uint32_t v) { return to_eigen(m.point(OpenMesh::VertexHandle(static_cast<int>(v)))); }
+
+void expect_regular_grid(const FrontalPlacementResult& r, const SubmeshTask& task) {
+  // 24 samples at the integer boundary points; the interior lattice {1..5}^2 is found.
+  EXPECT_EQ(r.boundary_points, 24u);
+  EXPECT_EQ(r.interior_points, 25u);
+  ASSERT_EQ(r.mesh.n_vertices(), 49u);
+  EXPECT_EQ(r.mesh.n_faces(), 72u);
+  // Every triangle is a right isosceles triangle of legs 1 (the grid spacing h = 2 x edge_length).
+  const double h = 2 * task.edge_length;
+  for (auto f : r.mesh.faces()) {
+    std::vector<Vec3> p;
+    for (auto v : r.mesh.fv_range(f)) p.push_back(to_eigen(r.mesh.point(v)));
+    const auto a = angles(p[0], p[1], p[2]);
+    EXPECT_NEAR(a[0], 45, 1e-3);
+    EXPECT_NEAR(a[1], 45, 1e-3);
+    EXPECT_NEAR(a[2], 90, 1e-3);
+    const double shortest = std::min({(p[1] - p[0]).norm(), (p[2] - p[1]).norm(), (p[0] - p[2]).norm()});
+    EXPECT_NEAR(shortest, h, 1e-4 * h);
+  }
+  // Boundary vertices carry the samples' ids, in order; interior ones none.
+  for (std::size_t v = 0; v < r.vertex_global_id.size(); ++v)
+    EXPECT_EQ(r.vertex_global_id[v], v < 24 ? static_cast<std::int64_t>(task.loops[0][v].point.global_id) : -1);
+}
+
+TEST(FrontalPlacement, SquareWithConstantFieldGivesGridOfRightTriangles) {
+  const SubmeshTask task = task_from_disc(square(), 2);
+  ASSERT_EQ(task.loops[0].size(), 24u);
+  FrontalPlacementOptions options;
+  options.spacing = 2 * task.edge_length;
+  const FrontalPlacementResult r = place_frontal(task, options);
+  expect_regular_grid(r, task);
+  // The interior points are the lattice points themselves.
+  for (auto v : r.mesh.vertices()) {
+    const Vec3 p = to_eigen(r.mesh.point(v));
+    EXPECT_NEAR(p.x(), std::round(p.x()), 1e-4);
+    EXPECT_NEAR(p.y(), std::round(p.y()), 1e-4);
+  }
+  EXPECT_LT(r.max_vertex_deviation, 1e-9);  // planar: the input lies on the result
+}
+
+TEST(FrontalPlacement, RigidMotionOfTheSquareGivesTheSameGrid) {
+  const Eigen::Matrix3d rotation =
+      (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()) * Eigen::AngleAxisd(0.3, Vec3::UnitZ())).toRotationMatrix();
+  const SubmeshTask task = task_from_disc(square(rotation, Vec3(5, -2, 1)), 2);
+  FrontalPlacementOptions options;
+  options.spacing = 2 * task.edge_length;
+  expect_regular_grid(place_frontal(task, options), task);
+}
+
+TEST(FrontalPlacement, SquareRecombinesIntoRegularQuadGrid) {
+  const SubmeshTask task = task_from_disc(square(), 2);
+  FrontalPlacementOptions options;
+  options.spacing = 2 * task.edge_length;
+  const FrontalPlacementResult r = place_frontal(task, options);
+  const BlossomQuadResult b = blossom_quad(r.mesh);
+  EXPECT_EQ(b.quads, 36u);
+  EXPECT_EQ(b.triangles, 0u);
+  EXPECT_NEAR(b.mean_quad_quality, 1.0, 1e-6);
+  std::vector<int> valence(r.mesh.n_vertices(), 0);
+  for (const auto& q : b.polygons) {
+    ASSERT_EQ(q.size(), 4u);
+    for (int k = 0; k < 4; ++k) {
+      ++valence[q[k]];
+      const Vec3 o = point(r.mesh, q[k]), p = point(r.mesh, q[(k + 1) % 4]), s = point(r.mesh, q[(k + 3) % 4]);
+      EXPECT_NEAR((p - o).normalized().dot((s - o).normalized()), 0.0, 1e-6);  // right corners
+    }
+  }
+  // Regular grid: interior vertices in 4 quads, side vertices in 2, the 4 corners in 1.
+  std::map<int, int> histogram;
+  for (int v : valence) ++histogram[v];
+  EXPECT_EQ(histogram[4], 25);
+  EXPECT_EQ(histogram[2], 20);
+  EXPECT_EQ(histogram[1], 4);
+}
+
+TEST(FrontalPlacement, QuadrangulateSubmeshUsesItAndKeepsTwoEdgesPerSampleGap) {
+  const SubmeshTask task = task_from_disc(square(), 2);
+  SubmeshQuadOptions options;
+  options.placement = Placement::kLinfFrontal;
+  const SubmeshQuads q = quadrangulate_submesh(task, options);
+  EXPECT_EQ(q.placement, "linf");
+  EXPECT_FALSE(q.placement_fallback.has_value());
+  EXPECT_EQ(q.quads.size(), 4u * 36u);
+  EXPECT_EQ(q.unmatched_triangles, 0u);
+  EXPECT_TRUE(q.triangles.empty());
+  // Every gap between samples a, b is the two output edges (a, m), (m, b), m the task's midpoint.
+  std::set<std::pair<std::int64_t, std::int64_t>> edges;
+  for (const auto& quad : q.quads)
+    for (int k = 0; k < 4; ++k) {
+      const std::int64_t a = q.global_id[quad[k]], b = q.global_id[quad[(k + 1) % 4]];
+      if (a >= 0 && b >= 0) edges.insert({std::min(a, b), std::max(a, b)});
+    }
+  const auto& loop = task.loops[0];
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    const std::int64_t a = loop[k].point.global_id, b = loop[(k + 1) % loop.size()].point.global_id;
+    const std::int64_t m = task.midpoints[0][k].global_id;
+    EXPECT_TRUE(edges.count({std::min(a, m), std::max(a, m)})) << "gap " << k;
+    EXPECT_TRUE(edges.count({std::min(b, m), std::max(b, m)})) << "gap " << k;
+  }
+  EXPECT_EQ(edges.size(), 2 * loop.size());
+}
+
+TEST(FrontalPlacement, QuadDominantSkipsTheSplit) {
+  const SubmeshTask task = task_from_disc(square(), 2);
+  SubmeshQuadOptions options;
+  options.placement = Placement::kLinfFrontal;
+  options.quad_dominant = true;
+  const SubmeshQuads q = quadrangulate_submesh(task, options);
+  EXPECT_EQ(q.points.size(), 49u);
+  EXPECT_EQ(q.quads.size(), 36u);
+  EXPECT_EQ(q.triangles.size(), q.unmatched_triangles);
+  EXPECT_EQ(q.quads.size(), q.matched_pairs);
+  for (const auto& quad : q.quads)
+    for (auto v : quad) ASSERT_LT(v, q.points.size());
+}
+
+// A spherical cap (z > 0.35 of an icosphere): curved, irregular boundary.
+IndexedMesh sphere_cap() {
+  const IndexedMesh sphere = testing::make_icosphere(4);
+  IndexedMesh cap;
+  std::vector<std::int64_t> id(sphere.num_vertices(), -1);
+  for (std::size_t f = 0; f < sphere.num_faces(); ++f) {
+    const std::uint32_t* v = sphere.face_begin(f);
+    if ((sphere.points[v[0]] + sphere.points[v[1]] + sphere.points[v[2]]).z() / 3 < 0.35) continue;
+    std::array<std::uint32_t, 3> t{};
+    for (int k = 0; k < 3; ++k) {
+      if (id[v[k]] < 0) {
+        id[v[k]] = static_cast<std::int64_t>(cap.points.size());
+        cap.points.push_back(sphere.points[v[k]]);
+      }
+      t[k] = static_cast<std::uint32_t>(id[v[k]]);
+    }
+    cap.add_face(t.begin(), t.end());
+  }
+  return cap;
+}
+
+TEST(FrontalPlacement, SphereCapKeepsBoundaryOrientationAndSpacing) {
+  IndexedMesh cap = sphere_cap();
+  const std::size_t n = disc_boundary_loop(cap).size();
+  const std::size_t stride = n % 4 == 0 ? 4 : 2;
+  ASSERT_EQ(n % stride, 0u) << n;
+  const SubmeshTask task = task_from_disc(cap, stride);
+  FrontalPlacementOptions options;
+  options.spacing = 2 * task.edge_length;
+  options.max_deviation = 1;  // no deviation-driven insertion: the placement alone
+  const FrontalPlacementResult r = place_frontal(task, options);
+  EXPECT_EQ(r.inserted_for_deviation, 0u);
+  EXPECT_EQ(r.boundary_points, task.loops[0].size());
+  EXPECT_GT(r.interior_points, 0u);
+  for (auto f : r.mesh.faces()) {
+    std::vector<Vec3> p;
+    for (auto v : r.mesh.fv_range(f)) p.push_back(to_eigen(r.mesh.point(v)));
+    const Vec3 normal = (p[1] - p[0]).cross(p[2] - p[0]);
+    EXPECT_GT(normal.dot(p[0] + p[1] + p[2]), 0);  // outward, as the sphere
+  }
+  // Interior points lie on the input surface (within its chordal error) and no two are closer
+  // than the L-infinity box allows: an L2 distance below linf_k x h is an L-inf one too.
+  const double h = options.spacing;
+  for (auto v : r.mesh.vertices()) {
+    const Vec3 p = to_eigen(r.mesh.point(v));
+    EXPECT_NEAR(p.norm(), 1.0, 0.01);
+    if (r.vertex_global_id[v.idx()] >= 0) continue;
+    for (auto w : r.mesh.vv_range(v))
+      EXPECT_GE((to_eigen(r.mesh.point(w)) - p).norm(), options.linf_k * h * 0.999);
+  }
+}
+
+TEST(FrontalPlacement, IsDeterministic) {
+  const SubmeshTask task = task_from_disc(sphere_cap(), 2);
+  FrontalPlacementOptions options;
+  options.spacing = 2 * task.edge_length;
+  const FrontalPlacementResult a = place_frontal(task, options);
+  const FrontalPlacementResult b = place_frontal(task, options);
+  ASSERT_EQ(a.mesh.n_vertices(), b.mesh.n_vertices());
+  ASSERT_EQ(a.mesh.n_faces(), b.mesh.n_faces());
+  for (auto v : a.mesh.vertices()) EXPECT_EQ(a.mesh.point(v), b.mesh.point(v));
+  EXPECT_EQ(to_indexed(a.mesh).face_vertices, to_indexed(b.mesh).face_vertices);
+}
+
+TEST(FrontalPlacement, RefusesBadInput) {
+  const SubmeshTask task = task_from_disc(square(), 2);
+  FrontalPlacementOptions options;
+  EXPECT_THROW(place_frontal(task, options), Error);  // spacing 0
+  SubmeshTask two_loops = task;
+  two_loops.loops.push_back(task.loops[0]);
+  options.spacing = 1;
+  EXPECT_THROW(place_frontal(two_loops, options), Error);
+}
+
+TEST(FrontalPlacement, FallsBackToIsotropicAndSaysWhy) {
+  const SubmeshTask task = task_from_disc(square(), 2);
+  SubmeshQuadOptions options;
+  options.placement = Placement::kLinfFrontal;
+  options.linf_k = 0;  // no exclusion: the front never stops, and the point cap refuses it
+  const SubmeshQuads q = quadrangulate_submesh(task, options);
+  EXPECT_EQ(q.placement, "isotropic");
+  ASSERT_TRUE(q.placement_fallback.has_value());
+  EXPECT_NE(q.placement_fallback->find("more points"), std::string::npos) << *q.placement_fallback;
+  EXPECT_FALSE(q.quads.empty());
+}
+
+// On real submeshes, through the pipeline: every curve keeps its count on both sides.
+TEST(FrontalPlacement, PipelineKeepsCurveCountsOnFandisk) {
+  if (!testing::mesh_exists("fandisk.off")) GTEST_SKIP() << "fandisk.off not found";
+  const IndexedMesh input = read_mesh(testing::mesh_path("fandisk.off"));
+  RemeshOptions options;
+  options.quad.placement = Placement::kLinfFrontal;
+  options.templates = TemplateMode::kOff;  // every submesh through the Blossom path
+  options.compute_quality = false;
+  options.threads = 2;
+  const RemeshResult a = remesh(input, options);
+  std::size_t linf = 0;
+  for (const auto& s : a.report.submeshes) linf += s.placement == "linf";
+  EXPECT_GT(linf, a.report.submeshes.size() / 2) << "most submeshes should keep the frontal placement";
+  for (const auto& c : a.report.curves) EXPECT_EQ(c.output_edges, c.kappa) << "curve " << c.id;
+  for (std::size_t f = 0; f < a.mesh.num_faces(); ++f) ASSERT_EQ(a.mesh.face_degree(f), 4u);
+  // Same result with one thread.
+  options.threads = 1;
+  const RemeshResult b = remesh(input, options);
+  EXPECT_EQ(a.mesh.face_vertices, b.mesh.face_vertices);
+  EXPECT_EQ(a.mesh.points, b.mesh.points);
+}
+
+}  // namespace
+}  // namespace dcquad

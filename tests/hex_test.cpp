@@ -1,0 +1,318 @@
+// Tests of core/hex: the hex-dominant volume mesher (issue 11).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/hex/closed_surface.h"
+#include "core/hex/hex_mesh.h"
+#include "core/hex/io_msh_volume.h"
+#include "core/hex/recombine.h"
+#include "core/hex/volume_mesh.h"
+#include "core/mesh/io.h"
+
+namespace dcquad {
+namespace {
+
+// Closed triangulated box [0, nx*h] x [0, ny*h] x [0, nz*h], a regular grid of n x n squares per
+// face (each split in 2), consistently oriented outward. Coordinates are i*h exactly, so that the
+// copies of a vertex on several faces are bit-identical (repair welds them).
+IndexedMesh grid_box(int nx, int ny, int nz, double h) {
+  IndexedMesh m;
+  const int n[3] = {nx, ny, nz};
+  auto quad_face = [&](int axis, bool top) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    const std::uint32_t base = static_cast<std::uint32_t>(m.points.size());
+    for (int j = 0; j <= n[v]; ++j)
+      for (int i = 0; i <= n[u]; ++i) {
+        Vec3 p;
+        p[axis] = top ? n[axis] * h : 0.0;
+        p[u] = i * h;
+        p[v] = j * h;
+        m.points.push_back(p);
+      }
+    auto id = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (n[u] + 1) + i); };
+    for (int j = 0; j < n[v]; ++j)
+      for (int i = 0; i < n[u]; ++i) {
+        const std::uint32_t a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+        if (top) {
+          m.add_face({a, b, c});
+          m.add_face({a, c, d});
+        } else {
+          m.add_face({a, c, b});
+          m.add_face({a, d, c});
+        }
+      }
+  };
+  for (int axis = 0; axis < 3; ++axis) {
+    quad_face(axis, false);
+    quad_face(axis, true);
+  }
+  return m;
+}
+
+std::vector<Vec3> unit_cube() {
+  return {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+}
+
+double tet_volume(const std::vector<Vec3>& p, const Tetrahedron& t) {
+  return (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]).dot(p[t[3]] - p[t[0]]) / 6;
+}
+
+// Orients each tetrahedron positively.
+std::vector<Tetrahedron> oriented(const std::vector<Vec3>& p, std::vector<Tetrahedron> tets) {
+  for (Tetrahedron& t : tets)
+    if (tet_volume(p, t) < 0) std::swap(t[2], t[3]);
+  return tets;
+}
+
+TEST(ClosedSurface, InsideOutsideAndVolumeOfABox) {
+  const ClosedSurface box(grid_box(2, 3, 4, 0.5));
+  EXPECT_NEAR(box.enclosed_volume(), 1.0 * 1.5 * 2.0, 1e-12);
+  // Points on the grid's vertical lines hit edges and vertices of the surface: the perturbation
+  // must count exactly one crossing.
+  EXPECT_TRUE(box.inside({0.5, 0.5, 0.5}));
+  EXPECT_TRUE(box.inside({0.5, 1.0, 1.5}));
+  EXPECT_TRUE(box.inside({0.25, 0.75, 0.1}));
+  EXPECT_FALSE(box.inside({0.5, 0.5, 2.5}));
+  EXPECT_FALSE(box.inside({0.5, 0.5, -0.5}));
+  EXPECT_FALSE(box.inside({1.5, 0.5, 0.5}));
+}
+
+TEST(ScaledJacobian, IdealElementsAreOneAndInvertedElementsAreDetected) {
+  const std::vector<Vec3> c = unit_cube();
+  EXPECT_NEAR(scaled_jacobian(ElementType::kHexahedron, c.data()), 1.0, 1e-12);
+  const Vec3 tet[4] = {{0, 0, 0}, {1, 0, 0}, {0.5, std::sqrt(3.0) / 2, 0}, {0.5, std::sqrt(3.0) / 6, std::sqrt(2.0 / 3)}};
+  EXPECT_NEAR(scaled_jacobian(ElementType::kTetrahedron, tet), 1.0, 1e-12);
+
+  VolumeMesh mesh;
+  mesh.points = c;
+  VolumeElement good;
+  good.type = ElementType::kHexahedron;
+  for (std::uint32_t i = 0; i < 8; ++i) good.v[i] = i;
+  mesh.elements.push_back(good);
+  EXPECT_EQ(find_inverted_elements(mesh).count, 0u);
+  EXPECT_NEAR(element_volume(mesh, good), 1.0, 1e-12);
+  // Top and bottom swapped: inverted at every corner.
+  VolumeElement flipped = good;
+  for (std::uint32_t i = 0; i < 4; ++i) std::swap(flipped.v[i], flipped.v[i + 4]);
+  mesh.elements.push_back(flipped);
+  // A hexahedron with one corner pushed through the opposite face: inverted at that corner only.
+  mesh.points.push_back({0.5, 0.5, 1.5});
+  VolumeElement dented = good;
+  dented.v[0] = 8;
+  mesh.elements.push_back(dented);
+  const InvertedElements inv = find_inverted_elements(mesh);
+  EXPECT_EQ(inv.count, 2u);
+  ASSERT_EQ(inv.first.size(), 2u);
+  EXPECT_EQ(inv.first[0], 1u);
+  EXPECT_EQ(inv.first[1], 2u);
+}
+
+// The hex patterns: each hand-built tet set of the unit cube is recognised as one hexahedron made
+// of exactly those tets, with positive corners.
+void expect_one_hex(const std::vector<Vec3>& p, const std::vector<Tetrahedron>& tets, std::size_t tet_count) {
+  double v = 0;
+  for (const Tetrahedron& t : tets) v += tet_volume(p, t);
+  ASSERT_NEAR(v, 1.0, 1e-12) << "the hand-built set must tile the cube";
+  const auto hexes = enumerate_hexahedra(p, tets, 0.3);
+  ASSERT_EQ(hexes.size(), 1u);
+  EXPECT_EQ(hexes[0].tets.size(), tet_count);
+  EXPECT_GT(hexes[0].quality, 0.99);
+  EXPECT_EQ(hexes[0].boundary.size(), 12u);
+  VolumeMesh m;
+  m.points = p;
+  m.elements.push_back(hexes[0].element);
+  EXPECT_EQ(find_inverted_elements(m).count, 0u);
+  EXPECT_NEAR(element_volume(m, hexes[0].element), 1.0, 1e-12);
+  const RecombineResult r = recombine_tetrahedra(p, tets);
+  ASSERT_EQ(r.mesh.elements.size(), 1u);
+  EXPECT_EQ(r.mesh.elements[0].type, ElementType::kHexahedron);
+}
+
+TEST(Recombine, FiveTetPattern) {
+  const auto p = unit_cube();
+  // Four corner tetrahedra at 1, 3, 4, 6 and the regular central one on 0, 2, 5, 7.
+  expect_one_hex(p, oriented(p, {{1, 0, 2, 5}, {3, 0, 2, 7}, {4, 0, 5, 7}, {6, 2, 5, 7}, {0, 2, 5, 7}}), 5);
+}
+
+TEST(Recombine, SixTetPatternAroundADiagonal) {
+  const auto p = unit_cube();
+  expect_one_hex(p, oriented(p, {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}}), 6);
+}
+
+TEST(Recombine, SixTetPatternOfTwoPrisms) {
+  const auto p = unit_cube();
+  // The cube cut into two prisms by the plane through 0, 2, 6, 4; each prism in 3 tets.
+  expect_one_hex(p, oriented(p, {{0, 1, 2, 5}, {0, 2, 6, 5}, {0, 6, 4, 5}, {0, 2, 3, 7}, {0, 2, 7, 6}, {0, 6, 7, 4}}), 6);
+}
+
+TEST(Recombine, TetSetsThatAreNotAHexAreRejected) {
+  auto p = unit_cube();
+  // Five of the six tets around the diagonal: the boundary is not the cube's 12 triangles.
+  const auto partial = oriented(p, {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}});
+  EXPECT_TRUE(enumerate_hexahedra(p, partial, 0.3).empty());
+  // A hex too distorted for the quality threshold.
+  p[6] = {3, 3, 3};
+  const auto distorted = oriented(p, {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}});
+  EXPECT_TRUE(enumerate_hexahedra(p, distorted, 0.6).empty());
+}
+
+TEST(Recombine, TwoCubesShareAMatchingQuad) {
+  // Two unit cubes side by side (x in [0,2]), each in 6 tets around its own diagonal.
+  std::vector<Vec3> p = unit_cube();
+  for (int i = 0; i < 8; ++i) p.push_back(p[static_cast<std::size_t>(i)] + Vec3(1, 0, 0));
+  // Cube A on 0..7; cube B on 8..15 whose left face (8,11,15,12) is A's right face (1,2,6,5):
+  // weld by mapping 8->1, 11->2, 15->6, 12->5.
+  std::vector<Tetrahedron> a = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
+  std::vector<Tetrahedron> tets = a;
+  const std::uint32_t weld[16] = {0, 1, 2, 3, 4, 5, 6, 7, 1, 9, 10, 2, 5, 13, 14, 6};
+  // Cube B around its diagonal 9-15 (B's corner 1 to corner 7) so that its left face diagonal is
+  // 8-15 = 1-6, the same as A's right face diagonal 1-6.
+  for (Tetrahedron t : {Tetrahedron{9, 10, 11, 15}, Tetrahedron{9, 11, 8, 15}, Tetrahedron{9, 8, 12, 15},
+                        Tetrahedron{9, 12, 13, 15}, Tetrahedron{9, 13, 14, 15}, Tetrahedron{9, 14, 10, 15}}) {
+    for (auto& v : t) v = weld[v];
+    tets.push_back(t);
+  }
+  tets = oriented(p, tets);
+  double v = 0;
+  for (const auto& t : tets) v += tet_volume(p, t);
+  ASSERT_NEAR(v, 2.0, 1e-12);
+  const RecombineResult r = recombine_tetrahedra(p, tets);
+  ASSERT_EQ(r.mesh.elements.size(), 2u);
+  for (const auto& e : r.mesh.elements) EXPECT_EQ(e.type, ElementType::kHexahedron);
+  EXPECT_EQ(r.nonconforming_quad_faces, 0u);
+}
+
+ElementCandidate fake(std::vector<std::uint32_t> tets, std::vector<std::pair<TriangleKey, FaceKey>> boundary) {
+  ElementCandidate c;
+  c.element.type = ElementType::kHexahedron;
+  c.tets = std::move(tets);
+  c.boundary = std::move(boundary);
+  return c;
+}
+
+TEST(Recombine, CompatibilityRules) {
+  const TriangleKey t012{0, 1, 2}, t023{0, 2, 3};
+  const FaceKey q0123{0, 1, 2, 3}, q0124{0, 1, 2, 4}, tri012{0, 1, 2, kNoVertex};
+  std::vector<ElementCandidate> ranked;
+  ranked.push_back(fake({0, 1}, {{t012, q0123}, {t023, q0123}}));  // taken
+  ranked.push_back(fake({1, 2}, {{{5, 6, 7}, {5, 6, 7, 8}}}));     // shares tet 1: refused
+  ranked.push_back(fake({3}, {{t012, q0124}}));                     // other quad on triangle 012: refused
+  ranked.push_back(fake({4}, {{t012, tri012}}));                    // triangle face against a quad: refused
+  ranked.push_back(fake({5, 6}, {{t012, q0123}, {t023, q0123}}));   // the same quad: matches, taken
+  std::vector<char> used(7, 0);
+  FaceRegistry faces;
+  const auto selected = select_compatible(ranked, used, faces);
+  ASSERT_EQ(selected, (std::vector<std::size_t>{0, 4}));
+  EXPECT_EQ(faces.by_triangle.at(t012).uses, 2u);
+  EXPECT_TRUE(used[0] && used[1] && used[5] && used[6]);
+  EXPECT_FALSE(used[2] || used[3] || used[4]);
+}
+
+TEST(HexMesh, CubeWithADividingSizeIsAllHexahedra) {
+  const double h = 0.25;
+  const IndexedMesh box = grid_box(4, 4, 4, h);
+  HexMeshOptions options;
+  options.size = h;
+  options.frame = VolumeFrameKind::kPrincipalNormals;  // a cube: falls back to the world axes
+  const HexMeshResult r = hex_dominant_mesh(box, options);
+  EXPECT_EQ(r.mesh.points.size(), 125u);
+  EXPECT_EQ(r.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].count, 64u);
+  EXPECT_EQ(r.mesh.elements.size(), 64u);
+  EXPECT_NEAR(r.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].min_scaled_jacobian, 1.0, 1e-9);
+  EXPECT_EQ(r.inverted.count, 0u);
+  EXPECT_LT(r.volume_error, 1e-9);
+  EXPECT_EQ(r.nonconforming_quad_faces, 0u);
+  // A non-cubic box too.
+  options.size = 0.5;
+  const HexMeshResult b = hex_dominant_mesh(grid_box(2, 3, 5, 0.5), options);
+  EXPECT_EQ(b.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].count, 30u);
+  EXPECT_EQ(b.mesh.elements.size(), 30u);
+}
+
+TEST(HexMesh, SameResultForAnyThreadCount) {
+  const IndexedMesh mesh = read_mesh(std::string(DCQUAD_MESH_DIR) + "/fandisk.off");
+  HexMeshOptions options;
+  options.size = 0.35;
+  options.recombine.threads = 1;
+  const HexMeshResult one = hex_dominant_mesh(mesh, options);
+  options.recombine.threads = 2;
+  const HexMeshResult two = hex_dominant_mesh(mesh, options);
+  ASSERT_EQ(one.mesh.elements.size(), two.mesh.elements.size());
+  for (std::size_t i = 0; i < one.mesh.elements.size(); ++i) {
+    ASSERT_EQ(one.mesh.elements[i].type, two.mesh.elements[i].type);
+    ASSERT_EQ(one.mesh.elements[i].v, two.mesh.elements[i].v);
+  }
+}
+
+TEST(HexMesh, ClosedCadMeshVolumeAndValidity) {
+  const IndexedMesh mesh = read_mesh(std::string(DCQUAD_MESH_DIR) + "/fandisk.off");
+  HexMeshOptions options;
+  options.size = 0.25;
+  const HexMeshResult r = hex_dominant_mesh(mesh, options);
+  EXPECT_EQ(r.inverted.count, 0u);
+  EXPECT_LT(r.volume_error, 1e-3) << "meshed " << r.meshed_volume << " enclosed " << r.enclosed_volume;
+  EXPECT_GT(r.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].count, 0u);
+  double total = 0;
+  for (const auto& s : r.by_type) total += s.volume;
+  EXPECT_NEAR(total, r.meshed_volume, 1e-9 * r.meshed_volume);
+  // The report has the slides' columns.
+  const auto j = hex_mesh_report_json(r);
+  EXPECT_EQ(j["vertices"].get<std::size_t>(), r.mesh.points.size());
+  double pct = 0;
+  for (const char* t : {"hexahedron", "prism", "pyramid", "tetrahedron"}) pct += j["elements"][t]["percent_volume"].get<double>();
+  EXPECT_NEAR(pct, 100.0, 1e-6);
+}
+
+TEST(HexMesh, OpenOrNonManifoldSurfacesAreRefused) {
+  IndexedMesh open = grid_box(2, 2, 2, 0.5);
+  open.face_offsets.pop_back();  // drop the last triangle
+  open.face_vertices.resize(open.face_offsets.back());
+  try {
+    hex_dominant_mesh(open);
+    FAIL() << "an open surface must be refused";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kTopology);
+    EXPECT_NE(std::string(e.what()).find("not closed"), std::string::npos);
+  }
+  // Two boxes touching at one vertex: a non-manifold vertex.
+  IndexedMesh pinched = grid_box(1, 1, 1, 1.0);
+  const IndexedMesh other = grid_box(1, 1, 1, 1.0);
+  const auto base = static_cast<std::uint32_t>(pinched.points.size());
+  for (const Vec3& q : other.points) pinched.points.push_back(q + Vec3(1, 1, 1));
+  for (std::size_t f = 0; f < other.num_faces(); ++f) {
+    const std::uint32_t* v = other.face_begin(f);
+    pinched.add_face({v[0] + base, v[1] + base, v[2] + base});
+  }
+  EXPECT_THROW(hex_dominant_mesh(pinched), Error);
+  HexMeshOptions bad;
+  bad.size = -1;
+  EXPECT_THROW(hex_dominant_mesh(grid_box(1, 1, 1, 1.0), bad), Error);
+}
+
+TEST(VolumeMsh, WritesEveryBlock) {
+  VolumeMesh m;
+  m.points = unit_cube();
+  m.points.push_back({0.5, 0.5, 2});
+  VolumeElement hex;
+  hex.type = ElementType::kHexahedron;
+  for (std::uint32_t i = 0; i < 8; ++i) hex.v[i] = i;
+  VolumeElement pyr;
+  pyr.type = ElementType::kPyramid;
+  pyr.v = {4, 5, 6, 7, 8, 0, 0, 0};
+  m.elements = {hex, pyr};
+  std::ostringstream out;
+  write_volume_msh(out, m);
+  const std::string s = out.str();
+  EXPECT_NE(s.find("$MeshFormat\n4.1 0 8\n"), std::string::npos);
+  EXPECT_NE(s.find("2 2 1 2\n"), std::string::npos);  // 2 blocks, 2 elements, tags 1..2
+  EXPECT_NE(s.find("3 1 5 1\n1 1 2 3 4 5 6 7 8\n"), std::string::npos);
+  EXPECT_NE(s.find("3 1 7 1\n2 5 6 7 8 9\n"), std::string::npos);
+  EXPECT_EQ(find_inverted_elements(m).count, 0u);
+}
+
+}  // namespace
+}  // namespace dcquad
