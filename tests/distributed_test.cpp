@@ -43,19 +43,8 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using server::ServerProcess;
 
-std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path make_temp_dir(const std::string& tag) {
-  std::random_device rd;
-  const fs::path dir = fs::temp_directory_path() / ("dcquad-dist-" + tag + "-" + std::to_string(rd()) + std::to_string(rd()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path make_temp_dir(const std::string& tag) { return testing::make_temp_dir("dcquad-dist", tag); }
+using testing::read_bytes;
 
 RemeshOptions job_options() {
   RemeshOptions options;

@@ -44,19 +44,8 @@ using Clock = std::chrono::steady_clock;
 using remote::RemoteClient;
 using remote::RemoteError;
 
-std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path make_temp_dir(const std::string& tag) {
-  std::random_device rd;
-  const fs::path dir = fs::temp_directory_path() / ("dcquad-rel-" + tag + "-" + std::to_string(rd()) + std::to_string(rd()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path make_temp_dir(const std::string& tag) { return testing::make_temp_dir("dcquad-rel", tag); }
+using testing::read_bytes;
 
 ErrorKind read_kind(const std::string& text, MeshFormat format, const MeshLimits& limits, std::string* message) {
   try {

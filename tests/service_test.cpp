@@ -31,19 +31,8 @@ using Clock = std::chrono::steady_clock;
 using remote::RemoteClient;
 using remote::RemoteError;
 
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path make_temp_dir(const std::string& tag) {
-  std::random_device rd;
-  const fs::path dir = fs::temp_directory_path() / ("dcquad-svc-" + tag + "-" + std::to_string(rd()) + std::to_string(rd()));
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path make_temp_dir(const std::string& tag) { return testing::make_temp_dir("dcquad-svc", tag); }
+using testing::read_bytes;
 
 server::ServerConfig test_config(const fs::path& spool) {
   server::ServerConfig config;

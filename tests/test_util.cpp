@@ -3,6 +3,9 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
+#include <random>
+#include <fstream>
 #include <map>
 
 namespace dcquad::testing {
@@ -113,6 +116,21 @@ IndexedMesh make_open_cylinder(int nu, int nv, double height) {
       m.add_face({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
     }
   return m;
+}
+
+std::string read_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::filesystem::path make_temp_dir(const std::string& prefix, const std::string& tag) {
+  std::random_device rd;
+  const auto dir = std::filesystem::temp_directory_path() /
+                   (prefix + "-" + tag + "-" + std::to_string(rd()) + std::to_string(rd()));
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 }  // namespace dcquad::testing

@@ -2,6 +2,7 @@
 // Small procedural shapes and helpers shared by the tests.
 
 #include <chrono>
+#include <filesystem>
 #include <string>
 
 #include "core/mesh/indexed_mesh.h"
@@ -29,6 +30,11 @@ IndexedMesh make_cube(int n, bool triangles = false);
 IndexedMesh make_icosphere(int level);
 // An open cylinder (no caps) of radius 1, height h: nu segments around, nv along, triangles.
 IndexedMesh make_open_cylinder(int nu, int nv, double height);
+
+// The whole content of a file ("" if it cannot be read).
+std::string read_bytes(const std::filesystem::path& path);
+// A new, empty directory under the system's temporary directory, named prefix-tag-<random>.
+std::filesystem::path make_temp_dir(const std::string& prefix, const std::string& tag);
 
 // ---- time budgets under sanitizers ----------------------------------------------------------
 // How many times slower this binary runs than a plain build: ThreadSanitizer 10 (its documented
