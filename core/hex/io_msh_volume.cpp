@@ -19,41 +19,8 @@ void write_volume_msh(std::ostream& out, const VolumeMesh& mesh) {
     ++count[static_cast<int>(e.type)];
   }
   io_detail::OutBuffer buf(out);
-  buf.put("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
-  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
-  if (nv > 0) {
-    lo = hi = mesh.points.front();
-    for (const Vec3& p : mesh.points) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-  }
-  buf.put("$Entities\n0 0 0 1\n1 ");
-  buf.put_point(lo);
-  buf.put(' ');
-  buf.put_point(hi);
-  buf.put(" 0 0\n$EndEntities\n");
-  buf.put("$Nodes\n");
-  if (nv == 0) {
-    buf.put("0 0 0 0\n");
-  } else {
-    buf.put("1 ");
-    buf.put_uint(nv);
-    buf.put(" 1 ");
-    buf.put_uint(nv);
-    buf.put("\n3 1 0 ");
-    buf.put_uint(nv);
-    buf.put('\n');
-    for (std::size_t i = 1; i <= nv; ++i) {
-      buf.put_uint(i);
-      buf.put('\n');
-    }
-    for (const Vec3& p : mesh.points) {
-      buf.put_point(p);
-      buf.put('\n');
-    }
-  }
-  buf.put("$EndNodes\n$Elements\n");
+  io_detail::put_msh_preamble(buf, mesh.points, 3);
+  buf.put("$Elements\n");
   std::size_t blocks = 0;
   for (std::size_t c : count) blocks += c > 0 ? 1 : 0;
   const std::size_t ne = mesh.elements.size();

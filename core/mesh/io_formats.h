@@ -16,6 +16,7 @@
 #include <string_view>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 #include "core/mesh/indexed_mesh.h"
 #include "core/mesh/limits.h"
@@ -229,5 +230,10 @@ class OutBuffer {
   std::ostream& out_;
   std::string buf_;
 };
+
+// The sections every Gmsh MSH 4.1 file written here starts with: $MeshFormat, $Entities (one
+// entity of dimension entity_dim, tag 1, with the points' bounding box) and $Nodes (one block on
+// that entity, tags 1..#points). The caller writes $Elements.
+void put_msh_preamble(OutBuffer& buf, const std::vector<Vec3>& points, int entity_dim);
 
 }  // namespace dcquad::io_detail

@@ -12,6 +12,54 @@
 
 namespace dcquad::io_detail {
 
+void put_msh_preamble(OutBuffer& buf, const std::vector<Vec3>& points, int entity_dim) {
+  const std::size_t nv = points.size();
+  buf.put("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
+  // Entities: one of dimension entity_dim with the bounding box; no others.
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  if (nv > 0) {
+    lo = hi = points.front();
+    for (const Vec3& p : points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  buf.put("$Entities\n");
+  for (int d = 0; d < 4; ++d) {
+    if (d > 0) buf.put(' ');
+    buf.put(d == entity_dim ? '1' : '0');
+  }
+  buf.put("\n1 ");
+  buf.put_point(lo);
+  buf.put(' ');
+  buf.put_point(hi);
+  buf.put(" 0 0\n$EndEntities\n");
+  // Nodes: one block on that entity, tags 1..nv, then the coordinates.
+  buf.put("$Nodes\n");
+  if (nv == 0) {
+    buf.put("0 0 0 0\n");
+  } else {
+    buf.put("1 ");
+    buf.put_uint(nv);
+    buf.put(" 1 ");
+    buf.put_uint(nv);
+    buf.put('\n');
+    buf.put_uint(static_cast<std::uint64_t>(entity_dim));
+    buf.put(" 1 0 ");
+    buf.put_uint(nv);
+    buf.put('\n');
+    for (std::size_t i = 1; i <= nv; ++i) {
+      buf.put_uint(i);
+      buf.put('\n');
+    }
+    for (const Vec3& p : points) {
+      buf.put_point(p);
+      buf.put('\n');
+    }
+  }
+  buf.put("$EndNodes\n");
+}
+
 void write_msh(std::ostream& out, const IndexedMesh& mesh) {
   std::size_t triangles = 0, quads = 0;
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
@@ -24,54 +72,10 @@ void write_msh(std::ostream& out, const IndexedMesh& mesh) {
     else
       triangles += d - 2;
   }
-  const std::size_t nv = mesh.num_vertices();
   const std::size_t ne = triangles + quads;
 
   OutBuffer buf(out);
-  buf.put("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
-
-  // Entities: no points, curves or volumes; one surface with its bounding box.
-  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
-  if (nv > 0) {
-    lo = hi = mesh.points.front();
-    for (const Vec3& p : mesh.points) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-  }
-  buf.put("$Entities\n0 0 1 0\n1");
-  for (int k = 0; k < 3; ++k) {
-    buf.put(' ');
-    buf.put_double(lo[k]);
-  }
-  for (int k = 0; k < 3; ++k) {
-    buf.put(' ');
-    buf.put_double(hi[k]);
-  }
-  buf.put(" 0 0\n$EndEntities\n");
-
-  // Nodes: one block on surface 1, tags 1..nv, then the coordinates.
-  buf.put("$Nodes\n");
-  if (nv == 0) {
-    buf.put("0 0 0 0\n");
-  } else {
-    buf.put("1 ");
-    buf.put_uint(nv);
-    buf.put(" 1 ");
-    buf.put_uint(nv);
-    buf.put("\n2 1 0 ");
-    buf.put_uint(nv);
-    buf.put('\n');
-    for (std::size_t i = 1; i <= nv; ++i) {
-      buf.put_uint(i);
-      buf.put('\n');
-    }
-    for (const Vec3& p : mesh.points) {
-      buf.put_point(p);
-      buf.put('\n');
-    }
-  }
-  buf.put("$EndNodes\n");
+  put_msh_preamble(buf, mesh.points, 2);
 
   // Elements: one block per element type present.
   buf.put("$Elements\n");
