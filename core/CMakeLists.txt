@@ -23,6 +23,7 @@ add_library(dcquad_core STATIC
   metrics/quality.cpp
   fields/size_field.cpp
   fields/cross_field.cpp
+  fields/anisotropic_size.cpp
   stitching/stitching.cpp
   stitching/integer_program.cpp
   stitching/program_solve.cpp

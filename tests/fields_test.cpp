@@ -5,6 +5,7 @@
 #include <complex>
 
 #include "core/error.h"
+#include "core/fields/anisotropic_size.h"
 #include "core/fields/cross_field.h"
 #include "core/fields/size_field.h"
 #include "test_util.h"
@@ -147,6 +148,90 @@ TEST(SizeField, StitchingTargetIsLengthOverSize) {
   const CurveTarget g = stitching_target(line, {1.0, 1.0, 0.5});  // mu = 1 then 0.75
   EXPECT_NEAR(g.kappa0, 1.0 + 2.0 / 0.75, 1e-12);
   EXPECT_THROW(stitching_target(line, {1.0}), Error);
+}
+
+// A planar annulus r in [r0, r1], triangulated on a polar grid (each cell split by a diagonal).
+IndexedMesh make_annulus(int rings, int sectors, double r0, double r1) {
+  IndexedMesh m;
+  for (int i = 0; i <= rings; ++i)
+    for (int j = 0; j < sectors; ++j) {
+      const double r = r0 + (r1 - r0) * i / rings, a = 2 * M_PI * j / sectors;
+      m.points.emplace_back(r * std::cos(a), r * std::sin(a), 0);
+    }
+  auto id = [&](int i, int j) { return static_cast<std::uint32_t>(i * sectors + (j % sectors)); };
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < sectors; ++j) {
+      m.add_face({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
+      m.add_face({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
+    }
+  return m;
+}
+
+Vec3 face_centre(const IndexedMesh& m, std::size_t f) {
+  const auto* v = m.face_begin(f);
+  return (m.points[v[0]] + m.points[v[1]] + m.points[v[2]]) / 3;
+}
+
+TEST(CurlMinimisation, ConstantFieldOnAPlaneKeepsTheIsotropicSize) {
+  const IndexedMesh grid = testing::make_grid(10, 7, true);
+  const CrossField cf = compute_cross_field(grid);
+  const std::vector<double> h(grid.num_faces(), 0.25);
+  const AnisotropicSizeField s = minimise_curl(grid, cf, h);
+  ASSERT_EQ(s.mu.size(), grid.num_faces());
+  EXPECT_NEAR(s.curl_energy_before, 0, 1e-12);
+  EXPECT_NEAR(s.curl_energy_after, 0, 1e-12);
+  EXPECT_GT(s.vertices_used, 0u);
+  for (std::size_t f = 0; f < grid.num_faces(); ++f) {
+    EXPECT_NEAR(s.mu[f], 0.25, 1e-9);
+    EXPECT_NEAR(s.eta[f], 0.25, 1e-9);
+  }
+}
+
+// The polar cross field of an annulus (aligned with its circles) is integrable with an angular
+// edge length proportional to r: the iso-lines of the angle. Curl minimisation must find that
+// trend from a uniform start, and keep the quad count.
+TEST(CurlMinimisation, AnnulusAngularSizeGrowsWithTheRadius) {
+  const double r0 = 1, r1 = 3;
+  const IndexedMesh annulus = make_annulus(12, 64, r0, r1);
+  const CrossField cf = compute_cross_field(annulus);
+  const std::vector<double> h(annulus.num_faces(), 0.2);
+  const AnisotropicSizeField s = minimise_curl(annulus, cf, h);
+  EXPECT_LT(s.curl_energy_after, 0.35 * s.curl_energy_before);  // 0.27 measured
+  double inner = 0, outer = 0, quads = 0, quads_target = 0;
+  int n_inner = 0, n_outer = 0;
+  for (std::size_t f = 0; f < annulus.num_faces(); ++f) {
+    const Vec3 c = face_centre(annulus, f);
+    const Vec3 angular = Vec3(-c.y(), c.x(), 0).normalized();
+    // The face's X is along the circle or across it: its angular size is mu or eta.
+    const bool x_angular = std::abs(cf.direction[f].dot(angular)) > std::sqrt(0.5);
+    const double tangential = x_angular ? s.mu[f] : s.eta[f];
+    const auto* v = annulus.face_begin(f);
+    const double area =
+        0.5 * (annulus.points[v[1]] - annulus.points[v[0]]).cross(annulus.points[v[2]] - annulus.points[v[0]]).norm();
+    quads += area / (s.mu[f] * s.eta[f]);
+    quads_target += area / (h[f] * h[f]);
+    if (c.norm() < r0 + 0.25 * (r1 - r0)) {
+      inner += tangential;
+      ++n_inner;
+    } else if (c.norm() > r1 - 0.25 * (r1 - r0)) {
+      outer += tangential;
+      ++n_outer;
+    }
+  }
+  ASSERT_GT(n_inner, 0);
+  ASSERT_GT(n_outer, 0);
+  // Ideal ratio of the ring means: (r1 - (r1 - r0) / 8) / (r0 + (r1 - r0) / 8) = 2.2.
+  EXPECT_GT((outer / n_outer) / (inner / n_inner), 1.5);
+  EXPECT_NEAR(quads / quads_target, 1.0, 0.05);  // clamping may move it a little
+}
+
+TEST(CurlMinimisation, RefusesSizesThatDoNotMatchTheMesh) {
+  const IndexedMesh grid = testing::make_grid(3, 3, true);
+  const CrossField cf = compute_cross_field(grid);
+  EXPECT_THROW(minimise_curl(grid, cf, std::vector<double>(2, 1.0)), Error);
+  std::vector<double> h(grid.num_faces(), 1.0);
+  h[3] = 0;
+  EXPECT_THROW(minimise_curl(grid, cf, h), Error);
 }
 
 }  // namespace
