@@ -63,3 +63,8 @@ if(TARGET dcquad-server)
     DCQUAD_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
   add_dependencies(dcquad-distributed-bench dcquad-server)
 endif()
+
+# build/bin/dcquad-wave-bench [--threads T] MESH... — issue 6: wave vs Blossom on the same unmatched
+# submeshes (success rate, refusal reasons, quads, singularities, angle RSD, min scaled Jacobian).
+add_executable(dcquad-wave-bench wave_bench.cpp)
+target_link_libraries(dcquad-wave-bench PRIVATE dcquad::pipeline dcquad::core dcquad_warnings)

@@ -34,6 +34,7 @@ add_library(dcquad_core STATIC
   quad/blossom_quad.cpp
   quad/refine_to_quads.cpp
   quad/quadrangulate_submesh.cpp
+  quad/wave_quad.cpp
   quad/boundary_sampling.cpp
   quad/template_quad.cpp
   quad/transfer.cpp

@@ -75,6 +75,12 @@ v1::SubmeshTaskRequest to_wire(const SubmeshTask& task, const SubmeshQuadOptions
                                                                 : v1::TASK_PLACEMENT_ISOTROPIC);
   o->set_linf_k(options.linf_k);
   o->set_quad_dominant(options.quad_dominant);
+  o->set_unmatched(options.unmatched == UnmatchedMethod::kWave ? v1::TASK_UNMATCHED_WAVE : v1::TASK_UNMATCHED_BLOSSOM);
+  v1::TaskWaveOptions* wave = o->mutable_wave();
+  wave->set_max_input_edge(options.wave.max_input_edge);
+  wave->set_max_faces(options.wave.max_faces);
+  wave->set_clean_residual(options.wave.clean_residual);
+  wave->set_min_scaled_jacobian(options.wave.min_scaled_jacobian);
   out.set_seed(seed);
   return out;
 }
@@ -122,6 +128,18 @@ WireTask from_wire(const v1::SubmeshTaskRequest& in) {
   }
   out.options.linf_k = o.linf_k();
   out.options.quad_dominant = o.quad_dominant();
+  switch (o.unmatched()) {
+    case v1::TASK_UNMATCHED_UNSPECIFIED:
+    case v1::TASK_UNMATCHED_BLOSSOM: out.options.unmatched = UnmatchedMethod::kBlossom; break;
+    case v1::TASK_UNMATCHED_WAVE: out.options.unmatched = UnmatchedMethod::kWave; break;
+    default: throw invalid("options.unmatched is unknown");
+  }
+  if (o.has_wave()) {
+    out.options.wave.max_input_edge = o.wave().max_input_edge();
+    out.options.wave.max_faces = static_cast<std::size_t>(o.wave().max_faces());
+    out.options.wave.clean_residual = o.wave().clean_residual();
+    out.options.wave.min_scaled_jacobian = o.wave().min_scaled_jacobian();
+  }
   return out;
 }
 
@@ -140,6 +158,7 @@ v1::SubmeshTaskResult to_wire(std::uint32_t submesh_id, const SubmeshQuads& quad
   for (const auto& t : quads.triangles)
     for (std::uint32_t v : t) out.add_triangles(v);
   out.set_method(quads.method);
+  if (quads.method_fallback) out.set_method_fallback(*quads.method_fallback);
   out.set_placement(quads.placement);
   if (quads.placement_fallback) out.set_placement_fallback(*quads.placement_fallback);
   out.set_coarse_triangles(quads.coarse_triangles);
@@ -184,6 +203,7 @@ SubmeshQuads from_wire(const v1::SubmeshTaskResult& in) {
     out.triangles.push_back(t);
   }
   out.method = in.method();
+  if (in.has_method_fallback()) out.method_fallback = in.method_fallback();
   out.placement = in.placement();
   if (in.has_placement_fallback()) out.placement_fallback = in.placement_fallback();
   out.coarse_triangles = in.coarse_triangles();

@@ -33,6 +33,7 @@ dcquad_add_test(dcquad_fields_test SOURCES fields_test.cpp LIBS dcquad::core)
 dcquad_add_test(dcquad_template_test SOURCES template_test.cpp LIBS dcquad::core)
 dcquad_add_test(dcquad_frontal_test SOURCES frontal_test.cpp LIBS dcquad::pipeline)
 dcquad_add_test(dcquad_hex_test SOURCES hex_test.cpp LIBS dcquad::core)  # issue 11: core/hex
+dcquad_add_test(dcquad_wave_test SOURCES wave_test.cpp LIBS dcquad::pipeline)  # issue 6: core/quad/wave_quad
 if(DCQUAD_BUILD_SERVICE)
   dcquad_add_test(dcquad_service_test SOURCES service_test.cpp LIBS dcquad_server_lib dcquad::remote_client spdlog::spdlog)
   add_dependencies(dcquad_service_test dcquad)  # attach --html runs build/bin/dcquad

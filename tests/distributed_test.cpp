@@ -155,6 +155,7 @@ void expect_same_quads(const SubmeshQuads& a, const SubmeshQuads& b) {
   EXPECT_EQ(a.method, b.method);
   EXPECT_EQ(a.placement, b.placement);
   EXPECT_EQ(a.placement_fallback, b.placement_fallback);
+  EXPECT_EQ(a.method_fallback, b.method_fallback);
   EXPECT_EQ(a.coarse_triangles, b.coarse_triangles);
   EXPECT_EQ(a.matched_pairs, b.matched_pairs);
   EXPECT_EQ(a.unmatched_triangles, b.unmatched_triangles);
@@ -252,6 +253,7 @@ TEST(TaskOnTheWire, MalformedRequestsAndResultsAreRefusedNamingTheField) {
   quads.triangles = {{0, 1, 2}};
   quads.placement = "linf";
   quads.placement_fallback = "fell back";
+  quads.method_fallback = "wave refused: a reason";
   v1::SubmeshTaskResult result = server::to_wire(3, quads);
   expect_same_quads(quads, server::from_wire(result));
   SubmeshQuadOptions odd;  // every option away from its default survives the trip
@@ -263,6 +265,11 @@ TEST(TaskOnTheWire, MalformedRequestsAndResultsAreRefusedNamingTheField) {
   odd.placement = Placement::kLinfFrontal;
   odd.linf_k = 0.55;
   odd.quad_dominant = true;
+  odd.unmatched = UnmatchedMethod::kWave;
+  odd.wave.max_input_edge = 0.3125;
+  odd.wave.max_faces = 1234;
+  odd.wave.clean_residual = 0.375;
+  odd.wave.min_scaled_jacobian = 0.0625;
   const SubmeshQuadOptions back = server::from_wire(through_bytes(server::to_wire(task, odd, 9, "j"))).options;
   EXPECT_EQ(back.remesh_iterations, 17);
   EXPECT_EQ(back.blossom.pair_weight, 11);
@@ -272,6 +279,11 @@ TEST(TaskOnTheWire, MalformedRequestsAndResultsAreRefusedNamingTheField) {
   EXPECT_EQ(back.placement, Placement::kLinfFrontal);
   EXPECT_EQ(back.linf_k, 0.55);
   EXPECT_TRUE(back.quad_dominant);
+  EXPECT_EQ(back.unmatched, UnmatchedMethod::kWave);
+  EXPECT_EQ(back.wave.max_input_edge, 0.3125);
+  EXPECT_EQ(back.wave.max_faces, 1234u);
+  EXPECT_EQ(back.wave.clean_residual, 0.375);
+  EXPECT_EQ(back.wave.min_scaled_jacobian, 0.0625);
   bad = good;
   bad.mutable_options()->set_placement(v1::TASK_PLACEMENT_UNSPECIFIED);
   EXPECT_EQ(kind_of(bad, &message), ErrorKind::kInvalidInput);
@@ -295,12 +307,19 @@ struct MirrorBlossom {
   int a, b;
   double c, d;
 };
+struct MirrorWave {
+  double a;
+  std::size_t b;
+  double c, d;
+};
 struct MirrorQuadOptions {
   int remesh_iterations;
   MirrorBlossom blossom;
   Placement placement;
   double linf_k;
   bool quad_dominant;
+  UnmatchedMethod unmatched;
+  MirrorWave wave;
 };
 struct MirrorTask {
   std::uint32_t id;
@@ -315,12 +334,13 @@ struct MirrorQuads {
   std::vector<std::array<std::uint32_t, 4>> quads;
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::string method, placement;
-  std::optional<std::string> placement_fallback;
+  std::optional<std::string> placement_fallback, method_fallback;
   std::size_t a, b, c, d, e;
 };
 
 TEST(TaskOnTheWire, TheWireFormatCarriesEveryMemberOfTheCoreTypes) {
   EXPECT_EQ(sizeof(BlossomQuadOptions), sizeof(MirrorBlossom)) << "BlossomQuadOptions changed: update task.proto";
+  EXPECT_EQ(sizeof(WaveOptions), sizeof(MirrorWave)) << "WaveOptions changed: update task.proto";
   EXPECT_EQ(sizeof(SubmeshQuadOptions), sizeof(MirrorQuadOptions)) << "SubmeshQuadOptions changed: update task.proto";
   EXPECT_EQ(sizeof(SubmeshTask), sizeof(MirrorTask)) << "SubmeshTask changed: update task.proto";
   EXPECT_EQ(sizeof(SubmeshQuads), sizeof(MirrorQuads)) << "SubmeshQuads changed: update task.proto";
@@ -352,7 +372,8 @@ class Cluster : public ::testing::Test {
     options.timeout = testing::scaled_time(std::chrono::seconds(30));
     return server::spawn_server(std::string(DCQUAD_BIN_DIR) + "/dcquad-server", args, options);
   }
-  // Worker k (0 or 1), one task at a time; `stall_ms` > 0 uses the test-only stall.
+  // Worker k (0 or 1), one task at a time; `stall_ms` > 0 uses the test-only stall (callers scale
+  // it with the task deadline, so a sanitizer build keeps their ratio).
   void start_worker(int k, long stall_ms = 0) {
     std::vector<std::string> args = {"--role", "worker", "--listen", "127.0.0.1:0", "--worker-slots", "1",
                                      "--metrics-port", "0", "--log-level", "warn"};
@@ -362,7 +383,9 @@ class Cluster : public ::testing::Test {
     }
     workers_[k] = spawn(args);
   }
+  // `task_deadline_ms` is a budget a healthy worker's task must meet: scaled here.
   void start_coordinator(const std::string& workers, long task_deadline_ms = 60000) {
+    task_deadline_ms *= testing::kSanitizerSlowdown;
     spool_ = make_temp_dir("spool");
     coordinator_ = spawn({"--role", "coordinator", "--workers", workers, "--listen", "127.0.0.1:0", "--spool",
                           spool_.string(), "--max-concurrent", "1", "--threads-per-job", "1", "--tasks-per-job",
@@ -434,12 +457,12 @@ TEST_F(Cluster, FandiskThroughACoordinatorAndTwoWorkersIsByteIdenticalToOneProce
 
 TEST_F(Cluster, KillingOneWorkerMidJobStillCompletesTheJobWithTheSameBytes) {
   start_worker(0);
-  start_worker(1, 1500);  // slow, so it surely holds tasks when it is killed
+  start_worker(1, 1500 * testing::kSanitizerSlowdown);  // slow, so it surely holds tasks when it is killed
   start_coordinator(worker_list());
   bool killed = false;
   const std::string bytes = run_job([&](const remote::JobEvent& e) {
     if (!killed && e.stage == "quadrangulate") {
-      std::this_thread::sleep_for(std::chrono::milliseconds(400));  // its tasks are in flight now
+      std::this_thread::sleep_for(testing::scaled_time(std::chrono::milliseconds(400)));  // its tasks are in flight now
       server::stop_server(workers_[1], SIGKILL);
       killed = true;
     }
@@ -456,7 +479,7 @@ TEST_F(Cluster, KillingOneWorkerMidJobStillCompletesTheJobWithTheSameBytes) {
 
 TEST_F(Cluster, AWorkerStallingPastTheTaskDeadlineHasItsTasksRunElsewhere) {
   start_worker(0);
-  start_worker(1, 120000);  // never answers within the deadline
+  start_worker(1, 120000 * testing::kSanitizerSlowdown);  // never answers within the (scaled) deadline
   start_coordinator(worker_list(), 1500);
   const auto start = Clock::now();
   const std::string bytes = run_job();

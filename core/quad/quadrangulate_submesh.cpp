@@ -1,6 +1,9 @@
 #include "core/quad/quadrangulate_submesh.h"
 
+#include <optional>
+#include <string>
 #include <unordered_map>
+#include <utility>
 
 #include "core/error.h"
 #include "core/geometry/triangle_bvh.h"
@@ -68,6 +71,20 @@ SubmeshQuads quad_dominant_result(const Coarse& coarse, const BlossomQuadResult&
 }  // namespace
 
 SubmeshQuads quadrangulate_submesh(const SubmeshTask& task, const SubmeshQuadOptions& options) {
+  std::optional<std::string> method_fallback;
+  if (options.unmatched == UnmatchedMethod::kWave) {
+    if (options.quad_dominant) {
+      method_fallback = "wave refused: quad-dominant mode (one edge per sample gap)";
+    } else {
+      try {
+        return quadrangulate_wave(task, options.wave);
+      } catch (const Error& e) {
+        std::string reason = e.what();
+        if (reason.rfind("wave: ", 0) == 0) reason.erase(0, 6);
+        method_fallback = "wave refused: " + reason;
+      }
+    }
+  }
   const TriangleBVH surface(task.surface);
   Coarse coarse = coarse_triangulation(task, surface, options);
   const auto recombined = blossom_quad(coarse.mesh, options.blossom);
@@ -93,6 +110,7 @@ SubmeshQuads quadrangulate_submesh(const SubmeshTask& task, const SubmeshQuadOpt
     quads = refine_to_quads(coarse.mesh, coarse.vertex_global_id, recombined.polygons, lookup, surface);
   }
   quads.method = "blossom";
+  quads.method_fallback = std::move(method_fallback);
   quads.placement = coarse.placement;
   quads.placement_fallback = coarse.fallback;
   quads.coarse_triangles = coarse.mesh.n_faces();

@@ -8,16 +8,27 @@
 //    parameterisation of the disc (place_frontal, core/quad/frontal_placement.h), whose right
 //    triangle pairs recombine into near-square quads. If it fails a validity check, the
 //    isotropic placement runs instead and SubmeshQuads.placement_fallback says why.
+// The method itself (options.unmatched): kBlossom is the path above; kWave tries the wave-based
+// quadrangulation (core/quad/wave_quad.h) first and, if it refuses the submesh or its result fails
+// the validity check, runs the Blossom path and sets SubmeshQuads.method_fallback to
+// "wave refused: <reason>"; SubmeshQuads.method says which method produced the result.
 // A pure function of the task and options: deterministic, re-entrant, no global state.
 
 #include "core/quad/blossom_quad.h"
 #include "core/quad/submesh_task.h"
+#include "core/quad/wave_quad.h"
 
 namespace dcquad {
 
 enum class Placement {
   kLinfFrontal,  // frontal L-infinity packing along the cross field (Remacle et al. 2013)
   kIsotropic,    // isotropic remeshing with the boundary fixed (Botsch & Kobbelt 2004)
+};
+
+// The method for unmatched submeshes.
+enum class UnmatchedMethod {
+  kBlossom,  // coarse triangulation + Blossom-Quad + full-quad split (above)
+  kWave,     // wave-based (Zhang et al. sec. 5), falling back to kBlossom
 };
 
 struct SubmeshQuadOptions {
@@ -30,9 +41,14 @@ struct SubmeshQuadOptions {
   // Skip the full-quad split: the result is the recombined coarse mesh (quads and unpaired
   // triangles, one edge per sample gap). The pipeline's merge and curve counts expect the split.
   bool quad_dominant = false;
+  // The method; kBlossom until the wave path wins on the organic meshes. The wave path is not
+  // tried in quad-dominant mode (it makes 2 edges per sample gap): method_fallback says so.
+  UnmatchedMethod unmatched = UnmatchedMethod::kBlossom;
+  WaveOptions wave;  // the wave path's options (unmatched == kWave)
 };
 
-// \throw Error(kInternal) if the boundary cannot be conformed; the caller records the failure.
+// \throw Error(kInternal) if the boundary cannot be conformed (by the Blossom path, after any
+//        wave refusal); the caller records the failure.
 SubmeshQuads quadrangulate_submesh(const SubmeshTask& task, const SubmeshQuadOptions& options = {});
 
 }  // namespace dcquad

@@ -49,7 +49,8 @@ struct SubmeshQuads {
   std::vector<std::array<std::uint32_t, 4>> quads;
   std::vector<std::array<std::uint32_t, 3>> triangles;  // quad-dominant mode only
   // What happened, for the job report.
-  std::string method = "blossom";
+  std::string method = "blossom";                  // "blossom", "wave", "template-<kind>"
+  std::optional<std::string> method_fallback;      // why the requested method was abandoned ("wave refused: ...")
   std::string placement = "isotropic";             // coarse points: "linf" (frontal) or "isotropic"
   std::optional<std::string> placement_fallback;   // why the frontal placement was abandoned
   std::size_t coarse_triangles = 0;

@@ -1,0 +1,456 @@
+// Wave-based quadrangulation (core/quad/wave_quad.h) and its dispatch in quadrangulate_submesh:
+// exact grids on planar patches with a constant field, exact boundary counts, clean refusals with
+// the Blossom fallback reported, the validity check, determinism.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/geometry/quad_shape.h"
+#include "core/geometry/triangle_bvh.h"
+#include "core/metrics/quality.h"
+#include "core/pipeline/remesh.h"
+#include "core/quad/boundary_sampling.h"
+#include "core/quad/quadrangulate_submesh.h"
+#include "core/quad/wave_quad.h"
+#include "test_util.h"
+
+namespace dcquad {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct SharedIds {
+  std::map<std::array<long long, 3>, std::uint32_t> index;
+  std::uint32_t operator()(const Vec3& p) {
+    const std::array<long long, 3> key{std::llround(p.x() * 1e9), std::llround(p.y() * 1e9), std::llround(p.z() * 1e9)};
+    return index.emplace(key, static_cast<std::uint32_t>(index.size())).first->second;
+  }
+};
+
+std::uint32_t vertex_near(const IndexedMesh& mesh, const Vec3& p) {
+  std::uint32_t best = 0;
+  for (std::uint32_t v = 0; v < mesh.num_vertices(); ++v)
+    if ((mesh.points[v] - p).norm() < (mesh.points[best] - p).norm()) best = v;
+  return best;
+}
+
+SubmeshTask make_task(const IndexedMesh& surface, const std::vector<CurveStart>& curves, double edge_length,
+                      double max_deviation = 0.01) {
+  SharedIds ids;
+  BoundarySamplingInput input;
+  input.surface = surface;
+  input.curves = curves;
+  input.global_id = [&ids](const Vec3& p) { return ids(p); };
+  input.edge_length = edge_length;
+  input.max_deviation = max_deviation;
+  return sample_task_boundary(input).task;
+}
+
+// A triangulated nx-by-ny grid of cells of size (sx, sy), interior vertices jittered (the field
+// stays constant on a plane; the extraction must not depend on the input triangulation).
+IndexedMesh make_plate(int nx, int ny, double sx, double sy) {
+  IndexedMesh m = testing::make_grid(nx, ny, true);
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    Vec3& p = m.points[v];
+    const bool boundary = p.x() == 0 || p.y() == 0 || p.x() == nx || p.y() == ny;
+    if (!boundary) {
+      p.x() += 0.2 * std::sin(3.0 * static_cast<double>(v));
+      p.y() += 0.2 * std::cos(5.0 * static_cast<double>(v));
+    }
+    p.x() *= sx;
+    p.y() *= sy;
+  }
+  return m;
+}
+
+// Curves starting at the 4 corners of a plate of size (w, h), counter-clockwise from (0, 0).
+std::vector<CurveStart> corners(const IndexedMesh& m, double w, double h, std::array<int, 4> gaps) {
+  return {{vertex_near(m, Vec3(0, 0, 0)), gaps[0]},
+          {vertex_near(m, Vec3(w, 0, 0)), gaps[1]},
+          {vertex_near(m, Vec3(w, h, 0)), gaps[2]},
+          {vertex_near(m, Vec3(0, h, 0)), gaps[3]}};
+}
+
+// Independent of check_submesh_quads: the output boundary is the task's, 2 edges per sample gap.
+void expect_exact_boundary(const SubmeshQuads& q, const SubmeshTask& task) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+  for (const auto& f : q.quads)
+    for (int k = 0; k < 4; ++k) ++directed[{f[k], f[(k + 1) % 4]}];
+  std::size_t boundary = 0;
+  for (const auto& [e, n] : directed) {
+    EXPECT_EQ(n, 1);
+    if (!directed.count({e.second, e.first})) ++boundary;
+  }
+  std::map<std::int64_t, std::uint32_t> vertex_of;
+  for (std::uint32_t v = 0; v < q.points.size(); ++v)
+    if (q.global_id[v] >= 0) vertex_of[q.global_id[v]] = v;
+  std::vector<SharedPoint> out;
+  for (std::size_t k = 0; k < task.loops[0].size(); ++k) {
+    out.push_back(task.loops[0][k].point);
+    out.push_back(task.midpoints[0][k]);
+  }
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const auto a = vertex_of.find(out[k].global_id), b = vertex_of.find(out[(k + 1) % out.size()].global_id);
+    ASSERT_NE(a, vertex_of.end());
+    ASSERT_NE(b, vertex_of.end());
+    EXPECT_EQ(q.points[a->second], out[k].position);
+    EXPECT_EQ(directed.count({a->second, b->second}), 1u) << "gap edge " << k;
+  }
+  EXPECT_EQ(boundary, out.size());
+}
+
+std::vector<int> valences(const SubmeshQuads& q, std::vector<bool>* on_boundary) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> undirected;
+  for (const auto& f : q.quads)
+    for (int k = 0; k < 4; ++k) ++undirected[{std::min(f[k], f[(k + 1) % 4]), std::max(f[k], f[(k + 1) % 4])}];
+  std::vector<int> valence(q.points.size(), 0);
+  on_boundary->assign(q.points.size(), false);
+  for (const auto& [e, n] : undirected) {
+    ++valence[e.first];
+    ++valence[e.second];
+    if (n == 1) (*on_boundary)[e.first] = (*on_boundary)[e.second] = true;
+  }
+  return valence;
+}
+
+// What the dispatch must return: a wave result that passes the check, or the Blossom result
+// with the refusal reported.
+void expect_valid_or_clean_fallback(const SubmeshTask& task, const SubmeshQuads& q) {
+  ::testing::Test::RecordProperty("method_" + std::to_string(task.loops[0].size()), q.method_fallback.value_or(q.method));
+  if (q.method == "wave") {
+    EXPECT_FALSE(q.method_fallback.has_value());
+    EXPECT_NO_THROW(check_submesh_quads(task, q, WaveOptions{}.min_scaled_jacobian));
+  } else {
+    EXPECT_EQ(q.method, "blossom");
+    ASSERT_TRUE(q.method_fallback.has_value());
+    EXPECT_EQ(q.method_fallback->rfind("wave refused: ", 0), 0u) << *q.method_fallback;
+    EXPECT_GT(q.method_fallback->size(), std::string("wave refused: ").size());
+    // Only the topology here: the Blossom path keeps its own shape and deviation bounds (on the
+    // round cap below, 8 of its boundary quads face against the surface).
+  }
+  expect_exact_boundary(q, task);
+}
+
+TEST(WaveQuad, PlanarSquareWithConstantFieldGivesTheExactRegularGrid) {
+  for (int gaps : {2, 3, 5}) {
+    const double size = 6;
+    const IndexedMesh plate = make_plate(12, 12, size / 12, size / 12);
+    const SubmeshTask task = make_task(plate, corners(plate, size, size, {gaps, gaps, gaps, gaps}), size / (2 * gaps));
+    const SubmeshQuads q = quadrangulate_wave(task);
+    EXPECT_EQ(q.method, "wave");
+    const int n = 2 * gaps;  // output edges per side
+    ASSERT_EQ(q.quads.size(), static_cast<std::size_t>(n * n));
+    ASSERT_EQ(q.points.size(), static_cast<std::size_t>((n + 1) * (n + 1)));
+    expect_exact_boundary(q, task);
+    EXPECT_NO_THROW(check_submesh_quads(task, q, 0.5));
+    std::vector<bool> on_boundary;
+    const std::vector<int> valence = valences(q, &on_boundary);
+    const double h = size / n;
+    for (std::size_t v = 0; v < q.points.size(); ++v) {
+      if (on_boundary[v]) continue;
+      EXPECT_EQ(valence[v], 4) << "interior vertex " << v;
+      EXPECT_LT(q.global_id[v], 0);
+      // Exactly on the regular grid of spacing h.
+      const Vec3& p = q.points[v];
+      EXPECT_NEAR(p.x() / h, std::round(p.x() / h), 1e-6);
+      EXPECT_NEAR(p.y() / h, std::round(p.y() / h), 1e-6);
+      EXPECT_NEAR(p.z(), 0.0, 1e-12);
+    }
+    for (const auto& f : q.quads) {
+      const Vec3 &a = q.points[f[0]], &b = q.points[f[1]], &c = q.points[f[2]], &d = q.points[f[3]];
+      EXPECT_GT(quad_scaled_jacobian(a, b, c, d), 0.999);
+      for (const double e : {(b - a).norm(), (c - b).norm(), (d - c).norm(), (a - d).norm()}) EXPECT_NEAR(e, h, 1e-6 * h);
+    }
+  }
+}
+
+TEST(WaveQuad, RectangleWithEqualOppositeCountsIsAnExactGrid) {
+  const IndexedMesh plate = make_plate(16, 6, 0.5, 0.5);  // 8 x 3
+  const SubmeshTask task = make_task(plate, corners(plate, 8, 3, {4, 2, 4, 2}), 1.0);
+  const SubmeshQuads q = quadrangulate_wave(task);
+  EXPECT_EQ(q.quads.size(), 8u * 4u);
+  expect_exact_boundary(q, task);
+  std::vector<bool> on_boundary;
+  const std::vector<int> valence = valences(q, &on_boundary);
+  for (std::size_t v = 0; v < q.points.size(); ++v) {
+    if (!on_boundary[v]) {
+      EXPECT_EQ(valence[v], 4);
+    }
+  }
+  // Quads are 1 x 0.75 rectangles: the field is constant, the counts differ per direction.
+  for (const auto& f : q.quads) EXPECT_GT(quad_scaled_jacobian(q.points[f[0]], q.points[f[1]], q.points[f[2]], q.points[f[3]]), 0.999);
+}
+
+// An L-shaped plate: [0, 8]^2 without (4, 8]^2, cells of 0.5, vertices off its boundary jittered.
+IndexedMesh make_l_plate() {
+  const int n = 16;
+  auto removed = [](int i, int j) { return i >= 8 && j >= 8; };  // cell (i, j) in the cut quadrant
+  std::vector<int> id((n + 1) * (n + 1), -1);
+  IndexedMesh m;
+  auto vertex = [&](int i, int j) {
+    int& v = id[j * (n + 1) + i];
+    if (v < 0) {
+      v = static_cast<int>(m.points.size());
+      const bool boundary = i == 0 || j == 0 || i == n || j == n || (i == 8 && j >= 8) || (j == 8 && i >= 8);
+      const double k = static_cast<double>(v);
+      m.points.emplace_back(0.5 * i + (boundary ? 0.0 : 0.1 * std::sin(3 * k)), 0.5 * j + (boundary ? 0.0 : 0.1 * std::cos(5 * k)), 0);
+    }
+    return static_cast<std::uint32_t>(v);
+  };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      if (!removed(i, j)) {
+        m.add_face({vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1)});
+        m.add_face({vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1)});
+      }
+  return m;
+}
+
+TEST(WaveQuad, LShapedPlateWithSixCornersIsAnExactGrid) {
+  // Six sides (a shape no template covers): 8, 4, 4, 4, 4, 8 long, one output edge per unit.
+  const IndexedMesh plate = make_l_plate();
+  std::vector<CurveStart> curves;
+  const std::array<Vec3, 6> corner{Vec3(0, 0, 0), Vec3(8, 0, 0), Vec3(8, 4, 0), Vec3(4, 4, 0), Vec3(4, 8, 0), Vec3(0, 8, 0)};
+  const std::array<int, 6> gaps{4, 2, 2, 2, 2, 4};
+  for (int k = 0; k < 6; ++k) curves.push_back({vertex_near(plate, corner[static_cast<std::size_t>(k)]), gaps[static_cast<std::size_t>(k)]});
+  const SubmeshTask task = make_task(plate, curves, 1.0);
+  const SubmeshQuads q = quadrangulate_wave(task);
+  EXPECT_EQ(q.quads.size(), static_cast<std::size_t>(8 * 8 - 4 * 4));
+  expect_exact_boundary(q, task);
+  std::vector<bool> on_boundary;
+  const std::vector<int> valence = valences(q, &on_boundary);
+  for (std::size_t v = 0; v < q.points.size(); ++v) {
+    if (on_boundary[v]) continue;
+    EXPECT_EQ(valence[v], 4);
+    EXPECT_NEAR(q.points[v].x(), std::round(q.points[v].x()), 1e-6);
+    EXPECT_NEAR(q.points[v].y(), std::round(q.points[v].y()), 1e-6);
+  }
+}
+
+TEST(WaveQuad, DispatchTakesTheWaveAndReportsIt) {
+  const IndexedMesh plate = make_plate(12, 12, 0.5, 0.5);
+  const SubmeshTask task = make_task(plate, corners(plate, 6, 6, {3, 3, 3, 3}), 1.0);
+  SubmeshQuadOptions options;
+  EXPECT_EQ(options.unmatched, UnmatchedMethod::kBlossom);  // the default until wave wins
+  const SubmeshQuads blossom = quadrangulate_submesh(task, options);
+  EXPECT_EQ(blossom.method, "blossom");
+  EXPECT_FALSE(blossom.method_fallback.has_value());
+  options.unmatched = UnmatchedMethod::kWave;
+  const SubmeshQuads wave = quadrangulate_submesh(task, options);
+  EXPECT_EQ(wave.method, "wave");
+  EXPECT_FALSE(wave.method_fallback.has_value());
+  expect_valid_or_clean_fallback(task, wave);
+  options.quad_dominant = true;  // one edge per gap: the wave path is not tried, and it says so
+  const SubmeshQuads dominant = quadrangulate_submesh(task, options);
+  EXPECT_EQ(dominant.method, "blossom");
+  ASSERT_TRUE(dominant.method_fallback.has_value());
+  EXPECT_NE(dominant.method_fallback->find("quad-dominant"), std::string::npos);
+}
+
+TEST(WaveQuad, RectangleWithUnequalOppositeCountsIsValidOrFallsBackCleanly) {
+  const IndexedMesh plate = make_plate(16, 8, 0.5, 0.5);  // 8 x 4
+  for (const std::array<int, 4> gaps : {std::array<int, 4>{4, 2, 3, 2}, std::array<int, 4>{5, 2, 4, 3}}) {
+    const SubmeshTask task = make_task(plate, corners(plate, 8, 4, gaps), 1.0);
+    SubmeshQuadOptions options;
+    options.unmatched = UnmatchedMethod::kWave;
+    const SubmeshQuads q = quadrangulate_submesh(task, options);
+    expect_valid_or_clean_fallback(task, q);
+    if (q.method != "wave") {
+      // The refusal itself: a typed error that names the reason.
+      try {
+        (void)quadrangulate_wave(task);
+        ADD_FAILURE() << "quadrangulate_wave did not refuse, yet the dispatch fell back";
+      } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_EQ("wave refused: " + what.substr(what.rfind("wave: ", 0) == 0 ? 6 : 0), *q.method_fallback);
+      }
+    }
+  }
+}
+
+// A square patch of a sphere of radius 2 (x, y in [-1, 1]) and a round cap (one curve).
+IndexedMesh make_sphere_square(int n) {
+  IndexedMesh m = make_plate(n, n, 2.0 / n, 2.0 / n);
+  for (auto& p : m.points) {
+    p.x() -= 1;
+    p.y() -= 1;
+    p.z() = std::sqrt(4.0 - p.x() * p.x() - p.y() * p.y());
+  }
+  return m;
+}
+
+IndexedMesh make_cap(int rings, int segments) {
+  IndexedMesh m;
+  m.points.emplace_back(0, 0, 2);
+  for (int r = 1; r <= rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      const double a = 2 * kPi * (s + 0.5 * (r % 2)) / segments, rho = static_cast<double>(r) / rings;
+      m.points.emplace_back(rho * std::cos(a), rho * std::sin(a), std::sqrt(4.0 - rho * rho));
+    }
+  auto id = [&](int r, int s) { return r == 0 ? 0u : static_cast<std::uint32_t>(1 + (r - 1) * segments + (s % segments)); };
+  for (int s = 0; s < segments; ++s) m.add_face({0, id(1, s), id(1, s + 1)});
+  for (int r = 1; r < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      if (r % 2 == 1) {
+        m.add_face({id(r, s), id(r + 1, s + 1), id(r, s + 1)});
+        m.add_face({id(r, s), id(r + 1, s), id(r + 1, s + 1)});
+      } else {
+        m.add_face({id(r, s), id(r + 1, s), id(r, s + 1)});
+        m.add_face({id(r, s + 1), id(r + 1, s), id(r + 1, s + 1)});
+      }
+    }
+  return m;
+}
+
+TEST(WaveQuad, CurvedSpherePatchesAreValidOrFallBackCleanly) {
+  SubmeshQuadOptions options;
+  options.unmatched = UnmatchedMethod::kWave;
+  {
+    const IndexedMesh patch = make_sphere_square(16);
+    std::vector<CurveStart> curves;
+    for (const Vec3& c : {Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(1, 1, 0), Vec3(-1, 1, 0)})
+      curves.push_back({vertex_near(patch, Vec3(c.x(), c.y(), std::sqrt(2.0))), 3});
+    const SubmeshTask task = make_task(patch, curves, 0.4, 0.02);
+    const SubmeshQuads q = quadrangulate_submesh(task, options);
+    expect_valid_or_clean_fallback(task, q);
+    if (q.method == "wave") {  // interior vertices on the surface (the sphere, up to the triangles' sag)
+      for (std::size_t v = 0; v < q.points.size(); ++v) EXPECT_NEAR(q.points[v].norm(), 2.0, 0.02);
+      EXPECT_EQ(q.quads.size(), 36u);
+    }
+  }
+  {
+    const IndexedMesh cap = make_cap(8, 48);
+    const SubmeshTask task = make_task(cap, {{vertex_near(cap, Vec3(1, 0, std::sqrt(3.0))), 8}}, 2 * kPi / 16, 0.02);
+    const SubmeshQuads q = quadrangulate_submesh(task, options);
+    expect_valid_or_clean_fallback(task, q);
+  }
+}
+
+TEST(WaveQuad, ACubeSplitIntoItsFacesStitchesThroughTheWaveWithoutTJunctions) {
+  // Templates off, so every face of the cube is an unmatched 4-sided submesh for the wave path;
+  // the merge refuses any non-conforming interface, and every curve must carry kappa edges.
+  RemeshOptions options;
+  options.templates = TemplateMode::kOff;
+  options.quad.unmatched = UnmatchedMethod::kWave;
+  options.threads = 1;
+  options.compute_quality = false;
+  const RemeshResult r = remesh(testing::make_cube(8, true), options);
+  ASSERT_GE(r.report.submeshes.size(), 6u);
+  std::size_t wave = 0;
+  for (const auto& s : r.report.submeshes) wave += s.method == "wave";
+  EXPECT_EQ(wave, r.report.submeshes.size()) << "every face of the cube is a combable 4-sided disc";
+  for (const auto& c : r.report.curves) EXPECT_EQ(c.output_edges, c.kappa) << "curve " << c.id;
+  const QualityReport quality = compute_quality(r.mesh);
+  EXPECT_EQ(quality.quads, quality.faces);
+  EXPECT_EQ(quality.boundary_edges, 0u);
+  EXPECT_EQ(quality.non_manifold_edges, 0u);
+  EXPECT_EQ(quality.euler_characteristic, 2);
+  // A cube's quad mesh needs exactly its 8 corners as singularities (valence 3).
+  EXPECT_EQ(quality.singularities, 8u);
+  EXPECT_EQ(quality.valence_histogram[3], 8u);
+}
+
+TEST(WaveQuad, ASphereSplitIntoDiscsStitchesWhateverEachDiscTook) {
+  // Smooth discs whose fields need singularities: the wave refuses them and the Blossom path
+  // takes over; the pieces still stitch into one closed all-quad mesh.
+  RemeshOptions options;
+  options.quad.unmatched = UnmatchedMethod::kWave;
+  options.threads = 1;
+  options.compute_quality = false;
+  const RemeshResult r = remesh(testing::make_icosphere(3), options);
+  ASSERT_GE(r.report.submeshes.size(), 2u);
+  int wave = 0;
+  for (const auto& s : r.report.submeshes) {
+    EXPECT_TRUE(s.method == "wave" || s.method == "blossom" || s.method.rfind("template-", 0) == 0) << s.method;
+    wave += s.method == "wave";
+  }
+  RecordProperty("wave_submeshes", wave);
+  RecordProperty("submeshes", static_cast<int>(r.report.submeshes.size()));
+  for (const auto& c : r.report.curves) EXPECT_EQ(c.output_edges, c.kappa) << "curve " << c.id;
+  const QualityReport quality = compute_quality(r.mesh);
+  EXPECT_EQ(quality.quads, quality.faces);
+  EXPECT_EQ(quality.boundary_edges, 0u);
+  EXPECT_EQ(quality.non_manifold_edges, 0u);
+  EXPECT_EQ(quality.euler_characteristic, 2);
+}
+
+TEST(WaveQuad, TheWaveIsDeterministic) {
+  const IndexedMesh patch = make_sphere_square(12);
+  std::vector<CurveStart> curves;
+  for (const Vec3& c : {Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(1, 1, 0), Vec3(-1, 1, 0)})
+    curves.push_back({vertex_near(patch, Vec3(c.x(), c.y(), std::sqrt(2.0))), 2});
+  const SubmeshTask task = make_task(patch, curves, 0.5, 0.05);
+  SubmeshQuadOptions options;
+  options.unmatched = UnmatchedMethod::kWave;
+  const SubmeshQuads a = quadrangulate_submesh(task, options), b = quadrangulate_submesh(task, options);
+  EXPECT_EQ(a.method, b.method);
+  EXPECT_EQ(a.method_fallback, b.method_fallback);
+  EXPECT_EQ(a.quads, b.quads);
+  EXPECT_EQ(a.global_id, b.global_id);
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t v = 0; v < a.points.size(); ++v) EXPECT_EQ(a.points[v], b.points[v]);
+}
+
+TEST(WaveQuad, TheValidityCheckNamesEachProblem) {
+  const IndexedMesh plate = make_plate(8, 8, 0.5, 0.5);
+  const SubmeshTask task = make_task(plate, corners(plate, 4, 4, {2, 2, 2, 2}), 1.0);
+  const SubmeshQuads good = quadrangulate_wave(task);
+  ASSERT_NO_THROW(check_submesh_quads(task, good));
+  auto message = [&](const SubmeshQuads& q) -> std::string {
+    try {
+      check_submesh_quads(task, q);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kInternal);
+      return e.what();
+    }
+    return "";
+  };
+  SubmeshQuads q = good;
+  q.triangles.push_back({0, 1, 2});
+  EXPECT_NE(message(q).find("not quads"), std::string::npos);
+  q = good;  // an inner quad removed: a hole, i.e. open edges inside
+  std::vector<bool> on_boundary;
+  valences(q, &on_boundary);
+  for (std::size_t i = 0; i < q.quads.size(); ++i) {
+    bool inner = true;
+    for (auto v : q.quads[i]) inner = inner && !on_boundary[v];
+    if (inner) {
+      q.quads.erase(q.quads.begin() + static_cast<long>(i));
+      break;
+    }
+  }
+  ASSERT_LT(q.quads.size(), good.quads.size());
+  EXPECT_NE(message(q).find("boundary edges"), std::string::npos) << message(q);
+  q = good;  // a quad turned over
+  std::swap(q.quads[0][1], q.quads[0][3]);
+  EXPECT_NE(message(q), "");
+  q = good;  // a boundary point moved
+  for (std::size_t v = 0; v < q.points.size(); ++v)
+    if (q.global_id[v] >= 0) {
+      q.points[v].x() += 1e-3;
+      break;
+    }
+  EXPECT_NE(message(q).find("moved off"), std::string::npos);
+  q = good;  // an inner point lifted off the surface
+  for (std::size_t v = 0; v < q.points.size(); ++v)
+    if (q.global_id[v] < 0) {
+      q.points[v].z() += 0.5;
+      break;
+    }
+  EXPECT_NE(message(q).find("deviates"), std::string::npos) << message(q);
+  q = good;  // wrong counts: a task whose loop lost a sample gap does not match
+  SubmeshTask fewer = task;
+  fewer.loops[0].pop_back();
+  fewer.midpoints[0].pop_back();
+  EXPECT_THROW(check_submesh_quads(fewer, q), Error);
+}
+
+}  // namespace
+}  // namespace dcquad
