@@ -140,7 +140,7 @@ int SegmentCommand::run() const {
   options.method = parse_method(method_);
   options.features.feature_angle_deg = feature_angle_deg_;
   options.features.min_region_area = 0.5 * h * h;
-  options.features.keep_cylinders = keep_cylinders_;
+  options.keep_cylinders = keep_cylinders_;  // every method, the proxy and the balance pass
   std::vector<std::vector<int>> merge_groups;
   for (const auto& group : merge_) merge_groups.push_back(parse_group(group));
   options.max_submesh_faces = 20000;

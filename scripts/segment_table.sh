@@ -8,7 +8,7 @@ dcquad=${1:-build/bin/dcquad}; out=${2:-build/segment_table}; shift $(( $# > 2 ?
 meshes=../shared/data/meshes; [ -d "$meshes" ] || meshes=data
 mkdir -p "$out"
 for m in "$meshes"/*.*; do
-  case "$m" in *.obj|*.off|*.ply|*.stl) ;; *) continue ;; esac
+  case "$m" in *.obj|*.off|*.ply|*.stl|*.OBJ|*.OFF|*.PLY|*.STL) ;; *) continue ;; esac
   b=$(basename "$m"); b=${b%.*}
   "$dcquad" segment "$m" --out "$out/$b.ply" --report "$out/$b.json" --quiet "$@" 2>"$out/$b.err" ||
     { echo "$b refused: $(head -c 120 "$out/$b.err")"; rm -f "$out/$b.json"; }

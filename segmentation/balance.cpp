@@ -88,6 +88,7 @@ BalanceResult balance_submeshes(const TriMesh& mesh, const std::vector<int>& fac
   FeatureSegmentationOptions caps;
   caps.max_submesh_faces = options.max_faces;
   caps.max_submesh_area = options.max_area;
+  caps.keep_cylinders = options.keep_cylinders;
 
   std::vector<int> labels = regions.face_label;
   int next = regions.count;

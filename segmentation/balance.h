@@ -7,8 +7,9 @@
 //               1 per face, plus the face area as a second constraint when max_area is set;
 //               contiguous parts, fixed seed: deterministic);
 //   kGeodesic — the competing-Dijkstra bisection of segment_by_features (split_into_bounded_discs).
-// Last, every submesh that is still not a disc or over the cap goes through
-// split_into_bounded_discs, so the result is discs within the caps whatever the splitter did.
+// Last, every submesh that is still not a disc (or, with keep_cylinders, an annulus) or over the
+// cap goes through split_into_bounded_discs, so the result is discs (and kept annuli) within the
+// caps whatever the splitter did.
 // Thread-safety: re-entrant; single-threaded; METIS keeps no global state.
 
 #include <cstddef>
@@ -28,6 +29,8 @@ struct BalanceOptions {
   BalanceSplitter splitter = BalanceSplitter::kMetis;
   double imbalance = 0.05;             // allowed excess of a part over the mean (METIS ufactor), in [0.001, 1]
   int seed = 1;                        // METIS_OPTION_SEED
+  bool keep_cylinders = false;         // annuli within the caps stay whole (open cylinders), as in
+                                       // segment_by_features; an annulus over a cap is split
 };
 
 struct BalanceResult {

@@ -36,14 +36,9 @@ class Segmenter {
  public:
   Segmenter(const TriMesh& mesh, const FeatureSegmentationOptions& options, const RunContext& context)
       : mesh_(mesh), options_(options), context_(context) {
-    centroid_.reserve(mesh.n_faces());
-    area_.reserve(mesh.n_faces());
-    normal_.reserve(mesh.n_faces());
-    for (auto f : mesh.faces()) {
-      centroid_.push_back(mesh.calc_face_centroid(f));
-      area_.push_back(mesh.calc_face_area(f));
-      normal_.push_back(mesh.calc_face_normal(f));
-    }
+    centroid_.resize(mesh.n_faces());
+    area_.resize(mesh.n_faces());
+    have_geometry_.assign(mesh.n_faces(), 0);
   }
 
   // Bisection only, from given labels: each label's connected components become the regions.
@@ -102,6 +97,8 @@ class Segmenter {
 
  private:
   void find_sharp_edges() {
+    normal_.reserve(mesh_.n_faces());
+    for (auto f : mesh_.faces()) normal_.push_back(mesh_.calc_face_normal(f));
     const double cos_threshold = std::cos(options_.feature_angle_deg * kPi / 180.0);
     sharp_.assign(mesh_.n_edges(), 0);
     for (auto e : mesh_.edges()) {
@@ -224,7 +221,7 @@ class Segmenter {
     if (options_.min_region_area <= 0 || region_count_ < 2) return 0;
     UnionFind uf(region_count_);
     std::vector<double> area(region_count_, 0);
-    for (auto f : mesh_.faces()) area[label_[f.idx()]] += area_[f.idx()];
+    for (auto f : mesh_.faces()) area[label_[f.idx()]] += face_area(f.idx());
     std::size_t merged = 0;
     bool changed = true;
     while (changed) {
@@ -270,11 +267,11 @@ class Segmenter {
   }
 
   // How many pieces the caps ask for (1 when the region is within them).
-  std::size_t pieces_needed(const std::vector<std::uint32_t>& faces) const {
+  std::size_t pieces_needed(const std::vector<std::uint32_t>& faces) {
     std::size_t n = (faces.size() + options_.max_submesh_faces - 1) / options_.max_submesh_faces;
     if (options_.max_submesh_area) {
       double a = 0;
-      for (auto f : faces) a += area_[f];
+      for (auto f : faces) a += face_area(f);
       n = std::max(n, static_cast<std::size_t>(std::ceil(a / *options_.max_submesh_area)));
     }
     return std::max<std::size_t>(n, 1);
@@ -282,17 +279,17 @@ class Segmenter {
 
   // Seeds for splitting a large region into about `pieces` parts in one pass: the face nearest to
   // the mean centroid of each cell of a grid whose cells hold about one piece's area.
-  std::vector<std::uint32_t> grid_seeds(const std::vector<std::uint32_t>& faces, std::size_t pieces) const {
+  std::vector<std::uint32_t> grid_seeds(const std::vector<std::uint32_t>& faces, std::size_t pieces) {
     double area = 0;
-    OpenMesh::Vec3d lo = centroid_[faces.front()], hi = lo;
+    OpenMesh::Vec3d lo = face_centroid(faces.front()), hi = lo;
     for (auto f : faces) {
-      area += area_[f];
-      lo.minimize(centroid_[f]);
-      hi.maximize(centroid_[f]);
+      area += face_area(f);
+      lo.minimize(face_centroid(f));
+      hi.maximize(face_centroid(f));
     }
     const double cell = std::sqrt(area / static_cast<double>(pieces));
     auto key_of = [&](std::uint32_t f) {
-      const auto d = (centroid_[f] - lo) / cell;
+      const auto d = (face_centroid(f) - lo) / cell;
       return std::array<long, 3>{static_cast<long>(d[0]), static_cast<long>(d[1]), static_cast<long>(d[2])};
     };
     // Faces grouped by cell (sorted by cell key, then face id).
@@ -304,12 +301,12 @@ class Segmenter {
     for (std::size_t begin = 0; begin < keyed.size();) {
       std::size_t end = begin;
       OpenMesh::Vec3d mean(0, 0, 0);
-      while (end < keyed.size() && keyed[end].first == keyed[begin].first) mean += centroid_[keyed[end++].second];
+      while (end < keyed.size() && keyed[end].first == keyed[begin].first) mean += face_centroid(keyed[end++].second);
       mean /= static_cast<double>(end - begin);
       std::uint32_t best = keyed[begin].second;
       double best_d = std::numeric_limits<double>::infinity();
       for (std::size_t i = begin; i < end; ++i) {
-        const double d = (centroid_[keyed[i].second] - mean).sqrnorm();
+        const double d = (face_centroid(keyed[i].second) - mean).sqrnorm();
         if (d < best_d) {  // ties keep the lower face id (sorted order)
           best_d = d;
           best = keyed[i].second;
@@ -322,19 +319,90 @@ class Segmenter {
     return seeds;
   }
 
-  bool is_kept_whole(const std::vector<std::uint32_t>& faces) const {
-    if (!options_.keep_cylinders) return is_topological_disc(mesh_, faces);
-    const RegionTopology t = region_topology(mesh_, faces);
+  bool is_kept_whole(const std::vector<std::uint32_t>& faces) {
+    const RegionTopology t = topology(faces);
+    if (!options_.keep_cylinders)
+      return t.components == 1 && t.euler_characteristic == 1 && t.boundary_loops == 1 && t.simple_boundary;
     return t.components == 1 && t.simple_boundary &&
            ((t.euler_characteristic == 1 && t.boundary_loops == 1) ||
             (t.euler_characteristic == 0 && t.boundary_loops == 2));
   }
 
-  bool within_caps(const std::vector<std::uint32_t>& faces) const {
+  // region_topology(mesh_, faces) with stamped marks instead of sorted look-ups: O(faces), the
+  // same figures (faces are distinct). Leaves member_ marking `faces`.
+  RegionTopology topology(const std::vector<std::uint32_t>& faces) {
+    RegionTopology t;
+    if (faces.empty()) return t;
+    if (vertex_mark_.empty()) {
+      vertex_mark_.assign(mesh_.n_vertices(), 0);
+      vertex_out_.assign(mesh_.n_vertices(), 0);
+      face_seen_.assign(mesh_.n_faces(), 0);
+      halfedge_mark_.assign(mesh_.n_halfedges(), 0);
+    }
+    const int stamp = ++member_stamp_;
+    for (auto f : faces) member_[f] = stamp;
+    auto inside = [&](OpenMesh::FaceHandle f) { return f.is_valid() && member_[f.idx()] == stamp; };
+    long vertices = 0, edges = 0;
+    boundary_.clear();
+    for (auto fi : faces) {
+      for (auto h : mesh_.fh_range(mesh_.face_handle(static_cast<int>(fi)))) {
+        const int v = mesh_.to_vertex_handle(h).idx();
+        if (vertex_mark_[v] != stamp) {
+          vertex_mark_[v] = stamp;
+          vertex_out_[v] = 0;
+          ++vertices;
+        }
+        const auto opp = mesh_.opposite_halfedge_handle(h);
+        const bool boundary = !inside(mesh_.face_handle(opp));
+        if (boundary || h.idx() < opp.idx()) ++edges;
+        if (boundary) boundary_.push_back(h.idx());
+      }
+    }
+    for (int h : boundary_) {
+      const int from = mesh_.from_vertex_handle(OpenMesh::HalfedgeHandle(h)).idx();
+      if (++vertex_out_[from] > 1) t.simple_boundary = false;
+      halfedge_mark_[h] = stamp;  // a boundary halfedge of the region, not yet walked
+    }
+    t.euler_characteristic = static_cast<int>(vertices - edges + static_cast<long>(faces.size()));
+    std::vector<std::uint32_t>& stack = stack_;
+    for (auto seed : faces) {
+      if (face_seen_[seed] == stamp) continue;
+      ++t.components;
+      face_seen_[seed] = stamp;
+      stack.push_back(seed);
+      while (!stack.empty()) {
+        const auto f = stack.back();
+        stack.pop_back();
+        for (auto g : mesh_.ff_range(mesh_.face_handle(static_cast<int>(f)))) {
+          if (member_[g.idx()] == stamp && face_seen_[g.idx()] != stamp) {
+            face_seen_[g.idx()] = stamp;
+            stack.push_back(static_cast<std::uint32_t>(g.idx()));
+          }
+        }
+      }
+    }
+    const int walked = -stamp;
+    for (int start : boundary_) {
+      if (halfedge_mark_[start] != stamp) continue;
+      ++t.boundary_loops;
+      OpenMesh::HalfedgeHandle h(start);
+      for (std::size_t steps = 0; steps <= boundary_.size(); ++steps) {
+        if (halfedge_mark_[h.idx()] != stamp) break;
+        halfedge_mark_[h.idx()] = walked;
+        OpenMesh::HalfedgeHandle n = mesh_.next_halfedge_handle(h);
+        while (inside(mesh_.face_handle(mesh_.opposite_halfedge_handle(n))))
+          n = mesh_.next_halfedge_handle(mesh_.opposite_halfedge_handle(n));
+        h = n;
+      }
+    }
+    return t;
+  }
+
+  bool within_caps(const std::vector<std::uint32_t>& faces) {
     if (faces.size() > options_.max_submesh_faces) return false;
     if (options_.max_submesh_area) {
       double a = 0;
-      for (auto f : faces) a += area_[f];
+      for (auto f : faces) a += face_area(f);
       if (a > *options_.max_submesh_area) return false;
     }
     return true;
@@ -363,7 +431,7 @@ class Segmenter {
       for (auto h : mesh_.fh_range(mesh_.face_handle(f))) {
         const auto g = mesh_.opposite_face_handle(h);
         if (!g.is_valid() || member_[g.idx()] != member_stamp_) continue;
-        const double nd = d + (centroid_[f] - centroid_[g.idx()]).norm();
+        const double nd = d + (face_centroid(f) - face_centroid(g.idx())).norm();
         if (nd < dist_[g.idx()]) {
           dist_[g.idx()] = nd;
           if (owner) (*owner)[g.idx()] = (*owner)[f];
@@ -443,13 +511,34 @@ class Segmenter {
   const TriMesh& mesh_;
   FeatureSegmentationOptions options_;
   const RunContext& context_;
+  // Centroid and area of a face, computed on first use (a full-mesh split visits few faces' geometry).
+  const OpenMesh::Vec3d& face_centroid(std::size_t f) {
+    if (!have_geometry_[f]) compute_geometry(f);
+    return centroid_[f];
+  }
+  double face_area(std::size_t f) {
+    if (!have_geometry_[f]) compute_geometry(f);
+    return area_[f];
+  }
+  void compute_geometry(std::size_t f) {
+    const auto fh = mesh_.face_handle(static_cast<int>(f));
+    centroid_[f] = mesh_.calc_face_centroid(fh);
+    area_[f] = mesh_.calc_face_area(fh);
+    have_geometry_[f] = 1;
+  }
+
   std::vector<OpenMesh::Vec3d> centroid_, normal_;
+  std::vector<char> have_geometry_;
   std::vector<double> area_;
   std::vector<char> sharp_;
   std::vector<int> label_;
   int region_count_ = 0;
   std::vector<int> member_;
   int member_stamp_ = 0;
+  // Scratch of topology(): stamps per vertex, face and halfedge, outgoing boundary counts.
+  std::vector<int> vertex_mark_, vertex_out_, face_seen_, halfedge_mark_;
+  std::vector<int> boundary_;
+  std::vector<std::uint32_t> stack_;
   std::vector<double> dist_;
 };
 

@@ -111,6 +111,7 @@ SegmentationResult segment_by_sdf(const TriMesh& mesh, const SdfSegmentationOpti
   FeatureSegmentationOptions caps;
   caps.max_submesh_faces = options.max_submesh_faces;
   caps.max_submesh_area = options.max_submesh_area;
+  caps.keep_cylinders = options.keep_cylinders;
   SegmentationResult discs = split_into_bounded_discs(mesh, std::move(regions.face_label), caps, context);
   result.face_label = std::move(discs.face_label);
   result.submesh_count = discs.submesh_count;

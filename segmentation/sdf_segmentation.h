@@ -9,7 +9,8 @@
 // and the clustering uses CGAL's fixed default seed (tests check two runs give the same labels).
 // Then: parts under min_part_fraction of the area are merged into the neighbour with the longest
 // shared boundary, cut boundaries are smoothed (segmentation/label_ops.h), and every part that is
-// not a disc or exceeds the caps is bisected (split_into_bounded_discs).
+// not a disc (or, with keep_cylinders, an annulus) or exceeds the caps is bisected
+// (split_into_bounded_discs).
 // Cost: O(F · rays · log F); measured about 14 µs of CPU per face and ray on this machine kind
 // (a 20K-face proxy with 25 rays: ~7 s CPU, segmentation and disc split included).
 // Thread-safety: re-entrant; no global state; single-threaded.
@@ -33,6 +34,7 @@ struct SdfSegmentationOptions {
   int boundary_smoothing_passes = 4;    // passes of smooth_label_boundaries (0: none)
   std::size_t max_submesh_faces = 20000;   // bisect submeshes with more faces than this (>= 1)
   std::optional<double> max_submesh_area;  // bisect submeshes larger than this (input units^2, > 0)
+  bool keep_cylinders = false;             // keep annuli within the caps unsplit (open cylinders)
 };
 
 // Raw CGAL SDF values, one per face, post-processed (hole-filled, bilateral-smoothed) and

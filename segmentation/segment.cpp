@@ -40,6 +40,10 @@ std::string format(const char* pattern, double a, double b, double c) {
   return buffer;
 }
 
+bool keeps_cylinders(const SegmentOptions& o) {
+  return o.keep_cylinders || o.features.keep_cylinders || o.sdf.keep_cylinders;
+}
+
 // Runs the chosen method with discs but no size cap (the balance pass applies the caps).
 SegmentationResult run_method(const TriMesh& mesh, SegmentationMethod method, const SegmentOptions& options,
                               const RunContext& context) {
@@ -47,11 +51,13 @@ SegmentationResult run_method(const TriMesh& mesh, SegmentationMethod method, co
     SdfSegmentationOptions sdf = options.sdf;
     sdf.max_submesh_faces = std::max<std::size_t>(mesh.n_faces(), 1);
     sdf.max_submesh_area.reset();
+    sdf.keep_cylinders = keeps_cylinders(options);
     return segment_by_sdf(mesh, sdf, context);
   }
   FeatureSegmentationOptions features = options.features;
   features.max_submesh_faces = std::max<std::size_t>(mesh.n_faces(), 1);
   features.max_submesh_area.reset();
+  features.keep_cylinders = keeps_cylinders(options);
   SegmentationResult result = segment_by_features(mesh, features, context);
   result.method = SegmentationMethod::kFeatures;
   return result;
@@ -165,6 +171,7 @@ SegmentationResult segment_mesh(const TriMesh& mesh, const SegmentOptions& optio
   balance.splitter = options.balance_splitter;
   balance.imbalance = options.balance_imbalance;
   balance.seed = options.seed;
+  balance.keep_cylinders = keeps_cylinders(options);
 
   SegmentationResult result;
   if (proxy_above && mesh.n_faces() > *proxy_above) {
@@ -173,6 +180,7 @@ SegmentationResult segment_mesh(const TriMesh& mesh, const SegmentOptions& optio
     proxy.boundary_smoothing_passes = options.proxy_smoothing_passes;
     proxy.max_submesh_faces = options.max_submesh_faces;
     proxy.max_submesh_area = options.max_submesh_area;
+    proxy.keep_cylinders = keeps_cylinders(options);
     std::size_t proxy_splits = 0;
     const ProxySegmenter segmenter = [&](const TriMesh& proxy_mesh, std::size_t proxy_cap) {
       SegmentationResult on_proxy = run_method(proxy_mesh, choice.method, options, context);

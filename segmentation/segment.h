@@ -7,7 +7,9 @@
 //      choose_segmentation_method below;
 //   2. the method's own disc split runs without a size cap; the balance pass
 //      (segmentation/balance.h) runs last and applies the caps (METIS by default), ending with
-//      every submesh a disc within max_submesh_faces / max_submesh_area;
+//      every submesh a disc within max_submesh_faces / max_submesh_area; with keep_cylinders
+//      (or features.keep_cylinders), annuli within the caps stay whole through every step, for
+//      every method (open cylinders for classify_submeshes);
 //   3. huge inputs (more faces than proxy_above_faces for the method) run 1-2 on a proxy
 //      (segmentation/proxy.h), with the face cap scaled by proxy/full faces and both caps by
 //      proxy_cap_margin; the labels are mapped back, connected, smoothed, and the proxy's final
@@ -60,6 +62,8 @@ struct SegmentOptions {
   SegmentationMethod method = SegmentationMethod::kAuto;
   FeatureSegmentationOptions features;   // kFeatures; its feature_angle_deg also drives the kAuto rule
   SdfSegmentationOptions sdf;            // kSdf (its caps are ignored: the balance pass applies them)
+  bool keep_cylinders = false;           // every method, proxy and balance keep annuli within the caps
+                                         // whole; features.keep_cylinders or sdf.keep_cylinders does too
   AutoRuleOptions auto_rule;
   std::size_t max_submesh_faces = 20000;    // cap on faces per submesh (>= 1)
   std::optional<double> max_submesh_area;   // cap on area per submesh (input units^2, > 0)

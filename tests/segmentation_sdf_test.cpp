@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/fields/size_field.h"
 #include "core/mesh/io.h"
 #include "core/mesh/mesh_types.h"
 #include "core/mesh/repair.h"
@@ -254,7 +255,8 @@ TEST(Proxy, MapBackCoversEveryFaceWithConnectedDiscsWithinTheCap) {
 
 TEST(Proxy, BothDecimatorsReachTheTargetAndKeepTheTopology) {
   const TriMesh sphere = to_trimesh(testing::make_icosphere(5));  // 20480 faces, genus 0
-  for (auto decimator : {ProxyDecimator::kQuadricRounds, ProxyDecimator::kOpenMeshDecimater}) {
+  for (auto decimator : {ProxyDecimator::kClusterThenQuadricRounds, ProxyDecimator::kQuadricRounds,
+                         ProxyDecimator::kOpenMeshDecimater}) {
     const TriMesh proxy = decimate_copy(sphere, 2000, decimator);
     EXPECT_LE(proxy.n_faces(), 2000u);
     EXPECT_GE(proxy.n_faces(), 1800u);
@@ -270,6 +272,51 @@ TEST(Proxy, BothDecimatorsReachTheTargetAndKeepTheTopology) {
   }
   // A mesh already small enough is copied as is.
   EXPECT_EQ(decimate_copy(sphere, 30000).n_faces(), sphere.n_faces());
+}
+
+// Far above the target, kClusterThenQuadricRounds clusters first (array collapses within grid
+// cells); the proxy is still a closed genus-0 manifold sphere at the target size, and the result
+// does not depend on anything but the input.
+TEST(Proxy, ClusteringDecimatorKeepsTheTopologyFarAboveTheTarget) {
+  const TriMesh sphere = to_trimesh(testing::make_icosphere(6));  // 81920 faces > 16 x 2000
+  const TriMesh proxy = decimate_copy(sphere, 2000, ProxyDecimator::kClusterThenQuadricRounds);
+  EXPECT_LE(proxy.n_faces(), 2000u);
+  EXPECT_GE(proxy.n_faces(), 1800u);
+  const long chi = static_cast<long>(proxy.n_vertices()) - static_cast<long>(proxy.n_edges()) +
+                   static_cast<long>(proxy.n_faces());
+  EXPECT_EQ(chi, 2);
+  double area = 0, worst = 0;
+  for (auto f : proxy.faces()) {
+    EXPECT_FALSE(proxy.is_boundary(f));
+    area += proxy.calc_face_area(f);
+    // Outward orientation kept: the normal points away from the centre.
+    EXPECT_GT(OpenMesh::dot(proxy.calc_face_normal(f), proxy.calc_face_centroid(f)), 0);
+  }
+  for (auto v : proxy.vertices()) worst = std::max(worst, std::abs(proxy.point(v).norm() - 1));
+  EXPECT_NEAR(area, 4 * kPi, 0.1 * 4 * kPi);
+  EXPECT_LT(worst, 1e-9);  // vertices are input vertices: on the unit sphere
+  const TriMesh again = decimate_copy(sphere, 2000, ProxyDecimator::kClusterThenQuadricRounds);
+  ASSERT_EQ(again.n_vertices(), proxy.n_vertices());
+  for (auto v : proxy.vertices()) EXPECT_EQ(again.point(v), proxy.point(v));
+  // An open square (boundary): still one disc, its outline kept (boundary vertices stay on it).
+  const TriMesh grid = to_trimesh(testing::make_grid(200, 200, /*triangles=*/true));
+  const TriMesh square = decimate_copy(grid, 2000, ProxyDecimator::kClusterThenQuadricRounds);
+  EXPECT_LE(square.n_faces(), 2000u);
+  EXPECT_GE(square.n_faces(), 1800u);
+  std::vector<std::uint32_t> all(square.n_faces());
+  for (std::size_t f = 0; f < all.size(); ++f) all[f] = static_cast<std::uint32_t>(f);
+  EXPECT_TRUE(is_topological_disc(square, all));
+  double lo_x = 1e9, hi_x = -1e9;
+  for (auto v : grid.vertices()) {
+    lo_x = std::min(lo_x, grid.point(v)[0]);
+    hi_x = std::max(hi_x, grid.point(v)[0]);
+  }
+  for (auto v : square.vertices()) {
+    if (!square.is_boundary(v)) continue;
+    const auto p = square.point(v);
+    const bool on_side = p[0] == lo_x || p[0] == hi_x || p[1] == lo_x || p[1] == hi_x;
+    EXPECT_TRUE(on_side) << p;
+  }
 }
 
 TEST(Proxy, TransferLabelsIsIdentityOnTheSameMesh) {
@@ -360,7 +407,8 @@ TEST(SegmentMesh, ProxyIsUsedAboveTheThresholdAndCapsHold) {
   EXPECT_EQ(segment_mesh(mesh, options).face_label, seg.face_label);
 }
 
-// Every shared mesh that the input policy accepts segments into discs within the cap.
+// Every shared mesh that the input policy accepts segments, with the caps of `dcquad segment`
+// (size-field area cap) and annuli kept, into discs or annuli within the caps.
 TEST(SegmentMesh, EveryAcceptedSharedMeshSucceeds) {
   const std::vector<std::string> files = {
       "bunny.off", "fertility.off", "horse.ply", "amo.off", "stanford-bunny.obj", "fandisk.off",
@@ -369,19 +417,36 @@ TEST(SegmentMesh, EveryAcceptedSharedMeshSucceeds) {
   int accepted = 0;
   for (const auto& file : files) {
     if (!testing::mesh_exists(file)) continue;
-    TriMesh mesh;
+    IndexedMesh repaired;
     try {
-      mesh = load(file);
+      repaired = repair_mesh(read_mesh(testing::mesh_path(file))).mesh;
     } catch (const Error& e) {
       if (e.kind() == ErrorKind::kTopology) continue;  // refused by the input policy, with the reason
       throw;
     }
     ++accepted;
     SCOPED_TRACE(file);
-    const auto seg = segment_mesh(mesh);
+    const TriMesh mesh = to_trimesh(repaired);
+    const double h = compute_size_field(repaired).edge_length;
+    SegmentOptions options;  // as client/segment_command.cpp sets them up
+    options.features.min_region_area = 0.5 * h * h;
+    options.max_submesh_area = 2500 * h * h;
+    options.keep_cylinders = true;
+    const auto seg = segment_mesh(mesh, options);
     EXPECT_NE(seg.method, SegmentationMethod::kAuto);
     EXPECT_FALSE(seg.method_reason.empty());
-    expect_bounded_discs(mesh, seg.face_label, seg.submesh_count, SegmentOptions{}.max_submesh_faces);
+    ASSERT_EQ(seg.face_label.size(), mesh.n_faces());
+    const auto parts = faces_by_label(seg.face_label, seg.submesh_count);
+    for (int l = 0; l < seg.submesh_count; ++l) {
+      const auto& faces = parts[l];
+      ASSERT_FALSE(faces.empty()) << "label " << l << " unused";
+      if (faces.size() == 1) continue;
+      EXPECT_LE(faces.size(), options.max_submesh_faces) << "label " << l;
+      double area = 0;
+      for (auto f : faces) area += mesh.calc_face_area(mesh.face_handle(static_cast<int>(f)));
+      EXPECT_LE(area, *options.max_submesh_area * (1 + 1e-9)) << "label " << l;
+      EXPECT_TRUE(is_topological_disc(mesh, faces) || is_topological_annulus(mesh, faces)) << "label " << l;
+    }
   }
   if (accepted == 0) GTEST_SKIP() << "shared meshes absent";
 }

@@ -15,6 +15,7 @@
 #include "segmentation/classify.h"
 #include "segmentation/feature_segmentation.h"
 #include "segmentation/repeats.h"
+#include "segmentation/segment.h"
 #include "segmentation/submesh_extract.h"
 #include "tests/test_util.h"
 
@@ -615,6 +616,140 @@ TEST(Segmentation, EverySharedMeshGivesDiscsOrAnnuliWithinTheCaps) {
     expect_faces_partitioned(mesh, p);
   }
   EXPECT_GT(segmented, files.size() / 2);
+}
+
+// ---- The Done-when answers through segment_mesh (what `dcquad segment` and remesh callers use) --
+
+Analysis analyse_segment_mesh(const TriMesh& mesh, const SegmentOptions& options) {
+  Analysis a;
+  a.segmentation = segment_mesh(mesh, options);
+  a.partition = build_partition(mesh, a.segmentation.face_label);
+  a.classes = classify_submeshes(mesh, a.partition);
+  a.repeats = find_repeats(mesh, a.partition);
+  return a;
+}
+
+void expect_partition_sound(const TriMesh& mesh, const Partition& p) {
+  expect_faces_partitioned(mesh, p);
+  expect_interfaces_consistent(mesh, p);
+  expect_extraction_consistent(mesh, p);
+}
+
+TEST(SegmentMeshAnswers, CubeGivesSixRectangles) {
+  const TriMesh mesh = to_trimesh(testing::make_cube(6, true));
+  for (auto method : {SegmentationMethod::kAuto, SegmentationMethod::kFeatures}) {
+    SegmentOptions options;
+    options.method = method;
+    const Analysis a = analyse_segment_mesh(mesh, options);
+    EXPECT_EQ(a.segmentation.method, SegmentationMethod::kFeatures) << a.segmentation.method_reason;
+    ASSERT_EQ(a.partition.submeshes.size(), 6u);
+    EXPECT_EQ(a.classes.rectangles, 6u);
+    ASSERT_EQ(a.repeats.groups.size(), 1u);
+    EXPECT_EQ(a.repeats.groups[0].instances.size(), 5u);
+    expect_partition_sound(mesh, a.partition);
+  }
+}
+
+// Regression: the balance pass used to split the annulus that segment_by_features kept, so
+// segment_mesh gave discs only even with keep_cylinders.
+TEST(SegmentMeshAnswers, CappedCylinderIsOneOpenCylinderAndTwoDiscs) {
+  const TriMesh mesh = to_trimesh(make_capped_cylinder(48, 12, 2.0));
+  for (int variant = 0; variant < 3; ++variant) {
+    SCOPED_TRACE(variant);
+    SegmentOptions options;
+    if (variant == 0) options.keep_cylinders = true;           // the segment_mesh switch
+    if (variant == 1) options.features.keep_cylinders = true;  // the feature method's own switch
+    if (variant == 2) {  // through the proxy: segmented on a decimated copy, mapped back
+      options.keep_cylinders = true;
+      options.proxy_above_faces_features = 1000;
+      options.proxy_faces_features = 600;
+    }
+    const Analysis a = analyse_segment_mesh(mesh, options);
+    EXPECT_EQ(a.segmentation.method, SegmentationMethod::kFeatures);
+    EXPECT_EQ(a.segmentation.proxy_faces > 0, variant == 2);
+    ASSERT_EQ(a.partition.submeshes.size(), 3u);
+    EXPECT_EQ(a.classes.cylinders, 1u);
+    EXPECT_EQ(a.classes.discs, 2u);
+    expect_partition_sound(mesh, a.partition);
+  }
+  // Without it every submesh is a disc; with it, an annulus over the size cap is still split.
+  const Analysis discs = analyse_segment_mesh(mesh, {});
+  EXPECT_EQ(discs.classes.cylinders, 0u);
+  for (const auto& s : discs.partition.submeshes) EXPECT_EQ(s.loops.size(), 1u);
+  SegmentOptions capped;
+  capped.keep_cylinders = true;
+  capped.max_submesh_faces = mesh.n_faces() / 4;
+  const Analysis split = analyse_segment_mesh(mesh, capped);
+  for (const auto& s : split.partition.submeshes) EXPECT_LE(s.faces.size(), capped.max_submesh_faces);
+  EXPECT_EQ(split.classes.cylinders, 0u);
+}
+
+// The SDF method keeps an annulus too: an open tube of uniform thickness is one SDF part.
+TEST(SegmentMeshAnswers, SdfKeepsAnOpenCylinderWhole) {
+  const TriMesh mesh = to_trimesh(testing::make_open_cylinder(48, 24, 2.0));
+  SegmentOptions options;
+  options.method = SegmentationMethod::kSdf;
+  options.keep_cylinders = true;
+  const Analysis a = analyse_segment_mesh(mesh, options);
+  EXPECT_EQ(a.segmentation.method, SegmentationMethod::kSdf);
+  for (const auto& s : a.partition.submeshes) {
+    const bool disc = s.loops.size() == 1 && s.euler_characteristic == 1;
+    const bool annulus = s.loops.size() == 2 && s.euler_characteristic == 0;
+    EXPECT_TRUE(disc || annulus);
+  }
+  ASSERT_EQ(a.partition.submeshes.size(), 1u);
+  EXPECT_EQ(a.classes.cylinders, 1u);
+  expect_partition_sound(mesh, a.partition);
+  options.keep_cylinders = false;
+  for (const auto& s : analyse_segment_mesh(mesh, options).partition.submeshes) EXPECT_EQ(s.loops.size(), 1u);
+}
+
+TEST(SegmentMeshAnswers, PlateHoleWallsAreOneRepeatedGroupOfN) {
+  constexpr int kHoles = 5;
+  const TriMesh mesh = to_trimesh(make_plate_with_holes(kHoles, 3));
+  SegmentOptions options;
+  options.keep_cylinders = true;
+  const Analysis a = analyse_segment_mesh(mesh, options);
+  EXPECT_EQ(a.segmentation.method, SegmentationMethod::kFeatures);
+  std::vector<int> walls;
+  for (std::size_t s = 0; s < a.partition.submeshes.size(); ++s)
+    if (a.classes.submeshes[s].kind == TemplateKind::kCylinder) walls.push_back(static_cast<int>(s));
+  ASSERT_EQ(walls.size(), static_cast<std::size_t>(kHoles));
+  const RepeatGroup* group = nullptr;
+  for (const auto& g : a.repeats.groups)
+    if (g.representative == walls.front()) group = &g;
+  ASSERT_NE(group, nullptr);
+  ASSERT_EQ(group->instances.size(), static_cast<std::size_t>(kHoles - 1));
+  for (std::size_t i = 0; i < group->instances.size(); ++i) EXPECT_EQ(group->instances[i].submesh, walls[i + 1]);
+  expect_partition_sound(mesh, a.partition);
+}
+
+TEST(SegmentMeshAnswers, FandiskRegionsAreBoundedExactlyByFeatureCurves) {
+  if (!testing::mesh_exists("fandisk.off")) GTEST_SKIP() << "fandisk.off not present";
+  const TriMesh mesh = to_trimesh(repair_mesh(read_mesh(testing::mesh_path("fandisk.off"))).mesh);
+  SegmentOptions options;  // auto: fandisk is CAD-like
+  options.max_submesh_faces = mesh.n_faces();
+  const Analysis a = analyse_segment_mesh(mesh, options);
+  const auto& seg = a.segmentation;
+  ASSERT_EQ(seg.method, SegmentationMethod::kFeatures) << seg.method_reason;
+  ASSERT_EQ(seg.bisections + seg.balanced_splits, 0u);
+  ASSERT_EQ(seg.sharp_edge.size(), mesh.n_edges());
+  std::size_t internal_feature_edges = 0;
+  for (auto e : mesh.edges()) {
+    if (mesh.is_boundary(e)) continue;
+    const int x = seg.face_label[mesh.face_handle(mesh.halfedge_handle(e, 0)).idx()];
+    const int y = seg.face_label[mesh.face_handle(mesh.halfedge_handle(e, 1)).idx()];
+    if (x != y) {
+      EXPECT_TRUE(seg.sharp_edge[e.idx()]) << "edge " << e.idx();
+    }
+    if (x == y && seg.sharp_edge[e.idx()]) ++internal_feature_edges;
+  }
+  if (seg.dangling_spurs == 0) {
+    EXPECT_EQ(internal_feature_edges, 0u);
+  }
+  EXPECT_GE(seg.submesh_count, 10);
+  for (const auto& c : a.partition.curves) EXPECT_TRUE(c.feature);
+  expect_partition_sound(mesh, a.partition);
 }
 
 }  // namespace
