@@ -26,6 +26,12 @@ add_executable(dcquad-stitching-bench stitching_bench.cpp)
 target_link_libraries(dcquad-stitching-bench PRIVATE dcquad::pipeline dcquad::segmentation dcquad::core dcquad_warnings)
 target_compile_definitions(dcquad-stitching-bench PRIVATE DCQUAD_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
 
+# build/bin/dcquad-incremental-bench [--threads T] [--repeats R] [MESH...] — issue 13: full vs
+# incremental (--reuse) time after a local edit of each CAD mesh, and the fraction of submeshes reused.
+add_executable(dcquad-incremental-bench incremental_bench.cpp)
+target_link_libraries(dcquad-incremental-bench PRIVATE dcquad::pipeline nlohmann_json::nlohmann_json dcquad_warnings)
+target_compile_definitions(dcquad-incremental-bench PRIVATE DCQUAD_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+
 # build/bin/dcquad-kernels-bench — Google Benchmark micro-benchmarks of the hot kernels.
 find_package(benchmark CONFIG REQUIRED)
 add_executable(dcquad-kernels-bench kernels_bench.cpp)

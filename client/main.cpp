@@ -1,7 +1,8 @@
 // dcquad — command-line client.
 //   dcquad remesh IN OUT [--target-quads N] [--threads T] [--seed S] [--report R.json]
 //                 [--smooth-iterations K] [--feature-angle D] [--quiet]
-//                 [--placement linf|isotropic] [--linf-k K] [--templates on|off]
+//                 [--placement linf|isotropic] [--linf-k K] [--templates on|off] [--unmatched blossom|wave]
+//                 [--reuse PREVIOUS_REPORT.json] [--cache-dir DIR | --no-cache] [--cache-size-mb M]
 //   dcquad metrics MESH [--ref INPUT] [--json]
 //   dcquad segment IN --out SEG.ply [--report R.json] [--method auto|features|sdf] (client/segment_command.h)
 //   dcquad hexmesh IN OUT.msh [--size H] [--threads T] [--report R.json] (client/hexmesh_command.h)
@@ -12,8 +13,10 @@
 // Exit codes: 0 success, 1 usage error, 2 invalid input, 3 topology refused, 4 resource limit,
 // 5 internal or solver failure, 6 cancelled, 7 I/O error, 8 server unreachable or auth refused.
 
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <map>
 #include <optional>
 #include <string>
@@ -59,6 +62,48 @@ void write_json_file(const std::string& path, const nlohmann::json& j) {
 
 std::string file_name(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
 
+// Incremental re-meshing flags: where the result cache lives, and the previous run's report.
+struct CacheFlags {
+  std::optional<std::string> cache_dir;  // unset: $XDG_CACHE_HOME/dcquad or ~/.cache/dcquad
+  bool no_cache = false;
+  double cache_size_mb = 1024;
+  std::optional<std::string> reuse_report;
+};
+
+nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw dcquad::Error(dcquad::ErrorKind::kIo, "cannot open " + path);
+  try {
+    return nlohmann::json::parse(file);
+  } catch (const nlohmann::json::exception& e) {
+    throw dcquad::Error(dcquad::ErrorKind::kInvalidInput, path + ": " + e.what());
+  }
+}
+
+// Fills options.cache and options.reuse. A default cache directory that cannot be created only
+// turns the cache off (with a warning); an explicit one is an error.
+void apply_cache_flags(const CacheFlags& flags, dcquad::RemeshOptions& options) {
+  if (flags.reuse_report) options.reuse = dcquad::previous_run_from_json(read_json_file(*flags.reuse_report));
+  if (flags.no_cache) return;
+  std::optional<std::string> dir = flags.cache_dir;
+  if (!dir) {
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+      dir = std::string(xdg) + "/dcquad";
+    else if (const char* home = std::getenv("HOME"); home && *home)
+      dir = std::string(home) + "/.cache/dcquad";
+  }
+  if (!dir) return;
+  dcquad::ResultCacheOptions cache_options;
+  cache_options.directory = *dir;
+  cache_options.max_bytes = static_cast<std::uint64_t>(flags.cache_size_mb * 1024 * 1024);
+  try {
+    options.cache = std::make_shared<dcquad::ResultCache>(cache_options);
+  } catch (const dcquad::Error& e) {
+    if (flags.cache_dir || flags.reuse_report) throw;
+    std::cerr << "dcquad: warning: result cache off: " << e.what() << '\n';
+  }
+}
+
 int run_remesh(const std::string& in, const std::string& out, const dcquad::RemeshOptions& options,
                const std::optional<std::string>& report_path, const std::optional<std::string>& html_path,
                bool quiet) {
@@ -91,6 +136,9 @@ int run_remesh(const std::string& in, const std::string& out, const dcquad::Reme
   std::cout << "time:    " << r.timings_ms.total << " ms (segment " << r.timings_ms.segment << ", stitch "
             << r.timings_ms.stitch << ", quadrangulate " << r.timings_ms.quadrangulate << ", merge "
             << r.timings_ms.merge << ", smooth " << r.timings_ms.smooth << ")\n";
+  if (r.reuse.requested)
+    std::cout << "reuse:   " << r.reuse.reused << " of " << r.submeshes.size() << " submeshes reused, "
+              << r.reuse.remeshed << " re-meshed (" << r.reuse.released << " released)\n";
   std::cout << "output:  " << out << "\n";
   if (r.quality) std::cout << dcquad::quality_to_text(*r.quality);
   return 0;
@@ -174,9 +222,25 @@ int run_cli(int argc, char** argv) {
                      "matched submeshes (rectangles, discs) as subdivided quad templates: on (default) or off")
       ->transform(CLI::CheckedTransformer(template_modes, CLI::ignore_case))
       ->option_text("on|off");
+  const std::map<std::string, dcquad::UnmatchedMethod> unmatched_methods{{"blossom", dcquad::UnmatchedMethod::kBlossom},
+                                                                         {"wave", dcquad::UnmatchedMethod::kWave}};
+  remesh->add_option("--unmatched", options.quad.unmatched,
+                     "method for unmatched submeshes: blossom (default) or wave (singularity-free charts only for now; "
+                     "a refused submesh falls back to blossom and the report says why)")
+      ->transform(CLI::CheckedTransformer(unmatched_methods, CLI::ignore_case))
+      ->option_text("blossom|wave");
   remesh->add_option("--report", report_path, "write the job report (JSON) here");
   remesh->add_option("--html", html_path, "write the self-contained HTML report here");
   remesh->add_flag("--quiet", quiet, "only warnings and errors on stderr");
+  CacheFlags cache_flags;
+  remesh->add_option("--reuse", cache_flags.reuse_report,
+                     "report (JSON) of a previous run: unchanged submeshes are reused from the result cache");
+  auto* cache_dir_option = remesh->add_option(
+      "--cache-dir", cache_flags.cache_dir, "result cache directory (default: $XDG_CACHE_HOME/dcquad or ~/.cache/dcquad)");
+  remesh->add_flag("--no-cache", cache_flags.no_cache, "do not read or write the result cache")->excludes(cache_dir_option);
+  remesh->add_option("--cache-size-mb", cache_flags.cache_size_mb, "the result cache's size bound, MiB")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 
   auto* metrics = app.add_subcommand("metrics", "print quality metrics of a mesh");
   metrics->add_option("mesh", metrics_path, "mesh file")->required();
@@ -201,6 +265,11 @@ int run_cli(int argc, char** argv) {
   }
   try {
 #ifdef DCQUAD_REMOTE
+    if (*remesh && cache_flags.reuse_report && remesh->get_option("--server")->count() > 0) {
+      std::cerr << "dcquad: --reuse reads a local report; a server job reuses another job through "
+                   "JobSpec.reuse_job_id, which the remote client does not send yet\n";
+      return 1;
+    }
     options.target_quads = target_quads;
     options.threads = threads;
     if (const auto code = remote_commands.run(in, out, options, report_path, quiet)) return *code;
@@ -208,6 +277,7 @@ int run_cli(int argc, char** argv) {
     if (*remesh) {
       options.target_quads = target_quads;
       options.threads = threads;
+      apply_cache_flags(cache_flags, options);
       return run_remesh(in, out, options, report_path, html_path, quiet);
     }
     if (*view) return run_view(metrics_path, ref_path, report_path, view_html);

@@ -21,6 +21,8 @@
 #include "core/mesh/io.h"
 #include "core/pipeline/remesh.h"
 #include "core/pipeline/remesh_report.h"
+#include "core/pipeline/result_cache.h"
+#include "core/pipeline/reuse.h"
 #include "server/convert.h"
 #include "server/status_mapping.h"
 
@@ -104,6 +106,7 @@ std::string to_hex(const std::string& raw) {
 // reliability: the checksum of a stored result, "<sha256 hex> <bytes>\n" in result.sha256, written
 // (atomically) after the result and before info.pb says DONE; verified before a result is served.
 constexpr const char* kChecksumFile = "result.sha256";
+constexpr const char* kCacheDir = "result-cache";  // under the spool; not a job
 std::string checksum_line(const std::string& raw_sha, std::uint64_t bytes) {
   return to_hex(raw_sha) + " " + std::to_string(bytes) + "\n";
 }
@@ -144,6 +147,7 @@ struct Job {
 
 struct JobStore::Impl {
   JobStoreOptions options;
+  std::shared_ptr<ResultCache> cache;  // shared by all jobs; null when off or not creatable
   mutable std::mutex mutex;
   mutable std::condition_variable changed;  // any job event, queue change or shutdown
   std::map<std::string, std::shared_ptr<Job>> jobs;
@@ -246,6 +250,27 @@ struct JobStore::Impl {
     };
     try {
       RemeshOptions ro = to_core_options(job->spec.options(), options.threads_per_job);
+      ro.cache = cache;
+      if (!job->spec.reuse_job_id().empty()) {
+        // The previous job's report (checked DONE at Submit; it may have expired since).
+        std::string previous_report;
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          const auto it = jobs.find(job->spec.reuse_job_id());
+          if (it != jobs.end() && it->second->outcome.stage == v1::STAGE_DONE)
+            previous_report = it->second->outcome.report_json;
+        }
+        if (previous_report.empty()) {
+          spdlog::warn("event=reuse_unavailable job={} reuse_job_id={}", job->id, job->spec.reuse_job_id());
+        } else {
+          try {
+            ro.reuse = previous_run_from_json(nlohmann::json::parse(previous_report));
+          } catch (const std::exception& e) {
+            spdlog::warn("event=reuse_unavailable job={} reuse_job_id={} error=\"{}\"", job->id,
+                         job->spec.reuse_job_id(), e.what());
+          }
+        }
+      }
       if (options.executor_for_job) {  // coordinator: tasks go to the workers
         ro.submesh_executor = options.executor_for_job(job->id, ro.seed, context);
         ro.threads = std::max(ro.threads.value_or(1), options.tasks_in_flight_per_job);
@@ -396,7 +421,7 @@ struct JobStore::Impl {
   void recover() {
     std::vector<std::shared_ptr<Job>> requeue;
     for (const auto& entry : fs::directory_iterator(options.spool_dir)) {
-      if (!entry.is_directory()) continue;
+      if (!entry.is_directory() || entry.path().filename() == kCacheDir) continue;
       auto job = std::make_shared<Job>();
       job->id = entry.path().filename().string();
       job->dir = entry.path();
@@ -489,6 +514,14 @@ JobStore::JobStore(JobStoreOptions options) : impl_(std::make_unique<Impl>()) {
   std::error_code ec;
   fs::create_directories(impl_->options.spool_dir, ec);
   if (ec) throw Error(ErrorKind::kIo, "cannot create spool directory " + impl_->options.spool_dir.string());
+  if (impl_->options.result_cache) {
+    try {
+      impl_->cache = std::make_shared<ResultCache>(
+          ResultCacheOptions{impl_->options.spool_dir / kCacheDir, impl_->options.result_cache_bytes});
+    } catch (const Error& e) {
+      spdlog::warn("event=result_cache_off error=\"{}\"", e.what());
+    }
+  }
   impl_->recover();
   if (impl_->options.run_jobs)
     for (unsigned i = 0; i < impl_->options.max_concurrent; ++i) impl_->workers.emplace_back([this] { impl_->worker_loop(); });
@@ -518,6 +551,14 @@ std::string JobStore::load_summary() const {
 }
 
 std::string JobStore::submit(Slot slot, const v1::JobSpec& spec, const std::string& payload, IndexedMesh input) {
+  if (!spec.reuse_job_id().empty()) {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    const auto it = impl_->jobs.find(spec.reuse_job_id());
+    if (it == impl_->jobs.end())
+      throw Error(ErrorKind::kInvalidInput, "reuse_job_id: no job '" + spec.reuse_job_id().substr(0, 64) + "' on this server");
+    if (it->second->outcome.stage != v1::STAGE_DONE || it->second->outcome.report_json.empty())
+      throw Error(ErrorKind::kInvalidInput, "reuse_job_id: job '" + spec.reuse_job_id() + "' is not DONE");
+  }
   auto job = std::make_shared<Job>();
   job->id = new_job_id();
   job->dir = impl_->options.spool_dir / job->id;

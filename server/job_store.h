@@ -15,6 +15,9 @@
 //   <spool>/<id>/attempts      how many times a worker started the job and the server did not
 //                              stop cleanly; a job the server died during 3 times is failed at
 //                              the next start ("not retried")
+//   <spool>/result-cache/      the result cache of incremental re-meshing, shared by all jobs
+//                              (core/pipeline/result_cache.h); a job with JobSpec.reuse_job_id
+//                              reuses that DONE job's unchanged submeshes
 // At start-up the store reloads the spool: terminal jobs are served again (within the retention
 // time), accepted jobs that had not ended (queued, or running when the server stopped) are queued
 // again; a job whose files cannot be read or resumed is kept as FAILED with the reason. So an
@@ -57,6 +60,10 @@ struct JobStoreOptions {
   // With executor_for_job: a job runs at least this many threads, so that this many tasks are
   // in flight at once (the extra threads wait on the network, not on the CPU).
   unsigned tasks_in_flight_per_job = 8;
+  // Incremental re-meshing: every job's submesh results go to <spool>/result-cache (bounded by
+  // result_cache_bytes, least recently used first out); false: no cache, reuse_job_id reuses nothing.
+  bool result_cache = true;
+  std::uint64_t result_cache_bytes = std::uint64_t{1} << 30;
 };
 
 // New events of a job since a sequence number (see JobStore::wait_events).
@@ -104,7 +111,8 @@ class JobStore {
   std::string load_summary() const;  // "N queued (M max), K running" for messages
 
   // Accepts a checked upload: writes the spool files, queues the job and returns its id.
-  // \throw Error(kIo) if the spool cannot be written (the job is then not accepted).
+  // \throw Error(kIo) if the spool cannot be written (the job is then not accepted);
+  //        Error(kInvalidInput) if spec.reuse_job_id names no job, or one that is not DONE.
   std::string submit(Slot slot, const v1::JobSpec& spec, const std::string& payload, IndexedMesh input);
 
   // Events after `after_seq` (0: all), waiting up to `timeout` for at least one.

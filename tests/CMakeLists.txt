@@ -33,6 +33,11 @@ dcquad_add_test(dcquad_fields_test SOURCES fields_test.cpp LIBS dcquad::core)
 dcquad_add_test(dcquad_template_test SOURCES template_test.cpp LIBS dcquad::core)
 dcquad_add_test(dcquad_frontal_test SOURCES frontal_test.cpp LIBS dcquad::pipeline)
 dcquad_add_test(dcquad_hex_test SOURCES hex_test.cpp LIBS dcquad::core)  # issue 11: core/hex
+dcquad_add_test(dcquad_incremental_test SOURCES incremental_test.cpp LIBS dcquad::pipeline)  # issue 13
+if(DCQUAD_BUILD_SERVICE)  # issue 13: reuse_job_id through the server's JobStore
+  target_link_libraries(dcquad_incremental_test PRIVATE dcquad_server_lib)
+  target_compile_definitions(dcquad_incremental_test PRIVATE DCQUAD_INCREMENTAL_SERVICE_TEST=1)
+endif()
 dcquad_add_test(dcquad_wave_test SOURCES wave_test.cpp LIBS dcquad::pipeline)  # issue 6: core/quad/wave_quad
 if(DCQUAD_BUILD_SERVICE)
   dcquad_add_test(dcquad_service_test SOURCES service_test.cpp LIBS dcquad_server_lib dcquad::remote_client spdlog::spdlog)

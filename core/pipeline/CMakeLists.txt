@@ -3,6 +3,9 @@
 add_library(dcquad_pipeline STATIC
   remesh.cpp
   report_json.cpp
+  result_cache.cpp
+  reuse.cpp
+  submesh_hash.cpp
 )
 add_library(dcquad::pipeline ALIAS dcquad_pipeline)
 target_link_libraries(dcquad_pipeline

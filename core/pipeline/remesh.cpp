@@ -4,8 +4,12 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <random>
+#include <set>
 #include <thread>
+#include <unordered_map>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -17,6 +21,7 @@
 #include "core/mesh/io.h"
 #include "core/mesh/mesh_types.h"
 #include "core/mesh/partition.h"
+#include "core/pipeline/submesh_hash.h"
 #include "core/stitching/curve_sampling.h"
 #include "core/stitching/stitching.h"
 #include "core/quad/template_quad.h"
@@ -57,7 +62,33 @@ std::vector<Vec3> curve_polyline(const TriMesh& mesh, const Curve& curve) {
   return p;
 }
 
-CurveNetwork discretise_curves(const TriMesh& mesh, const Partition& partition, const std::vector<int>& kappa) {
+// Where p lies on the polyline: the closest segment and its parameter in [0, 1) (t = 1 moves to
+// the next segment's start, except at the very end).
+std::pair<std::size_t, double> locate_on_polyline(const std::vector<Vec3>& line, const Vec3& p) {
+  std::size_t best_seg = 0;
+  double best_t = 0, best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Vec3 ab = line[i + 1] - line[i];
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((p - line[i]).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double d = (line[i] + t * ab - p).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best_seg = i;
+      best_t = t;
+    }
+  }
+  if (best_t >= 1 && best_seg + 2 < line.size()) {
+    ++best_seg;
+    best_t = 0;
+  }
+  return {best_seg, best_t};
+}
+
+// `fixed[c]`, when set, gives curve c's kappa + 1 output points (in the curve's direction): the
+// points of a reused neighbour, kept exactly; the others are equal-arc points.
+CurveNetwork discretise_curves(const TriMesh& mesh, const Partition& partition, const std::vector<int>& kappa,
+                               const std::vector<std::optional<std::vector<Vec3>>>& fixed) {
   CurveNetwork net;
   std::map<std::uint32_t, std::uint32_t> node_id;  // input vertex -> global id
   auto node = [&](std::uint32_t v) {
@@ -68,7 +99,18 @@ CurveNetwork discretise_curves(const TriMesh& mesh, const Partition& partition, 
   net.points.resize(partition.curves.size());
   for (std::size_t c = 0; c < partition.curves.size(); ++c) {
     const auto& vs = partition.curves[c].vertices;
-    const std::vector<ArcPoint> arc = sample_equal_arc(curve_polyline(mesh, partition.curves[c]), kappa[c]);
+    const std::vector<Vec3> polyline = curve_polyline(mesh, partition.curves[c]);
+    std::vector<ArcPoint> arc;
+    if (fixed[c] && fixed[c]->size() == static_cast<std::size_t>(kappa[c]) + 1) {
+      for (const auto& p : *fixed[c]) {
+        const auto [segment, t] = locate_on_polyline(polyline, p);
+        arc.push_back({segment, t, p});
+      }
+      arc.front() = {0, 0, polyline.front()};
+      arc.back() = {polyline.size() - 1, 0, polyline.back()};
+    } else {
+      arc = sample_equal_arc(polyline, kappa[c]);
+    }
     auto& out = net.points[c];
     for (std::size_t k = 0; k < arc.size(); ++k) {
       std::uint32_t id;
@@ -127,6 +169,126 @@ void check_template_result(const SubmeshQuads& q, const SubmeshTask& task) {
                                               " from the surface (allowed " + std::to_string(task.max_deviation) + ")");
     }
   }
+}
+
+double surface_area(const IndexedMesh& m) {
+  double a = 0;
+  for (std::size_t f = 0; f < m.num_faces(); ++f) {
+    const auto* v = m.face_begin(f);
+    for (std::uint32_t k = 1; k + 1 < m.face_degree(f); ++k)
+      a += 0.5 * (m.points[v[k]] - m.points[v[0]]).cross(m.points[v[k + 1]] - m.points[v[0]]).norm();
+  }
+  return a;
+}
+
+struct OneSided {
+  double max = 0, mean = 0;
+};
+
+// Distances to `to` from `count` area-weighted random points on the listed faces of `meshes`
+// (fan triangles; std::mt19937_64 seeded with `seed`) and from every vertex of those faces: the
+// quality's one-sided Hausdorff and mean restricted to part of a mesh. Queries run in `arena`;
+// the result does not depend on the thread count.
+OneSided sampled_distances(const std::vector<const IndexedMesh*>& meshes,
+                           const std::vector<std::vector<std::uint32_t>>& faces, std::size_t count,
+                           const TriangleBVH& to, std::uint64_t seed, tbb::task_arena& arena) {
+  struct Tri {
+    const IndexedMesh* mesh;
+    std::uint32_t a, b, c;
+  };
+  std::vector<Tri> tris;
+  std::vector<double> cumulative;
+  std::vector<Vec3> vertices;
+  double total = 0;
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const IndexedMesh& mesh = *meshes[m];
+    std::vector<bool> seen(mesh.num_vertices(), false);
+    for (auto f : faces[m]) {
+      const auto* v = mesh.face_begin(f);
+      for (std::uint32_t k = 0; k < mesh.face_degree(f); ++k)
+        if (!seen[v[k]]) {
+          seen[v[k]] = true;
+          vertices.push_back(mesh.points[v[k]]);
+        }
+      for (std::uint32_t k = 1; k + 1 < mesh.face_degree(f); ++k) {
+        total += 0.5 * (mesh.points[v[k]] - mesh.points[v[0]]).cross(mesh.points[v[k + 1]] - mesh.points[v[0]]).norm();
+        tris.push_back({&mesh, v[0], v[k], v[k + 1]});
+        cumulative.push_back(total);
+      }
+    }
+  }
+  std::vector<Vec3> points;
+  if (total > 0) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    // Samples in triangle order, so that consecutive queries are close (the BVH's hint).
+    std::vector<std::array<double, 3>> draws(count);
+    for (auto& d : draws) d = {unit(rng) * total, unit(rng), unit(rng)};
+    std::sort(draws.begin(), draws.end());
+    for (const auto& draw : draws) {
+      const double r = draw[0];
+      const std::size_t t = std::min<std::size_t>(
+          tris.size() - 1, static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), r) - cumulative.begin()));
+      double u = draw[1], w = draw[2];
+      if (u + w > 1) {
+        u = 1 - u;
+        w = 1 - w;
+      }
+      const auto& p = tris[t].mesh->points;
+      points.push_back(p[tris[t].a] + u * (p[tris[t].b] - p[tris[t].a]) + w * (p[tris[t].c] - p[tris[t].a]));
+    }
+  }
+  const std::size_t n_samples = points.size();
+  points.insert(points.end(), vertices.begin(), vertices.end());
+  std::vector<double> d(points.size());
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 512), [&](const tbb::blocked_range<std::size_t>& range) {
+      std::optional<std::uint32_t> hint;  // the previous query's triangle: same result, fewer nodes visited
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        const ClosestPoint c = to.closest_point(points[i], hint);
+        d[i] = std::sqrt(c.squared_distance);
+        hint = c.triangle;
+      }
+    });
+  });
+  OneSided out;
+  double sum = 0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    out.max = std::max(out.max, d[i]);
+    if (i < n_samples) sum += d[i];
+  }
+  out.mean = n_samples > 0 ? sum / static_cast<double>(n_samples) : 0;
+  return out;
+}
+
+// The submesh's input triangles in local ids (the same local ids as make_task's).
+IndexedMesh submesh_surface(const TriMesh& mesh, const Partition& partition, int s, std::vector<std::int64_t>& local_of) {
+  IndexedMesh surface;
+  std::vector<std::uint32_t> touched;
+  for (auto fi : partition.submeshes[s].faces) {
+    std::uint32_t tri[3];
+    int k = 0;
+    for (auto v : mesh.fv_range(OpenMesh::FaceHandle(static_cast<int>(fi)))) {
+      if (local_of[v.idx()] < 0) {
+        local_of[v.idx()] = static_cast<std::int64_t>(surface.points.size());
+        surface.points.push_back(to_eigen(mesh.point(v)));
+        touched.push_back(v.idx());
+      }
+      tri[k++] = static_cast<std::uint32_t>(local_of[v.idx()]);
+    }
+    surface.add_face({tri[0], tri[1], tri[2]});
+  }
+  for (auto v : touched) local_of[v] = -1;
+  return surface;
+}
+
+// The distinct curves of a submesh's loops, in loop order.
+std::vector<std::uint32_t> submesh_curves(const Partition& partition, std::size_t s) {
+  std::vector<std::uint32_t> out;
+  for (const auto& loop : partition.submeshes[s].loops)
+    for (const auto& use : loop)
+      if (std::find(out.begin(), out.end(), use.curve) == out.end()) out.push_back(use.curve);
+  return out;
 }
 
 // The self-contained task of one submesh: its triangles in local ids and its boundary samples.
@@ -217,18 +379,30 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  const double diagonal = (hi - lo).norm();
+  const double bbox_diagonal = (hi - lo).norm();
+  // Tolerances and the allowed deviation scale with the diagonal; an incremental run keeps the
+  // previous run's, so that an edit that grows the bounding box does not change every submesh.
+  const double diagonal = options.reuse && options.reuse->diagonal > 0.5 * bbox_diagonal &&
+                                  options.reuse->diagonal < 2 * bbox_diagonal
+                              ? options.reuse->diagonal
+                              : bbox_diagonal;
+  report.input_diagonal = diagonal;
   check_cancelled(context);
   const auto t_fields = Clock::now();
   SizeFieldOptions size_options;
   size_options.target_quads = options.target_quads;
   const SizeField size = compute_size_field(repaired.mesh, size_options);  // per-vertex h (uniform mode)
-  const double h = size.edge_length;
+  double h = size.edge_length;
+  // Incremental runs keep the previous edge length when the target is the same, so that an
+  // unchanged submesh gets the same task (the default target follows the triangle count).
+  if (options.reuse && options.reuse->edge_length > 0 &&
+      (!options.target_quads || *options.target_quads == options.reuse->target_quads))
+    h = options.reuse->edge_length;
   // Half the edge of the coarse triangles: isotropic triangles of side 2 h_half, paired into
   // quads and split 1:4, give quads of area h^2 (2 (sqrt(3)/4) (2 h_half)^2 / 4 = h^2).
   const double h_half = h * std::sqrt(2.0 / std::sqrt(3.0));
   report.target_edge_length = h;
-  report.target_quads = size.target_quads;
+  report.target_quads = h == size.edge_length ? size.target_quads : options.reuse->target_quads;
   report.timings_ms.fields = ms_since(t_fields);
 
   FeatureSegmentationOptions seg_options;
@@ -258,7 +432,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     // eqs. (1-2), (14): kappa0 and weight from the size field along the curve, scaled to the output
     // edge length h_half of the full-quad path.
     std::vector<double> sizes;
-    for (auto v : c.vertices) sizes.push_back(h_half * size.vertex_h[v] / h);
+    for (auto v : c.vertices) sizes.push_back(h_half * size.vertex_h[v] / size.edge_length);
     const CurveTarget target = stitching_target(curve_polyline(mesh, c), sizes);
     stitch_input.curve_targets.push_back(target.kappa0);
     stitch_input.curve_weights.push_back(target.weight);
@@ -301,24 +475,179 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     }
     stitch_input.submeshes.push_back(std::move(sub));
   }
-  const StitchingResult stitching = solve_stitching(stitch_input);
+  // Identities (issue 13): every curve by its quantised polyline, every submesh by its geometry
+  // and the options that decide its quads.
+  const std::size_t n_sub = partition.submeshes.size();
+  const std::size_t n_curves = partition.curves.size();
+  const double tolerance = 1e-6 * diagonal;
+  SmoothOptions smooth_options = options.smooth;
+  if (smooth_options.max_deviation == 0) smooth_options.max_deviation = 0.5 * options.max_deviation * diagonal;
+  if (smooth_options.max_curve_sag == 0) smooth_options.max_curve_sag = options.max_deviation * diagonal;
+  std::vector<CurveIdentity> curve_identity(n_curves);
+  for (std::size_t c = 0; c < n_curves; ++c) curve_identity[c] = hash_curve(curve_polyline(mesh, partition.curves[c]), tolerance);
+  report.submeshes.resize(n_sub);
+  {
+    std::vector<std::int64_t> local_of(mesh.n_vertices(), -1);
+    for (std::size_t s = 0; s < n_sub; ++s) {
+      std::vector<Vec3> nodes;
+      for (auto c : submesh_curves(partition, s)) {
+        const auto& vs = partition.curves[c].vertices;
+        nodes.push_back(to_eigen(mesh.point(OpenMesh::VertexHandle(static_cast<int>(vs.front())))));
+        nodes.push_back(to_eigen(mesh.point(OpenMesh::VertexHandle(static_cast<int>(vs.back())))));
+      }
+      SubmeshResultOptions result_options;
+      result_options.quad = options.quad;
+      result_options.path = rectangle_curves(s)                          ? "template-rectangle"
+                            : shapes[s].kind == TemplateKind::kDisc ? "template-disc"
+                                                                    : "general";
+      result_options.edge_length = h_half;
+      result_options.max_deviation = options.max_deviation * diagonal;
+      result_options.smooth = smooth_options;
+      SubmeshReport& sr = report.submeshes[s];
+      sr.geometry_hash =
+          hash_submesh_geometry(submesh_surface(mesh, partition, static_cast<int>(s), local_of), nodes, tolerance);
+      sr.hash = combine_hashes(sr.geometry_hash, hash_submesh_options(result_options));
+      sr.reuse_reason = "no previous run";
+    }
+  }
+  // Which submeshes come back from the cache: the hash is the previous run's, the entry is the
+  // one that run wrote (its digest), and the entry's curves are this submesh's curves.
+  std::vector<std::optional<ResultCache::Hit>> hits(n_sub);
+  std::vector<std::vector<std::uint32_t>> hit_curve(n_sub);  // per entry curve: the partition curve
+  report.reuse.requested = options.reuse.has_value();
+  if (options.reuse) {
+    std::unordered_map<std::string, std::optional<std::string>> previous;
+    std::set<std::string> previous_geometry;
+    for (const auto& p : options.reuse->submeshes) {
+      previous.emplace(p.hash, p.result);
+      previous_geometry.insert(p.geometry_hash);
+    }
+    for (std::size_t s = 0; s < n_sub; ++s) {
+      SubmeshReport& sr = report.submeshes[s];
+      const auto it = previous.find(sr.hash);
+      if (it == previous.end()) {
+        sr.reuse_reason = previous_geometry.count(sr.geometry_hash) ? "option changed" : "changed";
+        continue;
+      }
+      if (!options.cache) {
+        sr.reuse_reason = "no result cache";
+        continue;
+      }
+      std::optional<ResultCache::Hit> hit = options.cache->get(sr.hash);
+      if (!hit) {
+        sr.reuse_reason = "cache entry missing or damaged";
+        continue;
+      }
+      if (!it->second || hit->digest != *it->second) {
+        sr.reuse_reason = "cache entry is not the previous run's";
+        continue;
+      }
+      std::map<std::string, std::uint32_t> by_identity;
+      for (auto c : submesh_curves(partition, s)) by_identity.emplace(curve_identity[c].id, c);
+      bool match = by_identity.size() == hit->entry.curves.size();
+      for (const auto& cc : hit->entry.curves) {
+        const auto found = by_identity.find(cc.identity);
+        if (!match || found == by_identity.end()) {
+          match = false;
+          break;
+        }
+        hit_curve[s].push_back(found->second);
+      }
+      if (!match) {
+        hit_curve[s].clear();
+        sr.reuse_reason = "boundary curves changed";
+        continue;
+      }
+      hits[s] = std::move(hit);
+      sr.reuse_reason = "hash match";
+    }
+    // Two reused neighbours must agree on their shared curve (entries of one run always do).
+    std::vector<std::optional<std::pair<std::size_t, std::size_t>>> curve_source(n_curves);  // (submesh, entry curve)
+    for (std::size_t s = 0; s < n_sub; ++s) {
+      if (!hits[s]) continue;
+      bool agree = true;
+      for (std::size_t j = 0; j < hit_curve[s].size() && agree; ++j) {
+        const auto c = hit_curve[s][j];
+        if (!curve_source[c]) continue;
+        const auto& other = hits[curve_source[c]->first]->entry.curves[curve_source[c]->second];
+        const auto& mine = hits[s]->entry.curves[j];
+        agree = other.kappa == mine.kappa && other.points == mine.points;
+      }
+      if (!agree) {
+        hits[s].reset();
+        hit_curve[s].clear();
+        report.submeshes[s].reuse_reason = "its curve points differ from a reused neighbour's";
+        continue;
+      }
+      for (std::size_t j = 0; j < hit_curve[s].size(); ++j)
+        if (!curve_source[hit_curve[s][j]]) curve_source[hit_curve[s][j]] = std::make_pair(s, j);
+    }
+  }
+  // Stitching with the reused curves' counts fixed; when that is infeasible, the reused submeshes
+  // next to re-meshed ones are released, ring by ring.
+  StitchingResult stitching;
+  std::vector<bool> fixed_curve(n_curves, false);
+  for (;;) {
+    stitch_input.fixed_kappa.assign(n_curves, std::nullopt);
+    std::fill(fixed_curve.begin(), fixed_curve.end(), false);
+    bool any = false;
+    for (std::size_t s = 0; s < n_sub; ++s)
+      for (std::size_t j = 0; hits[s] && j < hit_curve[s].size(); ++j) {
+        stitch_input.fixed_kappa[hit_curve[s][j]] = hits[s]->entry.curves[j].kappa;
+        fixed_curve[hit_curve[s][j]] = true;
+        any = true;
+      }
+    if (!any) stitch_input.fixed_kappa.clear();
+    try {
+      stitching = solve_stitching(stitch_input);
+      break;
+    } catch (const Error& e) {
+      if (!any || e.kind() != ErrorKind::kSolver) throw;
+      std::vector<std::size_t> release;
+      for (std::size_t s = 0; s < n_sub; ++s) {
+        if (!hits[s]) continue;
+        for (auto c : submesh_curves(partition, s))
+          for (int side : partition.curves[c].submeshes)
+            if (side >= 0 && !hits[static_cast<std::size_t>(side)]) {
+              if (release.empty() || release.back() != s) release.push_back(s);
+            }
+      }
+      if (release.empty())
+        for (std::size_t s = 0; s < n_sub; ++s)
+          if (hits[s]) release.push_back(s);
+      for (auto s : release) {
+        hits[s].reset();
+        hit_curve[s].clear();
+        report.submeshes[s].reuse_reason = std::string("released: the fixed curve counts left the stitching infeasible (") +
+                                           e.what() + ")";
+        ++report.reuse.released;
+      }
+    }
+  }
   report.stitching = {stitching.solver, stitching.n_integer_vars, stitching.objective, stitching.solve_ms,
                       stitching.demoted.size()};
-  const CurveNetwork net = discretise_curves(mesh, partition, stitching.kappa);
+  std::vector<std::optional<std::vector<Vec3>>> fixed_points(n_curves);
+  for (std::size_t s = 0; s < n_sub; ++s)
+    for (std::size_t j = 0; hits[s] && j < hit_curve[s].size(); ++j) {
+      const auto c = hit_curve[s][j];
+      if (fixed_points[c]) continue;
+      fixed_points[c] = hits[s]->entry.curves[j].points;  // canonical direction
+      if (curve_identity[c].reversed) std::reverse(fixed_points[c]->begin(), fixed_points[c]->end());
+    }
+  const CurveNetwork net = discretise_curves(mesh, partition, stitching.kappa, fixed_points);
   report.timings_ms.stitch = ms_since(t0);
   check_cancelled(context);
 
   // Quadrangulate every submesh in the worker pool.
   t0 = Clock::now();
   context.report("quadrangulate", 0);
-  const std::size_t n_sub = partition.submeshes.size();
-  std::vector<SubmeshTask> tasks;
-  tasks.reserve(n_sub);
+  std::vector<SubmeshTask> tasks(n_sub);
   {
     std::vector<std::int64_t> local_of(mesh.n_vertices(), -1);
     for (std::size_t s = 0; s < n_sub; ++s) {
-      tasks.push_back(make_task(mesh, partition, net, static_cast<int>(s), h_half, local_of));
-      tasks.back().max_deviation = options.max_deviation * diagonal;
+      if (hits[s]) continue;  // reused: no task
+      tasks[s] = make_task(mesh, partition, net, static_cast<int>(s), h_half, local_of);
+      tasks[s].max_deviation = options.max_deviation * diagonal;
     }
   }
   // The template of each matched submesh: its corners as sample indices of its loop (a side
@@ -327,6 +656,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   std::vector<std::string> demoted_reason(n_sub);
   for (const auto& d : stitching.demoted) demoted_reason[d.submesh] = d.reason;
   for (std::size_t s = 0; s < n_sub && options.templates == TemplateMode::kOn; ++s) {
+    if (hits[s]) continue;
     const auto& loop = partition.submeshes[s].loops[0];
     if (shapes[s].kind == TemplateKind::kDisc && tasks[s].loops[0].size() >= 2) {
       specs[s] = TemplateSpec{QuadTemplate::kDisc, {{}}};
@@ -344,7 +674,40 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   }
   std::vector<SubmeshQuads> parts(n_sub);
   std::vector<std::string> errors(n_sub);
-  report.submeshes.resize(n_sub);
+  // Reused submeshes: their cached quads, boundary points mapped to this run's global ids.
+  for (std::size_t s = 0; s < n_sub; ++s) {
+    if (!hits[s]) continue;
+    const CacheEntry& entry = hits[s]->entry;
+    SubmeshQuads& q = parts[s];
+    q.points = entry.points;
+    for (const auto& ref : entry.refs) {
+      if (ref.curve < 0) {
+        q.global_id.push_back(-1);
+        continue;
+      }
+      const auto c = hit_curve[s][static_cast<std::size_t>(ref.curve)];
+      const int kappa = stitching.kappa[c];
+      const int k = curve_identity[c].reversed ? kappa - ref.index : ref.index;
+      q.global_id.push_back(net.points[c][static_cast<std::size_t>(k)].global_id);
+    }
+    q.quads = entry.quads;
+    q.method = entry.method;
+    q.placement = entry.placement;
+    SubmeshReport& sr = report.submeshes[s];
+    sr.id = static_cast<int>(s);
+    sr.faces = partition.submeshes[s].faces.size();
+    if (shapes[s].kind != TemplateKind::kNone) {
+      sr.tmpl = template_kind_name(shapes[s].kind);
+      sr.cls = "matched";
+    }
+    sr.method = q.method;
+    sr.placement = q.placement;
+    sr.quads = q.quads.size();
+    sr.reused = true;
+    sr.result = hits[s]->digest;
+    ++report.reuse.reused;
+  }
+  report.reuse.remeshed = n_sub - report.reuse.reused;
   std::atomic<std::size_t> done{0};
   const auto run_task = [&options](const SubmeshTask& task, const SubmeshQuadOptions& quad) {
     return options.submesh_executor ? options.submesh_executor(task, quad) : quadrangulate_submesh(task, quad);
@@ -353,6 +716,10 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_sub, 1), [&](const tbb::blocked_range<std::size_t>& range) {
       for (std::size_t s = range.begin(); s != range.end(); ++s) {
         if (context.cancelled()) return;
+        if (hits[s]) {
+          context.report("quadrangulate", static_cast<double>(++done) / static_cast<double>(n_sub));
+          continue;
+        }
         const auto start = Clock::now();
         SubmeshReport& sr = report.submeshes[s];
         sr.id = static_cast<int>(s);
@@ -393,6 +760,8 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
         sr.placement = parts[s].placement;  // a frontal placement that fell back says why
         if (parts[s].placement_fallback)
           sr.fallback = sr.fallback ? *sr.fallback + "; " + *parts[s].placement_fallback : *parts[s].placement_fallback;
+        if (parts[s].method_fallback)
+          sr.fallback = sr.fallback ? *sr.fallback + "; " + *parts[s].method_fallback : *parts[s].method_fallback;
         sr.quads = parts[s].quads.size();
         sr.coarse_triangles = parts[s].coarse_triangles;
         sr.matched_pairs = parts[s].matched_pairs;
@@ -439,6 +808,8 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       cr.kappa = stitching.kappa[c];
       cr.continuous = stitching.continuous[c];
       cr.objective = stitching.curve_objective[c];
+      cr.identity = curve_identity[c].id;
+      cr.fixed = fixed_curve[c];
       const auto& pts = net.points[c];
       for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
         const std::uint64_t a = pts[k].global_id, b = pts[k + 1].global_id;
@@ -447,7 +818,6 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       report.curves.push_back(cr);
     }
   }
-  parts.clear();
   report.timings_ms.merge = ms_since(t0);
   check_cancelled(context);
 
@@ -456,31 +826,128 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   context.report("smooth", 0);
   std::vector<TriangleBVH> surfaces(n_sub);
   arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, n_sub, [&](std::size_t s) { surfaces[s] = TriangleBVH(tasks[s].surface); });
+    tbb::parallel_for(std::size_t{0}, n_sub, [&](std::size_t s) {
+      if (!hits[s]) surfaces[s] = TriangleBVH(tasks[s].surface);
+    });
   });
   std::vector<const TriangleBVH*> surface_ptrs;
-  for (const auto& s : surfaces) surface_ptrs.push_back(&s);
-  SmoothOptions smooth_options = options.smooth;
-  if (smooth_options.max_deviation == 0) smooth_options.max_deviation = 0.5 * options.max_deviation * diagonal;
-  if (smooth_options.max_curve_sag == 0) smooth_options.max_curve_sag = options.max_deviation * diagonal;
+  for (std::size_t s = 0; s < n_sub; ++s) surface_ptrs.push_back(hits[s] ? nullptr : &surfaces[s]);
   // Curve points slide along their input curves (shared points come first in the merged mesh, so
-  // a curve point's global id is its vertex id).
+  // a curve point's global id is its vertex id). Reused submeshes and the curves they touch are
+  // locked: their vertices are passed as fixed (owner -1) and their curves do not slide.
+  std::vector<int> owner = merged.vertex_owner;
+  for (auto& o : owner)
+    if (o >= 0 && hits[static_cast<std::size_t>(o)]) o = -1;
   std::vector<SlidingCurve> sliding(partition.curves.size());
   for (std::size_t c = 0; c < partition.curves.size(); ++c) {
+    if (fixed_curve[c]) continue;
     for (const auto& p : net.points[c]) sliding[c].vertices.push_back(p.global_id);
     sliding[c].polyline = curve_polyline(mesh, partition.curves[c]);
   }
-  SmoothResult smoothed =
-      smooth_quad_mesh(merged.mesh, merged.vertex_owner, surface_ptrs, smooth_options, sliding);
+  SmoothResult smoothed = smooth_quad_mesh(merged.mesh, owner, surface_ptrs, smooth_options, sliding);
   result.mesh = std::move(smoothed.mesh);
   report.timings_ms.smooth = ms_since(t0);
+
+  // Cache every re-meshed submesh's final quads, its boundary points relative to its curves.
+  if (options.cache) {
+    std::size_t next = net.shared_points.size();  // merged order: shared points, then parts' own
+    for (std::size_t s = 0; s < n_sub; ++s) {
+      const SubmeshQuads& part = parts[s];
+      std::vector<std::uint32_t> merged_index(part.points.size());
+      for (std::size_t i = 0; i < part.points.size(); ++i)
+        merged_index[i] = part.global_id[i] >= 0 ? static_cast<std::uint32_t>(part.global_id[i])
+                                                 : static_cast<std::uint32_t>(next++);
+      if (hits[s]) continue;
+      CacheEntry entry;
+      std::unordered_map<std::uint32_t, CachedPointRef> ref_of;  // global id -> place on a curve
+      for (auto c : submesh_curves(partition, s)) {
+        CachedCurve cc;
+        cc.identity = curve_identity[c].id;
+        cc.kappa = stitching.kappa[c];
+        const auto& pts = net.points[c];
+        const auto j = static_cast<std::int32_t>(entry.curves.size());
+        for (std::size_t k = 0; k < pts.size(); ++k) {
+          const std::size_t canonical = curve_identity[c].reversed ? pts.size() - 1 - k : k;
+          ref_of.emplace(pts[k].global_id, CachedPointRef{j, static_cast<std::int32_t>(canonical)});
+        }
+        for (std::size_t k = 0; k < pts.size(); ++k) {
+          const std::size_t at = curve_identity[c].reversed ? pts.size() - 1 - k : k;
+          cc.points.push_back(result.mesh.points[pts[at].global_id]);
+        }
+        entry.curves.push_back(std::move(cc));
+      }
+      bool complete = true;
+      for (std::size_t i = 0; i < part.points.size(); ++i) {
+        entry.points.push_back(result.mesh.points[merged_index[i]]);
+        if (part.global_id[i] < 0) {
+          entry.refs.push_back({});
+          continue;
+        }
+        const auto found = ref_of.find(static_cast<std::uint32_t>(part.global_id[i]));
+        if (found == ref_of.end()) {
+          complete = false;
+          break;
+        }
+        entry.refs.push_back(found->second);
+      }
+      if (!complete || !part.triangles.empty()) continue;  // not representable: not cached
+      entry.quads = part.quads;
+      entry.method = part.method;
+      entry.placement = part.placement;
+      report.submeshes[s].result = options.cache->put(report.submeshes[s].hash, entry);
+      if (report.submeshes[s].result) ++report.reuse.cached;
+    }
+    options.cache->trim();
+  }
+  parts.clear();
 
   if (options.compute_quality) {
     context.report("quality", 0);
     const auto t_quality = Clock::now();
     QualityOptions quality_options = options.quality;
     quality_options.seed = options.seed;
-    report.quality = compute_quality(result.mesh, &repaired.mesh, quality_options);
+    // The re-meshed share of the input area (when most is re-meshed, a full sampling is as cheap).
+    double local_area = 0;
+    for (std::size_t s = 0; s < n_sub; ++s)
+      if (!hits[s]) local_area += surface_area(tasks[s].surface);
+    const double total_area = surface_area(repaired.mesh);
+    const double fraction = total_area > 0 ? std::clamp(local_area / total_area, 0.0, 1.0) : 1.0;
+    const bool incremental_distances = options.reuse && options.reuse_quality == ReuseQuality::kRemeshed &&
+                                       options.reuse->hausdorff && options.reuse->mean_distance && fraction <= 0.5;
+    if (!incremental_distances) {
+      report.quality = compute_quality(result.mesh, &repaired.mesh, quality_options);
+    } else {
+      // Shape and topology over the whole output; distances on the re-meshed part only (against
+      // its own input triangles, with the full run's sample density), merged with the previous
+      // run's figures, which stand for the reused part.
+      report.quality = compute_quality(result.mesh, nullptr, quality_options);
+      report.quality_distances = "remeshed";
+      double hausdorff = *options.reuse->hausdorff, mean = *options.reuse->mean_distance;
+      std::vector<std::uint32_t> out_faces;
+      for (std::size_t f = 0; f < result.mesh.num_faces(); ++f)
+        if (!hits[static_cast<std::size_t>(result.face_submesh[f])]) out_faces.push_back(static_cast<std::uint32_t>(f));
+      if (!out_faces.empty() && bbox_diagonal > 0) {
+        std::vector<const IndexedMesh*> in_parts;
+        for (std::size_t s = 0; s < n_sub; ++s)
+          if (!hits[s]) in_parts.push_back(&tasks[s].surface);
+        const auto samples = static_cast<std::size_t>(
+            std::ceil(fraction * static_cast<double>(quality_options.hausdorff_samples)));
+        const TriangleBVH input_bvh(repaired.mesh), output_bvh(result.mesh);
+        const OneSided forward = sampled_distances({&result.mesh}, {out_faces}, samples, input_bvh,
+                                                   quality_options.seed, arena);
+        std::vector<std::vector<std::uint32_t>> in_faces;
+        for (const auto* m : in_parts) {
+          in_faces.emplace_back(m->num_faces());
+          for (std::uint32_t f = 0; f < m->num_faces(); ++f) in_faces.back()[f] = f;
+        }
+        const OneSided backward =
+            sampled_distances(in_parts, in_faces, samples, output_bvh, quality_options.seed + 1, arena);
+        hausdorff = std::max(hausdorff, std::max(forward.max, backward.max) / bbox_diagonal);
+        mean = (1 - fraction) * mean + fraction * 0.5 * (forward.mean + backward.mean) / bbox_diagonal;
+      }
+      report.quality->hausdorff = hausdorff;
+      report.quality->mean_distance = mean;
+    }
     report.timings_ms.quality = ms_since(t_quality);
   }
   report.timings_ms.total = ms_since(t_total);

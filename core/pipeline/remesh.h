@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,8 @@
 #include "core/mesh/repair.h"
 #include "core/metrics/quality.h"
 #include "core/pipeline/remesh_report.h"
+#include "core/pipeline/result_cache.h"
+#include "core/pipeline/reuse.h"
 #include "core/run_context.h"
 #include "core/quad/quadrangulate_submesh.h"
 
@@ -32,6 +35,17 @@ using SubmeshExecutor = std::function<SubmeshQuads(const SubmeshTask&, const Sub
 // when the classification (segmentation/classify.h) finds a rectangle or a disc, or all by the
 // general path.
 enum class TemplateMode { kOff, kOn };
+
+// The quality distances of an incremental run (the Hausdorff sampling is most of a run's time).
+enum class ReuseQuality {
+  kRemeshed,  // sampled on the re-meshed part only, with a full run's density: its output quads
+              // against the whole input and its input triangles against the whole output; then
+              // combined with the previous run's figures, which stand for the reused part:
+              // hausdorff = max of both, mean_distance = input-area weighted (an estimate;
+              // report.quality_distances says "remeshed"). When more than half of the input
+              // area is re-meshed, the distances are sampled in full (as cheap, and exact)
+  kFull,      // sampled over the whole output, as in a full run
+};
 
 struct RemeshOptions {
   std::optional<std::size_t> target_quads;       // output quads wanted; unset: from the input size
@@ -50,6 +64,16 @@ struct RemeshOptions {
   bool compute_quality = true;                   // fill report.quality (with Hausdorff)
   QualityOptions quality;                        // quality sampling
   SubmeshExecutor submesh_executor;              // runs each submesh task; unset: locally
+  // Incremental re-meshing (issue 13). A submesh whose identity (geometry and options,
+  // core/pipeline/submesh_hash.h) is in `reuse` and whose cached result is the one that run wrote
+  // is not quadrangulated: its smoothed quads come back from `cache` unchanged, the counts of its
+  // curves are fixed in the stitching, and smoothing leaves its vertices and curve points alone.
+  // If the fixed counts make the stitching infeasible, the reused submeshes next to re-meshed ones
+  // are released (re-meshed) until it is feasible; the report says so per submesh. With `reuse`
+  // set and `target_quads` unset or equal to the previous target, the previous edge length is kept.
+  std::optional<PreviousRun> reuse;              // the previous run; unset: nothing is reused
+  std::shared_ptr<ResultCache> cache;            // results are written here (and read back); null: none
+  ReuseQuality reuse_quality = ReuseQuality::kRemeshed;  // quality distances when `reuse` is set
 };
 
 struct RemeshResult {

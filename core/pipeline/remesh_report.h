@@ -27,6 +27,12 @@ struct SubmeshReport {
   // Details of the blossom path.
   std::size_t coarse_triangles = 0, matched_pairs = 0, unmatched_triangles = 0;
   std::size_t inserted_for_deviation = 0, forced_collapses = 0;
+  // Incremental re-meshing (issue 13).
+  std::string hash;                   // identity of its geometry and options: the result cache's key
+  std::string geometry_hash;          // identity of its geometry alone
+  bool reused = false;                // its quads come from the previous run (not quadrangulated)
+  std::string reuse_reason;           // why (not) reused: "hash match", "changed", "option changed", ...
+  std::optional<std::string> result;  // digest of its cached result (what a later --reuse checks)
 };
 
 struct CurveReport {
@@ -36,6 +42,16 @@ struct CurveReport {
   double continuous = 0;           // kappa0: the size field's count it was rounded from (eq. 1-2)
   double objective = 0;            // its term 1/2 q (kappa - kappa0)^2 of eq. (14)
   int output_edges = 0;            // edges of the output along the curve (== kappa when stitched)
+  std::string identity;            // hash of its quantised polyline (incremental re-meshing)
+  bool fixed = false;              // its kappa was kept from the previous run
+};
+
+struct ReuseReport {
+  bool requested = false;     // a previous run was given
+  std::size_t reused = 0;     // submeshes whose quads were reused
+  std::size_t remeshed = 0;   // submeshes quadrangulated
+  std::size_t released = 0;   // reusable submeshes re-meshed because the fixed counts were infeasible
+  std::size_t cached = 0;     // results written to the cache by this run
 };
 
 struct StitchingReport {
@@ -53,6 +69,9 @@ struct StageTimings {
 
 struct RemeshReport {
   std::size_t input_vertices = 0, input_faces = 0;
+  // The bounding-box diagonal that scales tolerances and max_deviation (the previous run's in an
+  // incremental run, when the input's own is within a factor 2 of it).
+  double input_diagonal = 0;
   std::vector<Repair> repairs;
   std::vector<SubmeshReport> submeshes;
   std::vector<CurveReport> curves;
@@ -62,6 +81,10 @@ struct RemeshReport {
   double target_edge_length = 0;
   std::size_t target_quads = 0;
   std::optional<QualityReport> quality;
+  // "full": quality's distances sampled over the whole output; "remeshed": over the re-meshed
+  // submeshes only, combined with the previous run's (RemeshOptions::reuse_quality).
+  std::string quality_distances = "full";
+  ReuseReport reuse;
 };
 
 nlohmann::json report_to_json(const RemeshReport& report);

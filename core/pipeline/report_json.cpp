@@ -17,7 +17,8 @@ nlohmann::json report_to_json(const RemeshReport& r) {
   nlohmann::json j;
   nlohmann::json repairs = nlohmann::json::array();
   for (const auto& rep : r.repairs) repairs.push_back({{"kind", rep.kind}, {"count", rep.count}});
-  j["input"] = {{"vertices", r.input_vertices}, {"faces", r.input_faces}, {"repairs", repairs}};
+  j["input"] = {{"vertices", r.input_vertices}, {"faces", r.input_faces}, {"repairs", repairs},
+                {"diagonal", r.input_diagonal}};
   j["target"] = {{"quads", r.target_quads}, {"edge_length", r.target_edge_length}};
   nlohmann::json subs = nlohmann::json::array();
   for (const auto& s : r.submeshes)
@@ -34,12 +35,18 @@ nlohmann::json report_to_json(const RemeshReport& r) {
                     {"matched_pairs", s.matched_pairs},
                     {"unmatched_triangles", s.unmatched_triangles},
                     {"inserted_for_deviation", s.inserted_for_deviation},
-                    {"forced_collapses", s.forced_collapses}});
+                    {"forced_collapses", s.forced_collapses},
+                    {"hash", s.hash},
+                    {"geometry_hash", s.geometry_hash},
+                    {"reused", s.reused},
+                    {"reuse_reason", s.reuse_reason},
+                    {"result", optional_json(s.result)}});
   j["submeshes"] = subs;
   nlohmann::json curves = nlohmann::json::array();
   for (const auto& c : r.curves)
     curves.push_back({{"id", c.id}, {"submeshes", c.submeshes}, {"kappa", c.kappa}, {"continuous", c.continuous},
-                      {"objective", c.objective}, {"output_edges", c.output_edges}});
+                      {"objective", c.objective}, {"output_edges", c.output_edges},
+                      {"identity", c.identity}, {"fixed", c.fixed}});
   j["curves"] = curves;
   j["stitching"] = {{"solver", r.stitching.solver},
                     {"n_integer_vars", r.stitching.n_integer_vars},
@@ -53,6 +60,9 @@ nlohmann::json report_to_json(const RemeshReport& r) {
                      {"write", t.write},
                      {"total", t.total}};
   j["threads"] = r.threads;
+  j["quality_distances"] = r.quality_distances;
+  j["reuse"] = {{"requested", r.reuse.requested}, {"reused", r.reuse.reused}, {"remeshed", r.reuse.remeshed},
+                {"released", r.reuse.released}, {"cached", r.reuse.cached}};
   j["quality"] = r.quality ? quality_to_json(*r.quality) : nlohmann::json(nullptr);
   return j;
 }

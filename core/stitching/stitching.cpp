@@ -22,6 +22,7 @@ void validate(const StitchingInput& in, const std::vector<StitchingSubmesh>& sub
   auto bad = [](const std::string& what) { throw Error(ErrorKind::kInvalidInput, "stitching: " + what); };
   if (in.curve_closed.size() != nc || (!in.min_segments.empty() && in.min_segments.size() != nc))
     bad("one closed flag (and minimum) per curve expected");
+  if (!in.fixed_kappa.empty() && in.fixed_kappa.size() != nc) bad("one (optional) fixed count per curve expected");
   if (in.curve_targets.empty()) {
     if (!(in.edge_length > 0) || !std::isfinite(in.edge_length)) bad("edge length must be positive");
   } else {
@@ -214,6 +215,38 @@ StitchingResult solve_stitching(const StitchingInput& input, const StitchingOpti
       p.rows.push_back(std::move(parity));
       p.parity_rows = true;
     }
+  }
+
+  // Fixed counts: x[C] = kappa / scale substituted into every row; the variable keeps only its own
+  // objective, centred on the fixed value with the fixed value as its bound, so it stays there.
+  if (!input.fixed_kappa.empty()) {
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (!input.fixed_kappa[c]) continue;
+      const std::int64_t k = *input.fixed_kappa[c];
+      if (k % scale != 0 || k < lower[c])
+        throw Error(ErrorKind::kSolver, "stitching: fixed count " + std::to_string(k) + " of curve " +
+                                            std::to_string(c) + " is odd or below its minimum " +
+                                            std::to_string(lower[c]));
+      const std::int64_t x = k / scale;
+      for (auto& row : p.rows) {
+        for (const auto& t : row.terms)
+          if (t.first == static_cast<int>(c)) row.rhs -= t.second * x;
+        row.terms.erase(std::remove_if(row.terms.begin(), row.terms.end(),
+                                       [&](const std::pair<int, std::int64_t>& t) { return t.first == static_cast<int>(c); }),
+                        row.terms.end());
+      }
+      p.lower[c] = x;
+      p.target[c] = static_cast<double>(x);
+    }
+    // A row left without variables is either met or a contradiction of the fixes.
+    for (std::size_t i = 0; i < p.rows.size(); ++i) {
+      const auto& row = p.rows[i];
+      if (!row.terms.empty()) continue;
+      if (row.equality ? row.rhs != 0 : row.rhs > 0)
+        throw Error(ErrorKind::kSolver, "stitching: the fixed counts violate a row of the program");
+    }
+    p.rows.erase(std::remove_if(p.rows.begin(), p.rows.end(), [](const Row& r) { return r.terms.empty(); }),
+                 p.rows.end());
   }
 
   stitching_detail::SolveProgramOptions solve_options;

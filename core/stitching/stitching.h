@@ -27,6 +27,7 @@
 // Thread-safety: re-entrant; no global state. The solvers run single-threaded.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,11 @@ struct StitchingInput {
   std::vector<StitchingSubmesh> submeshes;
   std::vector<StitchingLoop> loops;
   std::vector<RepeatedPair> repeated;
+  // #C or empty: counts that must be kept (incremental re-meshing: curves of reused submeshes).
+  // A fixed count is a constraint of the same program (its variable is substituted in every row);
+  // a fix that leaves the program infeasible (odd under kEveryCurveEven, below the curve's
+  // minimum, or against the other rows) makes the solve throw Error(kSolver).
+  std::vector<std::optional<int>> fixed_kappa;
 };
 
 enum class ParityMode {
@@ -126,6 +132,7 @@ struct StitchingResult {
 };
 
 // \throw Error(kInvalidInput) when sizes disagree, an id is unknown, or targets are not finite;
+//        Error(kSolver) when fixed counts leave no solution;
 //        Error(kSolver) when the solver fails or finds no solution within the time limit.
 StitchingResult solve_stitching(const StitchingInput& input, const StitchingOptions& options = {});
 

@@ -1,0 +1,210 @@
+// build/bin/dcquad-incremental-bench [--threads T] [--target-quads N] [MESH...] — issue 13:
+// incremental re-meshing after a local edit ([--edit largest|median] [--out DIR]). Per CAD mesh (default: the CAD meshes of
+// ../shared/data/meshes): a first full run fills a fresh result cache; the edit pushes a smooth
+// bump (radius 3h, height 0.3h) into the middle of the largest (or median-sized) submesh and splits one triangle
+// there (new geometry and connectivity); then the edited part is remeshed in full (no reuse) and
+// incrementally (--reuse of the first run's report). Prints both times, the speed-up, the
+// fraction of submeshes reused and the incremental run's stage times; checks both outputs are
+// closed all-quad meshes. Times are wall-clock medians of --repeats runs.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/mesh/io.h"
+#include "core/pipeline/remesh.h"
+
+namespace {
+
+using namespace dcquad;
+using Clock = std::chrono::steady_clock;
+
+// A smooth bump along the vertex normals within `radius` of `centre` (vertices on sharp edges
+// stay), and one triangle inside it split 1:3.
+IndexedMesh bump(const IndexedMesh& in, const Vec3& centre, double radius, double height) {
+  IndexedMesh out = in;
+  const std::size_t nv = in.num_vertices();
+  std::vector<Vec3> normal(nv, Vec3::Zero());
+  std::vector<double> min_dot(nv, 1.0);
+  std::vector<Vec3> face_normal(in.num_faces());
+  for (std::size_t f = 0; f < in.num_faces(); ++f) {
+    const auto* v = in.face_begin(f);
+    face_normal[f] = (in.points[v[1]] - in.points[v[0]]).cross(in.points[v[2]] - in.points[v[0]]).normalized();
+    for (int k = 0; k < 3; ++k) normal[v[k]] += face_normal[f];
+  }
+  for (std::size_t f = 0; f < in.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const auto v = in.face_begin(f)[k];
+      min_dot[v] = std::min(min_dot[v], face_normal[f].dot(normal[v].normalized()));
+    }
+  std::vector<bool> moved(nv, false);
+  for (std::size_t v = 0; v < nv; ++v) {
+    const double d = (in.points[v] - centre).norm();
+    if (d >= radius || min_dot[v] < 0.985) continue;
+    out.points[v] += height * 0.5 * (1 + std::cos(M_PI * d / radius)) * normal[v].normalized();
+    moved[v] = true;
+  }
+  for (std::size_t f = 0; f < in.num_faces(); ++f) {
+    const auto* v = in.face_begin(f);
+    if (!(moved[v[0]] && moved[v[1]] && moved[v[2]])) continue;
+    const std::uint32_t a = v[0], b = v[1], c = v[2];
+    const auto m = static_cast<std::uint32_t>(out.points.size());
+    IndexedMesh split;
+    split.points = out.points;
+    split.points.push_back((out.points[a] + out.points[b] + out.points[c]) / 3);
+    for (std::size_t g = 0; g < in.num_faces(); ++g) {
+      const auto* w = in.face_begin(g);
+      if (g == f)
+        split.add_face({a, b, m});
+      else
+        split.add_face({w[0], w[1], w[2]});
+    }
+    split.add_face({b, c, m});
+    split.add_face({c, a, m});
+    return split;
+  }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+bool valid(const RemeshResult& r) {
+  const auto& q = r.report.quality;
+  return q && q->quads == q->faces && q->boundary_edges == 0 && q->non_manifold_edges == 0 && q->orientation_consistent;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  unsigned threads = 2;
+  int repeats = 3;
+  std::optional<std::size_t> target_quads;
+  std::vector<std::string> meshes;
+  std::optional<std::string> out_dir;
+  bool edit_median = false;  // --edit median: bump the median-sized submesh instead of the largest  // writes NAME-edited.obj, NAME-full.obj, NAME-incremental.obj
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
+      threads = static_cast<unsigned>(std::stoul(argv[++i]));
+    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
+      repeats = std::max(1, std::stoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--edit") && i + 1 < argc)
+      edit_median = std::string(argv[++i]) == "median";
+    else if (!std::strcmp(argv[i], "--out") && i + 1 < argc)
+      out_dir = argv[++i];
+    else if (!std::strcmp(argv[i], "--target-quads") && i + 1 < argc)
+      target_quads = std::stoul(argv[++i]);
+    else
+      meshes.push_back(argv[i]);
+  }
+  if (meshes.empty())
+    for (const char* name : {"fandisk.off", "rocker-arm.obj", "flange.stl", "t13_data.stl", "1002_tray_bottom.STL"})
+      meshes.push_back(std::string(DCQUAD_MESH_DIR) + "/" + name);
+  std::printf("threads %u, median of %d runs, edit in the %s submesh; full = the edited part remeshed without reuse\n",
+              threads, repeats, edit_median ? "median-sized" : "largest");
+  std::printf("%-22s %5s %9s %9s %7s %8s %7s   incremental stages (ms): segment+fields stitch quad merge smooth quality\n",
+              "mesh", "subs", "full ms", "incr ms", "speedup", "reused", "valid");
+  int status = 0;
+  for (const auto& path : meshes) {
+    if (!std::filesystem::exists(path)) {
+      std::printf("%-22s missing\n", std::filesystem::path(path).filename().c_str());
+      continue;
+    }
+    try {
+      const IndexedMesh input = read_mesh(path);
+      const auto cache_dir = std::filesystem::temp_directory_path() /
+                             ("dcquad-incremental-bench-" + std::to_string(::getpid()));
+      std::filesystem::remove_all(cache_dir);
+      RemeshOptions options;
+      options.threads = threads;
+      options.target_quads = target_quads;
+      options.cache = std::make_shared<ResultCache>(ResultCacheOptions{cache_dir});
+      const RemeshResult first = remesh(input, options);
+      const PreviousRun previous =
+          previous_run_from_json(nlohmann::json::parse(report_to_json(first.report).dump()));
+      // The edit, in the middle of the largest submesh.
+      const auto& subs = first.report.submeshes;
+      std::vector<int> by_size(subs.size());
+      for (std::size_t k = 0; k < subs.size(); ++k) by_size[k] = static_cast<int>(k);
+      std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) { return subs[a].quads < subs[b].quads; });
+      const int largest = edit_median ? by_size[by_size.size() / 2] : by_size.back();
+      Vec3 centre = Vec3::Zero();
+      double n = 0;
+      for (std::size_t f = 0; f < first.mesh.num_faces(); ++f)
+        if (first.face_submesh[f] == largest) {
+          centre += first.mesh.points[first.mesh.face_begin(f)[0]];
+          n += 1;
+        }
+      centre /= n;
+      // The input vertex nearest that centroid (the centroid of a curved patch may lie off it).
+      Vec3 best = input.points.front();
+      for (const auto& p : input.points)
+        if ((p - centre).squaredNorm() < (best - centre).squaredNorm()) best = p;
+      const double h = first.report.target_edge_length;
+      const IndexedMesh edited = bump(input, best, 3 * h, 0.3 * h);
+
+      std::vector<double> full_ms, incremental_ms;
+      RemeshResult full, incremental;
+      RemeshOptions full_options = options;
+      full_options.cache.reset();  // a plain full run
+      RemeshOptions incremental_options = options;
+      incremental_options.reuse = previous;
+      for (int r = 0; r < repeats; ++r) {
+        auto t0 = Clock::now();
+        full = remesh(edited, full_options);
+        full_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        t0 = Clock::now();
+        incremental = remesh(edited, incremental_options);
+        incremental_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        // Each incremental run rewrites the re-meshed entries; the next one still reuses `previous`'s.
+      }
+      if (out_dir) {
+        const std::string stem = *out_dir + "/" + std::filesystem::path(path).stem().string();
+        write_mesh(stem + "-edited.obj", edited);
+        write_mesh(stem + "-full.obj", full.mesh);
+        write_mesh(stem + "-incremental.obj", incremental.mesh);
+      }
+      const auto& rep = incremental.report;
+      const double f = median(full_ms), i = median(incremental_ms);
+      const bool ok = valid(full) && valid(incremental);
+      if (!ok) status = 1;
+      const auto& t = rep.timings_ms;
+      std::printf("%-22s %5zu %9.0f %9.0f %6.1fx %3zu/%-3zu %7s   %.0f %.0f %.0f %.0f %.0f %.0f\n",
+                  std::filesystem::path(path).filename().c_str(), rep.submeshes.size(), f, i, f / i, rep.reuse.reused,
+                  rep.submeshes.size(), ok ? "yes" : "NO", t.segment + t.fields, t.stitch, t.quadrangulate, t.merge,
+                  t.smooth, t.quality);
+      std::printf("%-22s full hausdorff %.5f, incremental (remeshed part + previous) %.5f; min SJ %.3f vs %.3f\n", "",
+                  full.report.quality->hausdorff.value_or(-1), rep.quality->hausdorff.value_or(-1),
+                  full.report.quality->scaled_jacobian.min, rep.quality->scaled_jacobian.min);
+      std::size_t remeshed_faces = 0, faces = 0;
+      for (const auto& sr : rep.submeshes) {
+        faces += sr.faces;
+        if (!sr.reused) remeshed_faces += sr.faces;
+      }
+      std::printf("%-22s re-meshed %.1f%% of the input faces\n", "", 100.0 * static_cast<double>(remeshed_faces) / static_cast<double>(faces));
+      std::map<std::string, int> reasons;
+      for (const auto& sr : rep.submeshes) ++reasons[sr.reuse_reason.substr(0, 40)];
+      std::printf("%-22s reasons:", "");
+      for (const auto& [reason, count] : reasons) std::printf(" %s x%d;", reason.c_str(), count);
+      std::printf("\n");
+      std::fflush(stdout);
+      std::filesystem::remove_all(cache_dir);
+    } catch (const Error& e) {
+      std::printf("%-22s error: %s\n", std::filesystem::path(path).filename().c_str(), e.what());
+      status = 1;
+    }
+  }
+  return status;
+}

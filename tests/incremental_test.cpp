@@ -1,0 +1,562 @@
+// Incremental re-meshing (issue 13): submesh identities, the result cache, fixed counts in the
+// stitching, and remesh() with a previous run: same input twice, one feature edited, an option changed.
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/mesh/io.h"
+#include "core/pipeline/remesh.h"
+#include "core/pipeline/result_cache.h"
+#include "core/pipeline/reuse.h"
+#include "core/pipeline/submesh_hash.h"
+#include "core/stitching/stitching.h"
+#include "tests/test_util.h"
+
+namespace dcquad {
+namespace {
+
+// ---- identities ----------------------------------------------------------------------------
+
+// The same triangles with vertices and faces permuted and each triangle's corner list rotated.
+IndexedMesh shuffled(const IndexedMesh& m, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<std::uint32_t> perm(m.num_vertices());
+  for (std::uint32_t i = 0; i < perm.size(); ++i) perm[i] = i;
+  std::shuffle(perm.begin(), perm.end(), rng);
+  IndexedMesh out;
+  out.points.resize(m.num_vertices());
+  for (std::size_t i = 0; i < perm.size(); ++i) out.points[perm[i]] = m.points[i];
+  std::vector<std::size_t> faces(m.num_faces());
+  for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = f;
+  std::shuffle(faces.begin(), faces.end(), rng);
+  for (auto f : faces) {
+    const auto* v = m.face_begin(f);
+    const int r = static_cast<int>(rng() % 3);
+    out.add_face({perm[v[r]], perm[v[(r + 1) % 3]], perm[v[(r + 2) % 3]]});
+  }
+  return out;
+}
+
+constexpr double kTolerance = 1e-6;
+
+TEST(SubmeshHash, DoesNotDependOnVertexOrFaceOrder) {
+  const IndexedMesh grid = testing::make_grid(6, 5, true);
+  const std::vector<Vec3> nodes = {grid.points[0], grid.points[6], grid.points.back()};
+  const std::string h = hash_submesh_geometry(grid, nodes, kTolerance);
+  EXPECT_EQ(h.size(), 32u);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    std::vector<Vec3> other_nodes = {nodes[2], nodes[0], nodes[1]};
+    EXPECT_EQ(hash_submesh_geometry(shuffled(grid, seed), other_nodes, kTolerance), h) << "seed " << seed;
+  }
+}
+
+TEST(SubmeshHash, ChangesWhenAVertexMovesAndNotBelowTheTolerance) {
+  const IndexedMesh grid = testing::make_grid(6, 5, true);
+  const std::string h = hash_submesh_geometry(grid, {}, kTolerance);
+  for (std::size_t v : {std::size_t{0}, std::size_t{17}, grid.num_vertices() - 1}) {
+    IndexedMesh moved = grid;
+    moved.points[v].z() += 10 * kTolerance;
+    EXPECT_NE(hash_submesh_geometry(moved, {}, kTolerance), h) << "vertex " << v;
+    IndexedMesh noise = grid;
+    noise.points[v].z() += 1e-3 * kTolerance;
+    EXPECT_EQ(hash_submesh_geometry(noise, {}, kTolerance), h) << "vertex " << v;
+  }
+  // A different boundary node (where curves meet) is a different submesh.
+  EXPECT_NE(hash_submesh_geometry(grid, {grid.points[3]}, kTolerance), h);
+  // Flipping the orientation is a different submesh.
+  IndexedMesh flipped;
+  flipped.points = grid.points;
+  for (std::size_t f = 0; f < grid.num_faces(); ++f) {
+    const auto* v = grid.face_begin(f);
+    flipped.add_face({v[0], v[2], v[1]});
+  }
+  EXPECT_NE(hash_submesh_geometry(flipped, {}, kTolerance), h);
+}
+
+TEST(SubmeshHash, EveryOptionThatChangesTheResultChangesTheHash) {
+  const SubmeshResultOptions base{};
+  const std::string h = hash_submesh_options(base);
+  EXPECT_EQ(hash_submesh_options(base), h);
+  std::vector<SubmeshResultOptions> variants(8, base);
+  variants[0].quad.remesh_iterations += 1;
+  variants[1].quad.placement = Placement::kLinfFrontal;
+  variants[2].quad.linf_k = 0.8;
+  variants[3].path = "template-disc";
+  variants[4].edge_length = 0.01;
+  variants[5].max_deviation = 0.02;
+  variants[6].smooth.iterations = 0;
+  variants[7].quad.blossom.quality_weight = 10;
+  std::set<std::string> seen = {h};
+  for (std::size_t i = 0; i < variants.size(); ++i)
+    EXPECT_TRUE(seen.insert(hash_submesh_options(variants[i])).second) << "variant " << i;
+}
+
+TEST(SubmeshHash, CurveIdentityIsTheSameInBothDirections) {
+  const std::vector<Vec3> line = {Vec3(0, 0, 0), Vec3(1, 0.5, 0), Vec3(2, 0, 1)};
+  std::vector<Vec3> back(line.rbegin(), line.rend());
+  const CurveIdentity a = hash_curve(line, kTolerance), b = hash_curve(back, kTolerance);
+  EXPECT_EQ(a.id, b.id);
+  EXPECT_NE(a.reversed, b.reversed);
+  std::vector<Vec3> moved = line;
+  moved[1].y() += 1e-3;
+  EXPECT_NE(hash_curve(moved, kTolerance).id, a.id);
+  EXPECT_THROW(hash_curve({}, kTolerance), Error);
+  EXPECT_THROW(hash_curve(line, 0), Error);
+}
+
+// ---- the cache ---------------------------------------------------------------------------------
+
+CacheEntry sample_entry() {
+  CacheEntry e;
+  e.points = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), Vec3(0.5, 0.5, 0.1)};
+  e.refs = {{0, 0}, {0, 2}, {-1, 0}, {-1, 0}, {-1, 0}};
+  e.quads = {{0, 1, 2, 3}, {0, 4, 2, 1}};
+  e.curves = {{"0123456789abcdef0123456789abcdef", 2, {Vec3(0, 0, 0), Vec3(0.5, 0, 0), Vec3(1, 0, 0)}}};
+  e.method = "blossom";
+  e.placement = "isotropic";
+  return e;
+}
+const std::string kKey = "00112233445566778899aabbccddeeff";
+
+TEST(ResultCache, RoundTripsAnEntryWithItsDigest) {
+  const auto dir = testing::make_temp_dir("dcquad", "cache-roundtrip");
+  ResultCache cache({dir});
+  EXPECT_FALSE(cache.get(kKey));
+  const CacheEntry e = sample_entry();
+  const auto digest = cache.put(kKey, e);
+  ASSERT_TRUE(digest);
+  EXPECT_EQ(*digest, cache_entry_digest(kKey, e));
+  const auto hit = cache.get(kKey);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->digest, *digest);
+  EXPECT_EQ(hit->entry.points, e.points);
+  EXPECT_EQ(hit->entry.quads, e.quads);
+  ASSERT_EQ(hit->entry.curves.size(), 1u);
+  EXPECT_EQ(hit->entry.curves[0].points, e.curves[0].points);
+  EXPECT_EQ(hit->entry.refs[1].index, 2);
+  EXPECT_EQ(cache.stats().hits, 1u);
+  EXPECT_THROW(cache.get("../../etc/passwd"), Error);
+  CacheEntry bad = e;
+  bad.quads.push_back({0, 1, 2, 99});
+  EXPECT_THROW(cache.put(kKey, bad), Error);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ResultCache, ADamagedOrForeignEntryIsAMissNeverServed) {
+  const auto dir = testing::make_temp_dir("dcquad", "cache-damaged");
+  ResultCache cache({dir});
+  ASSERT_TRUE(cache.put(kKey, sample_entry()));
+  const auto path = dir / (kKey + ".entry");
+  const std::string bytes = testing::read_bytes(path);
+  ASSERT_FALSE(bytes.empty());
+  // Every single flipped byte, and every truncation, is detected.
+  for (std::size_t i = 0; i < bytes.size(); i += 7) {
+    std::string damaged = bytes;
+    damaged[i] = static_cast<char>(damaged[i] ^ 0x5a);
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << damaged;
+    EXPECT_FALSE(cache.get(kKey)) << "byte " << i;
+  }
+  for (std::size_t n : {std::size_t{0}, std::size_t{5}, bytes.size() / 2, bytes.size() - 1}) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes.substr(0, n);
+    EXPECT_FALSE(cache.get(kKey)) << "truncated to " << n;
+  }
+  EXPECT_GT(cache.stats().damaged, 0u);
+  // An intact entry stored under another key's name is foreign.
+  const std::string other = "ffeeddccbbaa99887766554433221100";
+  std::ofstream(dir / (other + ".entry"), std::ios::binary) << bytes;
+  EXPECT_FALSE(cache.get(other));
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  EXPECT_TRUE(cache.get(kKey));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ResultCache, TrimRemovesTheLeastRecentlyUsedFirst) {
+  const auto dir = testing::make_temp_dir("dcquad", "cache-lru");
+  const std::string keys[3] = {"a0000000000000000000000000000000", "b0000000000000000000000000000000",
+                               "c0000000000000000000000000000000"};
+  {
+    ResultCache cache({dir});
+    for (const auto& k : keys) ASSERT_TRUE(cache.put(k, sample_entry()));
+  }
+  const auto size = std::filesystem::file_size(dir / (keys[0] + ".entry"));
+  // Make the order explicit (file times have a coarse resolution): a oldest, then c, then b.
+  const auto now = std::filesystem::file_time_type::clock::now();
+  std::filesystem::last_write_time(dir / (keys[0] + ".entry"), now - std::chrono::hours(3));
+  std::filesystem::last_write_time(dir / (keys[2] + ".entry"), now - std::chrono::hours(2));
+  std::filesystem::last_write_time(dir / (keys[1] + ".entry"), now - std::chrono::hours(1));
+  ResultCache cache({dir, 2 * size});
+  cache.trim();
+  EXPECT_FALSE(std::filesystem::exists(dir / (keys[0] + ".entry")));
+  EXPECT_TRUE(std::filesystem::exists(dir / (keys[1] + ".entry")));
+  EXPECT_TRUE(std::filesystem::exists(dir / (keys[2] + ".entry")));
+  EXPECT_EQ(cache.stats().evicted, 1u);
+  // Reading c makes it the most recent: b goes next.
+  std::filesystem::last_write_time(dir / (keys[2] + ".entry"), now - std::chrono::hours(4));
+  ASSERT_TRUE(cache.get(keys[2]));
+  ResultCache smaller({dir, size});
+  smaller.trim();
+  EXPECT_FALSE(std::filesystem::exists(dir / (keys[1] + ".entry")));
+  EXPECT_TRUE(std::filesystem::exists(dir / (keys[2] + ".entry")));
+  std::filesystem::remove_all(dir);
+}
+
+// ---- fixed counts in the stitching -------------------------------------------------------------
+
+// Two quads side by side: curves 0 (shared), 1-3 (left), 4-6 (right).
+StitchingInput two_squares() {
+  StitchingInput in;
+  in.curve_lengths = {1, 1, 1, 1, 1, 1, 1};
+  in.curve_closed.assign(7, false);
+  in.edge_length = 0.25;
+  in.loops = {{{0, 1, 2, 3}}, {{0, 4, 5, 6}}};
+  return in;
+}
+
+TEST(StitchingFixedKappa, AFixedCountIsKeptAndTheRestStillSolved) {
+  StitchingInput in = two_squares();
+  const StitchingResult free = solve_stitching(in);
+  in.fixed_kappa.assign(7, std::nullopt);
+  const int fixed = free.kappa[0] + 6;
+  in.fixed_kappa[0] = fixed;
+  const StitchingResult r = solve_stitching(in);
+  EXPECT_EQ(r.kappa[0], fixed);
+  for (std::size_t c = 1; c < 7; ++c) EXPECT_EQ(r.kappa[c] % 2, 0);
+  EXPECT_GT(r.objective, free.objective);
+}
+
+TEST(StitchingFixedKappa, AnImpossibleFixIsASolverError) {
+  StitchingInput in = two_squares();
+  in.fixed_kappa.assign(7, std::nullopt);
+  in.fixed_kappa[2] = 3;  // odd under every-curve-even
+  try {
+    solve_stitching(in);
+    FAIL() << "an odd fixed count was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kSolver);
+  }
+  in.fixed_kappa[2] = std::nullopt;
+  in.fixed_kappa.resize(3);
+  EXPECT_THROW(solve_stitching(in), Error);
+}
+
+// ---- remesh() with a previous run --------------------------------------------------------------
+
+struct RunOutput {
+  RemeshResult result;
+  PreviousRun previous;  // read back from the report's JSON, as --reuse does
+};
+
+RunOutput run(const IndexedMesh& input, RemeshOptions options, const std::optional<PreviousRun>& reuse) {
+  options.reuse = reuse;
+  RunOutput r{remesh(input, options), {}};
+  r.previous = previous_run_from_json(nlohmann::json::parse(report_to_json(r.result.report).dump()));
+  return r;
+}
+
+// Output quads of one submesh as sorted position tuples (exact coordinates).
+std::vector<std::array<double, 12>> quads_of(const RemeshResult& r, int submesh) {
+  std::vector<std::array<double, 12>> out;
+  for (std::size_t f = 0; f < r.mesh.num_faces(); ++f) {
+    if (r.face_submesh[f] != submesh) continue;
+    std::array<double, 12> q{};
+    const auto* v = r.mesh.face_begin(f);
+    for (int k = 0; k < 4; ++k)
+      for (int d = 0; d < 3; ++d) q[3 * k + d] = r.mesh.points[v[k]][d];
+    out.push_back(q);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void expect_valid(const RemeshResult& r) {
+  ASSERT_TRUE(r.report.quality);
+  const QualityReport& q = *r.report.quality;
+  EXPECT_EQ(q.quads, q.faces);
+  EXPECT_EQ(q.triangles, 0u);
+  EXPECT_EQ(q.boundary_edges, 0u);
+  EXPECT_EQ(q.non_manifold_edges, 0u);
+  EXPECT_EQ(q.non_manifold_vertices, 0u);
+  EXPECT_TRUE(q.orientation_consistent);
+  for (const auto& c : r.report.curves) EXPECT_EQ(c.output_edges, c.kappa) << "curve " << c.id;
+}
+
+class Incremental : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = testing::make_temp_dir("dcquad", "incremental");
+    options_.threads = 2;
+    options_.target_quads = 1500;
+    options_.cache = std::make_shared<ResultCache>(ResultCacheOptions{dir_});
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+  RemeshOptions options_;
+};
+
+TEST_F(Incremental, SameInputTwiceReusesEverySubmeshAndTheOutputIsIdentical) {
+  const IndexedMesh input = testing::make_cube(8, true);
+  const RunOutput first = run(input, options_, std::nullopt);
+  expect_valid(first.result);
+  EXPECT_EQ(first.result.report.reuse.cached, first.result.report.submeshes.size());
+  const RunOutput second = run(input, options_, first.previous);
+  const auto& rep = second.result.report;
+  EXPECT_EQ(rep.reuse.reused, rep.submeshes.size());
+  EXPECT_EQ(rep.reuse.remeshed, 0u);
+  for (const auto& s : rep.submeshes) {
+    EXPECT_TRUE(s.reused) << "submesh " << s.id << ": " << s.reuse_reason;
+    EXPECT_EQ(s.reuse_reason, "hash match");
+  }
+  for (const auto& c : rep.curves) EXPECT_TRUE(c.fixed);
+  EXPECT_EQ(second.result.mesh.points, first.result.mesh.points);
+  EXPECT_EQ(second.result.mesh.face_vertices, first.result.mesh.face_vertices);
+  // Byte-identical files.
+  write_mesh((dir_ / "a.obj").string(), first.result.mesh);
+  write_mesh((dir_ / "b.obj").string(), second.result.mesh);
+  EXPECT_EQ(testing::read_bytes(dir_ / "a.obj"), testing::read_bytes(dir_ / "b.obj"));
+  expect_valid(second.result);
+}
+
+TEST_F(Incremental, AChangedOptionInvalidatesTheCache) {
+  const IndexedMesh input = testing::make_cube(8, true);
+  const RunOutput first = run(input, options_, std::nullopt);
+  RemeshOptions changed = options_;
+  changed.smooth.iterations = 3;
+  const RunOutput second = run(input, changed, first.previous);
+  EXPECT_EQ(second.result.report.reuse.reused, 0u);
+  for (const auto& s : second.result.report.submeshes) {
+    EXPECT_FALSE(s.reused);
+    EXPECT_EQ(s.reuse_reason, "option changed");
+  }
+  expect_valid(second.result);
+  // Without the cache nothing can be reused either, and the report says why.
+  RemeshOptions no_cache = options_;
+  no_cache.cache.reset();
+  const RunOutput third = run(input, no_cache, first.previous);
+  EXPECT_EQ(third.result.report.reuse.reused, 0u);
+  EXPECT_EQ(third.result.report.submeshes[0].reuse_reason, "no result cache");
+}
+
+TEST_F(Incremental, ADamagedCacheEntryIsReMeshed) {
+  const IndexedMesh input = testing::make_cube(8, true);
+  const RunOutput first = run(input, options_, std::nullopt);
+  const std::string victim = first.result.report.submeshes[2].hash;
+  std::ofstream(dir_ / (victim + ".entry"), std::ios::binary | std::ios::trunc) << "garbage";
+  const RunOutput second = run(input, options_, first.previous);
+  EXPECT_EQ(second.result.report.reuse.remeshed, 1u);
+  for (const auto& s : second.result.report.submeshes)
+    if (s.hash == victim) {
+      EXPECT_FALSE(s.reused);
+      EXPECT_EQ(s.reuse_reason, "cache entry missing or damaged");
+    }
+  expect_valid(second.result);
+}
+
+// The edit: every vertex within `radius` of `centre` that is not on a sharp edge (all incident
+// face normals within 10 degrees) is pushed along its normal by a smooth bump, and one triangle
+// inside the bump is split 1:3 (new vertex and faces appended): new geometry and connectivity.
+IndexedMesh bump(const IndexedMesh& in, const Vec3& centre, double radius, double height) {
+  IndexedMesh out = in;
+  const std::size_t nv = in.num_vertices();
+  std::vector<Vec3> normal(nv, Vec3::Zero());
+  std::vector<std::vector<Vec3>> face_normals(nv);
+  for (std::size_t f = 0; f < in.num_faces(); ++f) {
+    const auto* v = in.face_begin(f);
+    const Vec3 n = (in.points[v[1]] - in.points[v[0]]).cross(in.points[v[2]] - in.points[v[0]]).normalized();
+    for (int k = 0; k < 3; ++k) {
+      normal[v[k]] += n;
+      face_normals[v[k]].push_back(n);
+    }
+  }
+  std::vector<bool> moved(nv, false);
+  for (std::size_t v = 0; v < nv; ++v) {
+    const double d = (in.points[v] - centre).norm();
+    if (d >= radius) continue;
+    const Vec3 n = normal[v].normalized();
+    if (std::any_of(face_normals[v].begin(), face_normals[v].end(), [&](const Vec3& fn) { return fn.dot(n) < 0.985; }))
+      continue;
+    const double w = 0.5 * (1 + std::cos(3.14159265358979 * d / radius));
+    out.points[v] += height * w * n;
+    moved[v] = true;
+  }
+  for (std::size_t f = 0; f < in.num_faces(); ++f) {
+    const auto* v = in.face_begin(f);
+    if (!(moved[v[0]] && moved[v[1]] && moved[v[2]])) continue;
+    const std::uint32_t a = v[0], b = v[1], c = v[2];
+    const auto m = static_cast<std::uint32_t>(out.points.size());
+    out.points.push_back((out.points[a] + out.points[b] + out.points[c]) / 3);
+    IndexedMesh rebuilt;
+    rebuilt.points = out.points;
+    for (std::size_t g = 0; g < in.num_faces(); ++g) {
+      const auto* w = in.face_begin(g);
+      if (g == f)
+        rebuilt.add_face({a, b, m});
+      else
+        rebuilt.add_face({w[0], w[1], w[2]});
+    }
+    rebuilt.add_face({b, c, m});
+    rebuilt.add_face({c, a, m});
+    return rebuilt;
+  }
+  return out;
+}
+
+TEST_F(Incremental, OneEditedFeatureReMeshesOnlyItAndItsNeighbours) {
+  if (!testing::mesh_exists("fandisk.off")) GTEST_SKIP() << "fandisk.off is not in " << DCQUAD_MESH_DIR;
+  const IndexedMesh input = read_mesh(testing::mesh_path("fandisk.off"));
+  options_.target_quads = 4000;
+  const RunOutput first = run(input, options_, std::nullopt);
+  expect_valid(first.result);
+  // The bump: centred on the input vertex nearest the middle of the largest submesh's output.
+  const auto& subs0 = first.result.report.submeshes;
+  const int largest = static_cast<int>(std::max_element(subs0.begin(), subs0.end(), [](const auto& a, const auto& b) {
+                                          return a.quads < b.quads;
+                                        }) - subs0.begin());
+  Vec3 centre = Vec3::Zero();
+  std::size_t n = 0;
+  for (std::size_t f = 0; f < first.result.mesh.num_faces(); ++f)
+    if (first.result.face_submesh[f] == largest) {
+      centre += first.result.mesh.points[first.result.mesh.face_begin(f)[0]];
+      ++n;
+    }
+  centre /= static_cast<double>(n);
+  const double h = first.result.report.target_edge_length;
+  const IndexedMesh edited = bump(input, centre, 3 * h, 0.3 * h);
+  ASSERT_NE(edited.num_faces(), input.num_faces());
+
+  const RunOutput second = run(edited, options_, first.previous);
+  expect_valid(second.result);
+  const auto& rep = second.result.report;
+  std::map<std::string, int> first_by_hash;
+  for (const auto& s : subs0) first_by_hash[s.hash] = s.id;
+  // Changed submeshes (hash not in the first run), and their neighbours through the curves.
+  std::set<int> changed, allowed;
+  for (const auto& s : rep.submeshes)
+    if (!first_by_hash.count(s.hash)) changed.insert(s.id);
+  ASSERT_FALSE(changed.empty()) << "the edit changed no submesh";
+  allowed = changed;
+  for (const auto& c : rep.curves)
+    if (changed.count(c.submeshes[0]) || changed.count(c.submeshes[1]))
+      for (int side : c.submeshes)
+        if (side >= 0) allowed.insert(side);
+  std::size_t reused = 0;
+  for (const auto& s : rep.submeshes) {
+    if (!s.reused) {
+      EXPECT_TRUE(allowed.count(s.id)) << "submesh " << s.id << " re-meshed: " << s.reuse_reason;
+      continue;
+    }
+    ++reused;
+    // Its output quads are exactly the first run's.
+    EXPECT_EQ(quads_of(second.result, s.id), quads_of(first.result, first_by_hash.at(s.hash))) << "submesh " << s.id;
+  }
+  EXPECT_EQ(reused, rep.reuse.reused);
+  EXPECT_GE(reused + allowed.size(), rep.submeshes.size());
+  EXPECT_GT(reused, rep.submeshes.size() / 2) << "a local edit should leave most submeshes reusable";
+  // The new run's report is a valid previous run in turn: the edited part twice reuses everything.
+  const RunOutput third = run(edited, options_, second.previous);
+  EXPECT_EQ(third.result.report.reuse.remeshed, 0u);
+  EXPECT_EQ(third.result.mesh.points, second.result.mesh.points);
+}
+
+TEST(Reuse, ReportsWithoutHashesAreRefused) {
+  EXPECT_THROW(previous_run_from_json(nlohmann::json::parse(R"({"target": {"quads": 1}})")), Error);
+  EXPECT_THROW(previous_run_from_json(nlohmann::json::array()), Error);
+  const auto old = nlohmann::json::parse(
+      R"({"target": {"quads": 10, "edge_length": 0.1}, "submeshes": [{"id": 0}], "curves": []})");
+  EXPECT_THROW(previous_run_from_json(old), Error);
+}
+
+#ifdef DCQUAD_INCREMENTAL_SERVICE_TEST
+// ---- the server: reuse_job_id ------------------------------------------------------------------
+}  // namespace
+}  // namespace dcquad
+
+#include <sstream>
+
+#include "server/job_store.h"
+
+namespace dcquad {
+namespace {
+
+// Submits and waits for the job to end; returns its id.
+std::string run_job(server::JobStore& store, const v1::JobSpec& spec, const std::string& payload,
+                    const IndexedMesh& mesh) {
+  auto slot = store.reserve();
+  EXPECT_TRUE(slot);
+  const std::string id = store.submit(std::move(*slot), spec, payload, mesh);
+  std::uint64_t seq = 0;
+  for (int round = 0; round < 100; ++round) {
+    const auto batch = store.wait_events(id, seq, std::chrono::milliseconds(testing::scaled_time(std::chrono::seconds(5))));
+    if (!batch) break;
+    seq = batch->last_seq;
+    if (batch->terminal) break;
+  }
+  return id;
+}
+
+TEST(IncrementalService, ReuseJobIdReusesTheSubmeshesOfAFinishedJob) {
+  const auto spool = testing::make_temp_dir("dcquad", "incremental-spool");
+  const IndexedMesh cube = testing::make_cube(6, true);
+  std::ostringstream obj;
+  write_mesh(obj, MeshFormat::kObj, cube);
+  v1::JobSpec spec;
+  spec.mutable_mesh()->set_format(v1::MESH_FORMAT_OBJ);
+  spec.mutable_options()->set_target_quads(800);
+  server::JobStoreOptions store_options;
+  store_options.spool_dir = spool;
+  store_options.max_concurrent = 1;
+  store_options.threads_per_job = 2;
+  std::string first, second;
+  {
+    server::JobStore store(store_options);
+    first = run_job(store, spec, obj.str(), cube);
+    const auto a = store.outcome(first);
+    ASSERT_TRUE(a);
+    ASSERT_EQ(a->stage, v1::STAGE_DONE) << a->error_message;
+    v1::JobSpec again = spec;
+    again.set_reuse_job_id(first);
+    second = run_job(store, again, obj.str(), cube);
+    const auto b = store.outcome(second);
+    ASSERT_TRUE(b);
+    ASSERT_EQ(b->stage, v1::STAGE_DONE) << b->error_message;
+    const auto report = nlohmann::json::parse(b->report_json);
+    EXPECT_TRUE(report["reuse"]["requested"].get<bool>());
+    EXPECT_EQ(report["reuse"]["reused"].get<std::size_t>(), report["submeshes"].size());
+    EXPECT_EQ(report["reuse"]["remeshed"].get<std::size_t>(), 0u);
+    // Same input, every submesh reused: the same result bytes.
+    EXPECT_EQ(store.read_result(second), store.read_result(first));
+    // An unknown job, or one that is not DONE, is refused at Submit with the reason.
+    v1::JobSpec unknown = spec;
+    unknown.set_reuse_job_id("no-such-job");
+    auto slot = store.reserve();
+    ASSERT_TRUE(slot);
+    try {
+      store.submit(std::move(*slot), unknown, obj.str(), cube);
+      FAIL() << "an unknown reuse_job_id was accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kInvalidInput);
+      EXPECT_NE(std::string(e.what()).find("reuse_job_id"), std::string::npos);
+    }
+  }
+  // The shared cache lives under the spool and is not mistaken for a job after a restart.
+  EXPECT_TRUE(std::filesystem::is_directory(spool / "result-cache"));
+  {
+    server::JobStore store(store_options);
+    EXPECT_EQ(store.list().size(), 2u);
+    const auto a = store.outcome(first);
+    ASSERT_TRUE(a);
+    EXPECT_EQ(a->stage, v1::STAGE_DONE);
+  }
+  std::filesystem::remove_all(spool);
+}
+#endif
+
+}  // namespace
+}  // namespace dcquad
