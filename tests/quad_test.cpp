@@ -1,7 +1,11 @@
 // Blossom-Quad recombination, full-quad refinement, merge and smoothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
+#include <optional>
 
 #include "core/error.h"
 #include "core/geometry/quad_shape.h"
@@ -72,6 +76,96 @@ TEST(RefineToQuads, SplitsQuadsIntoFourAndTrianglesIntoThree) {
   std::size_t shared = 0;
   for (auto g : as_tris.global_id) shared += g >= 0;
   EXPECT_EQ(shared, 8u);  // 4 corners + 4 boundary midpoints
+}
+
+// A flat coarse mesh over `points` (z = 0) whose vertices are all boundary samples with global
+// ids 0..n-1, the plane it lies on, and the shared midpoints of its boundary edges: `bent` for
+// the listed edges (a curve that bends between two samples), the edge's own midpoint otherwise.
+struct FlatCoarse {
+  TriMesh mesh;
+  std::vector<std::int64_t> gid;
+  TriangleBVH plane;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, Vec3> bent;
+  BoundaryMidpointLookup lookup() const {
+    return [this](std::uint32_t a, std::uint32_t b) -> std::optional<SharedPoint> {
+      const auto it = bent.find({std::min(a, b), std::max(a, b)});
+      const Vec3 pa = to_eigen(mesh.point(OpenMesh::VertexHandle(static_cast<int>(a))));
+      const Vec3 pb = to_eigen(mesh.point(OpenMesh::VertexHandle(static_cast<int>(b))));
+      return SharedPoint{it != bent.end() ? it->second : Vec3(0.5 * (pa + pb)), 100 + 10 * std::min(a, b) + std::max(a, b)};
+    };
+  }
+};
+
+FlatCoarse make_flat_coarse(const std::vector<Vec3>& points, const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  IndexedMesh soup;
+  soup.points = points;
+  for (const auto& t : triangles) soup.add_face({t[0], t[1], t[2]});
+  IndexedMesh plane;
+  plane.points = {{-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0}};
+  plane.add_face({0, 1, 2});
+  plane.add_face({0, 2, 3});
+  FlatCoarse c{to_trimesh(soup), {}, TriangleBVH(plane), {}};
+  for (std::size_t v = 0; v < points.size(); ++v) c.gid.push_back(static_cast<std::int64_t>(v));
+  return c;
+}
+
+double min_sj(const SubmeshQuads& q) {
+  double m = 1;
+  for (const auto& f : q.quads) m = std::min(m, quad_scaled_jacobian(q.points[f[0]], q.points[f[1]], q.points[f[2]], q.points[f[3]]));
+  return m;
+}
+
+std::size_t quads_at(const SubmeshQuads& q, std::uint32_t v) {
+  std::size_t n = 0;
+  for (const auto& f : q.quads) n += std::count(f.begin(), f.end(), v);
+  return n;
+}
+
+// Regression (issue 9, flange): a sample whose only coarse polygon is a quad with a 141-degree
+// corner there, on a curve that runs straight through the sample and bends before the next one.
+// Refined 1:4, the sample's one output quad had a 176-degree corner (scaled Jacobian ~0.07).
+TEST(RefineToQuads, QuadAloneAtAStraightSampleIsRefinedAsTwoTriangles) {
+  // Samples a = 0, v = 1, b = 2 along the bottom, x = 3 on top; the quad (a, v, b, x).
+  FlatCoarse c = make_flat_coarse({{-1, 0, 0}, {0, 0, 0}, {1, 0.8, 0}, {0, 1.2, 0}}, {{0, 1, 3}, {1, 2, 3}});
+  c.bent[{1, 2}] = Vec3(0.6, 0.04, 0);  // straight on from v, then up to b
+  const std::vector<std::vector<std::uint32_t>> quad{{0, 1, 2, 3}};
+  RefineToQuadsOptions never;
+  never.max_boundary_corner_deg = 180;
+  const auto plain = refine_to_quads(c.mesh, c.gid, quad, c.lookup(), c.plane, never);
+  ASSERT_EQ(plain.quads.size(), 4u);
+  EXPECT_EQ(quads_at(plain, 1), 1u);
+  EXPECT_LT(min_sj(plain), 0.1);  // the flat corner at v
+  const auto split = refine_to_quads(c.mesh, c.gid, quad, c.lookup(), c.plane);
+  EXPECT_EQ(split.quads.size(), 6u);  // two triangles, 3 quads each
+  EXPECT_EQ(quads_at(split, 1), 2u);
+  EXPECT_GT(min_sj(split), 0.3);
+  // Both sides of every boundary gap still meet the shared midpoint.
+  std::size_t shared = 0;
+  for (auto g : split.global_id) shared += g >= 100;
+  EXPECT_EQ(shared, 4u);
+}
+
+// Regression (issue 9, flange/tray holes): a curve bending between two samples puts its shared
+// midpoint inside the coarse polygon, beyond the polygon's centroid; with the centre at the
+// centroid the refined quads folded.
+TEST(RefineToQuads, CentreFollowsAMidpointInsideThePolygon) {
+  {  // a triangle of height 0.6: centroid at 0.2, the midpoint of its bottom edge at 0.25
+    FlatCoarse c = make_flat_coarse({{0, 0, 0}, {1, 0, 0}, {0.5, 0.6, 0}}, {{0, 1, 2}});
+    c.bent[{0, 1}] = Vec3(0.5, 0.25, 0);
+    const auto q = refine_to_quads(c.mesh, c.gid, {{0, 1, 2}}, c.lookup(), c.plane);
+    ASSERT_EQ(q.quads.size(), 3u);
+    EXPECT_GT(min_sj(q), 0.0);
+    // What the centroid would give: the centre below the midpoint folds the two bottom quads.
+    const Vec3 centroid(0.5, 0.2, 0), m(0.5, 0.25, 0);
+    EXPECT_LT(quad_scaled_jacobian({0, 0, 0}, m, centroid, {0.25, 0.3, 0}), 0.0);
+  }
+  {  // a unit square whose bottom midpoint is pulled up to 0.6, past the centroid
+    FlatCoarse c = make_flat_coarse({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 3}});
+    c.bent[{0, 1}] = Vec3(0.5, 0.6, 0);
+    const auto q = refine_to_quads(c.mesh, c.gid, {{0, 1, 2, 3}}, c.lookup(), c.plane);
+    ASSERT_EQ(q.quads.size(), 4u);
+    EXPECT_GT(min_sj(q), 0.0);
+  }
 }
 
 TEST(Merge, SharedPointsMakeOneConformingMesh) {

@@ -4,7 +4,17 @@
 // quad/triangle mesh becomes all-quad with exactly 2 edges on each former edge. Midpoints of
 // boundary edges are taken from the caller (they are shared with the neighbouring submesh);
 // interior midpoints and centres are projected onto the input surface.
-// Thread-safety: re-entrant; no global state.
+// The shared midpoints lie on the curves, not on the coarse chords, so the coarse polygons do not
+// see the curve's true shape; two repairs use it (issue 9: folded quads along CAD curves):
+//  - a quad that is a boundary sample's only polygon (both of its edges there are boundary edges)
+//    is refined as its two triangles, split through that sample, when the shared midpoints make
+//    the sample's corner wider than max_boundary_corner_deg (its one output quad there would be
+//    nearly flat) and the two corners of the split are both better than that one;
+//  - where a curve bends between two samples, its midpoint lies inside the coarse polygon and
+//    folds the refined quads if the centre stays at the centroid: the centre follows the shared
+//    midpoints' offsets from their chords (a quad's by half, the centre of the Coons patch
+//    through its corners and midpoints; a triangle's by a third, the centroid of its midpoints).
+// Thread-safety: re-entrant; no global state; deterministic.
 
 #include <cstdint>
 #include <functional>
@@ -21,11 +31,19 @@ namespace dcquad {
 // (in either order), or nothing if (a, b) is not a boundary edge.
 using BoundaryMidpointLookup = std::function<std::optional<SharedPoint>(std::uint32_t a, std::uint32_t b)>;
 
+struct RefineToQuadsOptions {
+  // A quad alone at a boundary sample is refined as two triangles when the sample's output
+  // corner (between its two shared midpoints) is wider than this, in degrees (90..180; 180: never).
+  double max_boundary_corner_deg = 150;
+};
+
 // `polygons` are quads and triangles over the vertices of `mesh`; `vertex_global_id` has one
 // entry per vertex (-1 for interior vertices). Results keep the polygons' orientation.
-// \throw Error(kInternal) if a boundary edge has no shared midpoint.
+// \throw Error(kInternal) if a boundary edge has no shared midpoint, or a polygon is not a
+//        triangle or a quad.
 SubmeshQuads refine_to_quads(const TriMesh& mesh, const std::vector<std::int64_t>& vertex_global_id,
                              const std::vector<std::vector<std::uint32_t>>& polygons,
-                             const BoundaryMidpointLookup& boundary_midpoint, const TriangleBVH& surface);
+                             const BoundaryMidpointLookup& boundary_midpoint, const TriangleBVH& surface,
+                             const RefineToQuadsOptions& options = {});
 
 }  // namespace dcquad
