@@ -301,14 +301,22 @@ TEST_F(ServiceTest, JobTimeoutStopsItPromptly) {
   remote::JobRequest job = long_job();
   job.timeout_seconds = 0.5;  // amo at 60K quads runs several seconds on one thread (not scaled: slower
                               // builds exceed it sooner)
-  const auto t0 = Clock::now();
+  // The job's clock starts when the server accepts it, i.e. after the upload began and before
+  // submit() returns; the upload is not part of what this test bounds (under TSan it alone takes
+  // minutes), so: never stopped before `before_submit` + timeout, and stopped within a scaled 2 s
+  // of its deadline, which passed at most `timeout` after `accepted`.
+  const auto before_submit = Clock::now();
   const std::string id = client_->submit(job);
-  const remote::JobEvent last = client_->watch(id);
-  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  EXPECT_EQ(last.stage, "cancelled");
-  EXPECT_EQ(last.error_kind, "deadline_exceeded");
-  EXPECT_GE(seconds, 0.5);
-  EXPECT_LT(seconds, 0.5 + testing::scaled_seconds(2.0));
+  const auto accepted = Clock::now();
+  std::string timeline;  // each stage the job reported, seconds after `accepted`: says which one overran
+  const remote::JobEvent last = client_->watch(id, [&](const remote::JobEvent& e) {
+    timeline += " " + e.stage + "@" + std::to_string(std::chrono::duration<double>(Clock::now() - accepted).count());
+  });
+  const auto ended = Clock::now();
+  EXPECT_EQ(last.stage, "cancelled") << timeline;
+  EXPECT_EQ(last.error_kind, "deadline_exceeded") << timeline;
+  EXPECT_GE(std::chrono::duration<double>(ended - before_submit).count(), 0.5);
+  EXPECT_LT(std::chrono::duration<double>(ended - accepted).count(), 0.5 + testing::scaled_seconds(2.0)) << timeline;
 }
 
 TEST_F(ServiceTest, CallDeadlineEndsTheCallNotTheJob) {

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/stitching/integer_program.h"
 #include "core/stitching/stitching.h"
+#include "test_util.h"
 
 namespace dcquad {
 namespace {
@@ -175,6 +176,7 @@ void check_against_brute_force(StitchingSolver solver, ParityMode parity, unsign
   for (int i = 0; i < n_instances; ++i) {
     Instance ins = random_instance(rng, parity);
     ins.options.solver = solver;
+    ins.options.time_limit_s *= testing::kSanitizerSlowdown;  // a limit the solve must not reach
     const std::vector<bool> kept = brute_force_kept(ins);
     StitchingResult r;
     try {

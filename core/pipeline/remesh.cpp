@@ -847,6 +847,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   SmoothResult smoothed = smooth_quad_mesh(merged.mesh, owner, surface_ptrs, smooth_options, sliding);
   result.mesh = std::move(smoothed.mesh);
   report.timings_ms.smooth = ms_since(t0);
+  check_cancelled(context);
 
   // Cache every re-meshed submesh's final quads, its boundary points relative to its curves.
   if (options.cache) {
@@ -950,6 +951,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     }
     report.timings_ms.quality = ms_since(t_quality);
   }
+  check_cancelled(context);
   report.timings_ms.total = ms_since(t_total);
   context.report("done", 1);
   return result;
