@@ -255,12 +255,17 @@ struct Analysis {
   RepeatResult repeats;
 };
 
-Analysis analyse(const TriMesh& mesh, const FeatureSegmentationOptions& options) {
-  Analysis a;
-  a.segmentation = segment_by_features(mesh, options);
+// The partition, classes and repeats of a.segmentation's labels.
+void analyse_labels(const TriMesh& mesh, Analysis& a) {
   a.partition = build_partition(mesh, a.segmentation.face_label);
   a.classes = classify_submeshes(mesh, a.partition);
   a.repeats = find_repeats(mesh, a.partition);
+}
+
+Analysis analyse(const TriMesh& mesh, const FeatureSegmentationOptions& options) {
+  Analysis a;
+  a.segmentation = segment_by_features(mesh, options);
+  analyse_labels(mesh, a);
   return a;
 }
 
@@ -623,9 +628,7 @@ TEST(Segmentation, EverySharedMeshGivesDiscsOrAnnuliWithinTheCaps) {
 Analysis analyse_segment_mesh(const TriMesh& mesh, const SegmentOptions& options) {
   Analysis a;
   a.segmentation = segment_mesh(mesh, options);
-  a.partition = build_partition(mesh, a.segmentation.face_label);
-  a.classes = classify_submeshes(mesh, a.partition);
-  a.repeats = find_repeats(mesh, a.partition);
+  analyse_labels(mesh, a);
   return a;
 }
 
