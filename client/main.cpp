@@ -2,6 +2,8 @@
 //   dcquad remesh IN OUT [--target-quads N] [--threads T] [--seed S] [--report R.json]
 //                 [--smooth-iterations K] [--feature-angle D] [--quiet]
 //                 [--placement linf|isotropic] [--linf-k K] [--templates on|off] [--unmatched blossom|wave]
+//                 [--size-field uniform|curvature|density] [--points-per-circle NP] [--size-ratio R]
+//                 [--density FILE] [--anisotropic]
 //                 [--reuse PREVIOUS_REPORT.json] [--cache-dir DIR | --no-cache] [--cache-size-mb M]
 //   dcquad metrics MESH [--ref INPUT] [--json]
 //   dcquad segment IN --out SEG.ply [--report R.json] [--method auto|features|sdf] (client/segment_command.h)
@@ -13,6 +15,7 @@
 // Exit codes: 0 success, 1 usage error, 2 invalid input, 3 topology refused, 4 resource limit,
 // 5 internal or solver failure, 6 cancelled, 7 I/O error, 8 server unreachable or auth refused.
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -20,6 +23,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -181,6 +185,29 @@ int run_view(const std::string& path, const std::optional<std::string>& ref,
   return 0;
 }
 
+// The relative densities of --density FILE: whitespace-separated positive numbers.
+std::vector<double> read_density(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw dcquad::Error(dcquad::ErrorKind::kIo, "cannot open density file " + path);
+  std::vector<double> density;
+  std::string word;
+  while (in >> word) {
+    std::size_t used = 0;
+    double value = 0;
+    try {
+      value = std::stod(word, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != word.size() || !std::isfinite(value) || !(value > 0))
+      throw dcquad::Error(dcquad::ErrorKind::kInvalidInput, "density file " + path + ": entry " +
+                                                                std::to_string(density.size() + 1) + " ('" + word +
+                                                                "') is not a positive number");
+    density.push_back(value);
+  }
+  return density;
+}
+
 int run_cli(int argc, char** argv) {
   CLI::App app{"dcquad: divide-and-conquer quad remeshing"};
   app.set_version_flag("--version", std::string("dcquad ") + DCQUAD_VERSION);
@@ -229,6 +256,28 @@ int run_cli(int argc, char** argv) {
                      "a refused submesh falls back to blossom and the report says why)")
       ->transform(CLI::CheckedTransformer(unmatched_methods, CLI::ignore_case))
       ->option_text("blossom|wave");
+  const std::map<std::string, dcquad::SizeFieldMode> size_modes{{"uniform", dcquad::SizeFieldMode::kUniform},
+                                                                {"curvature", dcquad::SizeFieldMode::kCurvature},
+                                                                {"density", dcquad::SizeFieldMode::kDensity}};
+  remesh->add_option("--size-field", options.size.mode,
+                     "quad size: uniform (default), curvature (h = 2 pi R / Np, Remacle) or density (--density FILE)")
+      ->transform(CLI::CheckedTransformer(size_modes, CLI::ignore_case))
+      ->option_text("uniform|curvature|density");
+  remesh->add_option("--points-per-circle", options.size.points_per_circle,
+                     "Np of --size-field curvature: quad edges per osculating circle")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  remesh->add_option("--size-ratio", options.size.max_ratio,
+                     "adaptive sizes stay within [h / R, h R] of the uniform size h")
+      ->check(CLI::Range(1.0, 100.0))
+      ->capture_default_str();
+  std::optional<std::string> density_path;
+  remesh->add_option("--density", density_path,
+                     "relative quad density per input vertex (text: one positive number per vertex) for "
+                     "--size-field density")
+      ->check(CLI::ExistingFile);
+  remesh->add_flag("--anisotropic", options.anisotropic,
+                   "anisotropic quad sizes (mu, eta) by curl minimisation of the cross field (Zhang et al. 2010)");
   remesh->add_option("--report", report_path, "write the job report (JSON) here");
   remesh->add_option("--html", html_path, "write the self-contained HTML report here");
   remesh->add_flag("--quiet", quiet, "only warnings and errors on stderr");
@@ -264,7 +313,14 @@ int run_cli(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 1;
   }
   try {
+    if (*remesh && density_path) options.size.density = read_density(*density_path);
 #ifdef DCQUAD_REMOTE
+    if (*remesh && remesh->get_option("--server")->count() > 0 &&
+        (options.size.mode != dcquad::SizeFieldMode::kUniform || options.anisotropic)) {
+      std::cerr << "dcquad: --size-field and --anisotropic are not carried by the service's job spec yet; "
+                   "run them locally\n";
+      return 1;
+    }
     if (*remesh && cache_flags.reuse_report && remesh->get_option("--server")->count() > 0) {
       std::cerr << "dcquad: --reuse reads a local report; a server job reuses another job through "
                    "JobSpec.reuse_job_id, which the remote client does not send yet\n";

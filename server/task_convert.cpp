@@ -1,6 +1,7 @@
 #include "server/task_convert.h"
 
 #include <array>
+#include <cmath>
 
 namespace dcquad::server {
 namespace {
@@ -65,6 +66,16 @@ v1::SubmeshTaskRequest to_wire(const SubmeshTask& task, const SubmeshQuadOptions
   }
   out.set_edge_length(task.edge_length);
   out.set_max_deviation(task.max_deviation);
+  for (double v : task.vertex_size) out.add_vertex_size(v);
+  for (const auto& s : task.face_size) {
+    out.add_face_size(s[0]);
+    out.add_face_size(s[1]);
+  }
+  for (const Vec3& d : task.face_direction) {
+    out.add_face_direction(d.x());
+    out.add_face_direction(d.y());
+    out.add_face_direction(d.z());
+  }
   v1::TaskQuadOptions* o = out.mutable_options();
   o->set_remesh_iterations(options.remesh_iterations);
   o->set_pair_weight(options.blossom.pair_weight);
@@ -115,6 +126,27 @@ WireTask from_wire(const v1::SubmeshTaskRequest& in) {
   }
   task.edge_length = in.edge_length();
   task.max_deviation = in.max_deviation();
+  const std::size_t nv = task.surface.points.size(), nf = task.surface.num_faces();
+  if (in.vertex_size_size() != 0 && static_cast<std::size_t>(in.vertex_size_size()) != nv)
+    throw invalid("vertex_size has not one value per vertex");
+  if (in.face_size_size() != 0 && static_cast<std::size_t>(in.face_size_size()) != 2 * nf)
+    throw invalid("face_size has not two values per face");
+  if (in.face_direction_size() != 0 && static_cast<std::size_t>(in.face_direction_size()) != 3 * nf)
+    throw invalid("face_direction has not three values per face");
+  auto positive = [](double x) { return std::isfinite(x) && x > 0; };
+  for (double v : in.vertex_size()) {
+    if (!positive(v)) throw invalid("a vertex_size is not positive and finite");
+    task.vertex_size.push_back(v);
+  }
+  for (int i = 0; i < in.face_size_size(); i += 2) {
+    if (!positive(in.face_size(i)) || !positive(in.face_size(i + 1))) throw invalid("a face_size is not positive and finite");
+    task.face_size.push_back({in.face_size(i), in.face_size(i + 1)});
+  }
+  for (int i = 0; i < in.face_direction_size(); i += 3) {
+    const Vec3 d(in.face_direction(i), in.face_direction(i + 1), in.face_direction(i + 2));
+    if (!d.allFinite() || std::abs(d.norm() - 1) > 1e-6) throw invalid("a face_direction is not a unit vector");
+    task.face_direction.push_back(d);
+  }
   const v1::TaskQuadOptions& o = in.options();
   out.options.remesh_iterations = o.remesh_iterations();
   out.options.blossom.pair_weight = o.pair_weight();

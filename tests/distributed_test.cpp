@@ -144,6 +144,13 @@ void expect_same_task(const SubmeshTask& a, const SubmeshTask& b) {
   }
   EXPECT_TRUE(same_bits(a.edge_length, b.edge_length));
   EXPECT_TRUE(same_bits(a.max_deviation, b.max_deviation));
+  ASSERT_EQ(a.vertex_size.size(), b.vertex_size.size());
+  for (std::size_t i = 0; i < a.vertex_size.size(); ++i) EXPECT_TRUE(same_bits(a.vertex_size[i], b.vertex_size[i]));
+  ASSERT_EQ(a.face_size.size(), b.face_size.size());
+  for (std::size_t i = 0; i < a.face_size.size(); ++i)
+    EXPECT_TRUE(same_bits(a.face_size[i][0], b.face_size[i][0]) && same_bits(a.face_size[i][1], b.face_size[i][1]));
+  ASSERT_EQ(a.face_direction.size(), b.face_direction.size());
+  for (std::size_t i = 0; i < a.face_direction.size(); ++i) EXPECT_TRUE(same_bits(a.face_direction[i], b.face_direction[i]));
 }
 
 void expect_same_quads(const SubmeshQuads& a, const SubmeshQuads& b) {
@@ -245,6 +252,25 @@ TEST(TaskOnTheWire, MalformedRequestsAndResultsAreRefusedNamingTheField) {
   bad = good;
   bad.mutable_loops(0)->clear_midpoints();
   EXPECT_EQ(kind_of(bad, &message), ErrorKind::kInvalidInput);
+  // The fields: one value per vertex / face, positive sizes, unit directions.
+  SubmeshTask fielded = task;
+  fielded.vertex_size = {0.5, 0.25, 0.125};
+  fielded.face_size = {{0.5, 0.25}};
+  fielded.face_direction = {Vec3(0, 1, 0)};
+  const v1::SubmeshTaskRequest with_fields = server::to_wire(fielded, {}, 1, "j");
+  expect_same_task(fielded, server::from_wire(through_bytes(with_fields)).task);
+  bad = with_fields;
+  bad.add_vertex_size(1.0);
+  EXPECT_EQ(kind_of(bad, &message), ErrorKind::kInvalidInput);
+  EXPECT_NE(message.find("vertex_size"), std::string::npos) << message;
+  bad = with_fields;
+  bad.set_face_size(1, -1.0);
+  EXPECT_EQ(kind_of(bad, &message), ErrorKind::kInvalidInput);
+  EXPECT_NE(message.find("face_size"), std::string::npos) << message;
+  bad = with_fields;
+  bad.set_face_direction(1, 2.0);
+  EXPECT_EQ(kind_of(bad, &message), ErrorKind::kInvalidInput);
+  EXPECT_NE(message.find("face_direction"), std::string::npos) << message;
 
   SubmeshQuads quads;
   quads.points = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
@@ -327,6 +353,9 @@ struct MirrorTask {
   std::vector<std::vector<BoundarySample>> loops;
   std::vector<std::vector<SharedPoint>> midpoints;
   double edge_length, max_deviation;
+  std::vector<double> vertex_size;
+  std::vector<std::array<double, 2>> face_size;
+  std::vector<Vec3> face_direction;
 };
 struct MirrorQuads {
   std::vector<Vec3> points;

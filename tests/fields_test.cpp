@@ -1,6 +1,8 @@
 // Cross field and size field (core/fields) on procedural shapes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <complex>
 
@@ -100,7 +102,7 @@ TEST(SizeField, UniformMatchesTheQuadBudget) {
 }
 
 TEST(SizeField, CurvatureAdaptiveIsSmallerWhereCurved) {
-  // A cylinder: flat along its axis, curvature 1 around; its rim (open boundary) gets the cap.
+  // A cylinder: flat along its axis, curvature 1 around.
   const IndexedMesh cyl = testing::make_open_cylinder(48, 10, 2.0);
   SizeFieldOptions opt;
   opt.target_quads = 400;
@@ -122,6 +124,29 @@ TEST(SizeField, CurvatureAdaptiveIsSmallerWhereCurved) {
   opt.max_ratio = 1;
   const SizeField u = compute_size_field(cyl, opt);
   for (double h : u.vertex_h) EXPECT_NEAR(h, u.edge_length, 1e-12);
+}
+
+TEST(SizeField, CreasesAndTheRimAreNotCurvature) {
+  // A cube is flat everywhere but along its creases: with the feature angle they are no
+  // curvature, so the adaptive field is uniform; without it the crease vertices are refined.
+  const IndexedMesh cube = testing::make_cube(6, /*triangles=*/true);
+  SizeFieldOptions opt;
+  opt.target_quads = 600;
+  opt.mode = SizeFieldMode::kCurvature;
+  const SizeField f = compute_size_field(cube, opt);
+  for (double h : f.vertex_h) EXPECT_NEAR(h, f.edge_length, 1e-9 * f.edge_length);
+  opt.feature_angle_deg.reset();
+  const SizeField raw = compute_size_field(cube, opt);
+  const auto [lo, hi] = std::minmax_element(raw.vertex_h.begin(), raw.vertex_h.end());
+  EXPECT_LT(*lo, 0.5 * *hi) << "without a feature angle the creases read as curvature";
+  // The open cylinder's rim takes its neighbours' curvature: the same size as the wall.
+  const IndexedMesh cyl = testing::make_open_cylinder(48, 10, 2.0);
+  SizeFieldOptions c_opt;
+  c_opt.target_quads = 400;
+  c_opt.mode = SizeFieldMode::kCurvature;
+  const SizeField c = compute_size_field(cyl, c_opt);
+  const auto [c_lo, c_hi] = std::minmax_element(c.vertex_h.begin(), c.vertex_h.end());
+  EXPECT_NEAR(*c_lo / *c_hi, 1.0, 0.05);
 }
 
 TEST(SizeField, UserDensityScalesTheSize) {

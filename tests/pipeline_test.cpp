@@ -2,7 +2,10 @@
 // foundation promises, determinism across thread counts, and the CLI's behaviour.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <mutex>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +15,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/fields/cross_field.h"
+#include "core/fields/size_field.h"
+#include "core/geometry/triangle_bvh.h"
 #include "core/mesh/io.h"
 #include "core/mesh/repair.h"
 #include "core/metrics/quality.h"
@@ -20,6 +26,8 @@
 
 namespace dcquad {
 namespace {
+
+constexpr double kHalfPi = 1.57079632679489661923;
 
 class RealMesh : public ::testing::TestWithParam<const char*> {};
 
@@ -130,6 +138,125 @@ TEST(Pipeline, TargetQuadsSetsTheDensity) {
   const auto large = remesh(input, options);
   EXPECT_GT(large.mesh.num_faces(), 2 * small.mesh.num_faces());
   EXPECT_NEAR(static_cast<double>(large.mesh.num_faces()), 12000.0, 0.3 * 12000);
+}
+
+// The curvature-adaptive size field (issue 4) reaches the quads: where the field asks for short
+// edges (the fillets of fandisk) the output quads are smaller than where it asks for long ones
+// (the flat faces); with the uniform field the two halves have about the same size. Templates
+// are off: a template's grid is regular inside (only its boundary counts follow the field).
+TEST(Pipeline, CurvatureSizeFieldMakesSmallerQuadsWhereCurvatureIsHigh) {
+  const IndexedMesh input = read_mesh(testing::mesh_path("fandisk.off"));
+  const IndexedMesh repaired = repair_mesh(input).mesh;
+  SizeFieldOptions size_options;
+  size_options.mode = SizeFieldMode::kCurvature;
+  const SizeField field = compute_size_field(repaired, size_options);
+  const TriangleBVH bvh(repaired);
+  auto field_at = [&](const Vec3& p) {
+    const ClosestPoint c = bvh.closest_point(p);
+    const std::uint32_t* v = repaired.face_begin(bvh.triangle_to_face(c.triangle));
+    return c.barycentric.x() * field.vertex_h[v[0]] + c.barycentric.y() * field.vertex_h[v[1]] +
+           c.barycentric.z() * field.vertex_h[v[2]];
+  };
+  // Mean quad edge length in the half of the quads where the field is below its median, over
+  // that in the other half; and the ratio of the field's means in the two halves.
+  auto halves = [&](const IndexedMesh& quads, double* field_ratio) {
+    std::vector<std::pair<double, double>> by_field;  // (field at centroid, mean edge length)
+    for (std::size_t f = 0; f < quads.num_faces(); ++f) {
+      const std::uint32_t* v = quads.face_begin(f);
+      Vec3 centre = Vec3::Zero();
+      double edges = 0;
+      for (int k = 0; k < 4; ++k) {
+        centre += quads.points[v[k]] / 4;
+        edges += (quads.points[v[(k + 1) % 4]] - quads.points[v[k]]).norm() / 4;
+      }
+      by_field.push_back({field_at(centre), edges});
+    }
+    std::sort(by_field.begin(), by_field.end());
+    const std::size_t half = by_field.size() / 2;
+    double small_edges = 0, large_edges = 0, small_field = 0, large_field = 0;
+    for (std::size_t i = 0; i < by_field.size(); ++i) {
+      (i < half ? small_edges : large_edges) += by_field[i].second;
+      (i < half ? small_field : large_field) += by_field[i].first;
+    }
+    *field_ratio = small_field / large_field;
+    return (small_edges / static_cast<double>(half)) / (large_edges / static_cast<double>(by_field.size() - half));
+  };
+  RemeshOptions options;
+  options.threads = 2;
+  options.compute_quality = false;
+  options.templates = TemplateMode::kOff;
+  const RemeshResult uniform = remesh(input, options);
+  options.size.mode = SizeFieldMode::kCurvature;
+  const RemeshResult adaptive = remesh(input, options);
+  EXPECT_EQ(uniform.report.fields.size_mode, "uniform");
+  EXPECT_EQ(adaptive.report.fields.size_mode, "curvature");
+  EXPECT_LT(adaptive.report.fields.min_edge_length, 0.5 * adaptive.report.fields.max_edge_length);
+  double field_ratio = 0;
+  const double uniform_ratio = halves(uniform.mesh, &field_ratio);
+  const double adaptive_ratio = halves(adaptive.mesh, &field_ratio);
+  EXPECT_LT(field_ratio, 0.6) << "the field itself should vary on the bunny";
+  EXPECT_GT(uniform_ratio, 0.85);
+  EXPECT_LT(adaptive_ratio, 0.8 * uniform_ratio);
+  EXPECT_GT(adaptive_ratio, 0.5 * field_ratio) << "quads follow the field, not more";
+  for (const auto& c : adaptive.report.curves) EXPECT_EQ(c.output_edges, c.kappa) << "curve " << c.id;
+  // The field asks for the same quad count; the realised count is looser (the flat faces do not
+  // reach the field's largest size inside their submeshes): within 50% of the uniform run's.
+  EXPECT_NEAR(adaptive.report.fields.expected_quads, static_cast<double>(adaptive.report.target_quads),
+              1e-3 * static_cast<double>(adaptive.report.target_quads));
+  EXPECT_NEAR(static_cast<double>(adaptive.mesh.num_faces()), static_cast<double>(uniform.mesh.num_faces()),
+              0.5 * static_cast<double>(uniform.mesh.num_faces()));
+}
+
+// The anisotropic (mu, eta) of the curl minimisation and the global cross field drive the run
+// end to end: the report carries the field's figures, the stitched counts still hold, every
+// task carries the global field restricted to it, and that restriction is the submesh's own
+// field (the curves are hard constraints, so the field does not cross them).
+TEST(Pipeline, AnisotropicFieldsAndTheGlobalCrossFieldReachEveryTask) {
+  const IndexedMesh input = read_mesh(testing::mesh_path("fandisk.off"));
+  RemeshOptions options;
+  options.threads = 2;
+  options.compute_quality = false;
+  options.anisotropic = true;
+  options.quad.placement = Placement::kLinfFrontal;
+  std::mutex mutex;
+  std::size_t tasks = 0;
+  double worst_angle = 0;
+  options.submesh_executor = [&](const SubmeshTask& task, const SubmeshQuadOptions& quad) {
+    EXPECT_EQ(task.face_direction.size(), task.surface.num_faces());
+    EXPECT_EQ(task.face_size.size(), task.surface.num_faces());
+    EXPECT_EQ(task.vertex_size.size(), task.surface.num_vertices());
+    CrossFieldOptions cross;
+    cross.feature_angle_deg = options.feature_angle_deg;
+    const CrossField own = compute_cross_field(task.surface, {}, cross);
+    double worst = 0;
+    for (std::size_t f = 0; f < own.direction.size() && f < task.face_direction.size(); ++f) {
+      // The angle between the two crosses (mod pi / 2).
+      const Vec3 a = own.direction[f], b = task.face_direction[f];
+      const Vec3 n = a.cross(b);
+      const double angle = std::atan2(n.norm(), a.dot(b));
+      worst = std::max(worst, std::min(std::fmod(angle, kHalfPi), kHalfPi - std::fmod(angle, kHalfPi)));
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      ++tasks;
+      worst_angle = std::max(worst_angle, worst);
+    }
+    return quadrangulate_submesh(task, quad);
+  };
+  const RemeshResult r = remesh(input, options);
+  EXPECT_GE(tasks, 2u);
+  EXPECT_LT(worst_angle, 1e-6) << "the global field restricted to a submesh is not the submesh's own";
+  const FieldReport& f = r.report.fields;
+  EXPECT_TRUE(f.anisotropic);
+  EXPECT_TRUE(f.cross_field);
+  EXPECT_LT(f.curl_energy_after, f.curl_energy_before);
+  for (const auto& c : r.report.curves) EXPECT_EQ(c.output_edges, c.kappa) << "curve " << c.id;
+  EXPECT_EQ(r.mesh.num_faces() * 4, r.mesh.face_vertices.size()) << "all quads";
+  // Same output whatever the thread count.
+  options.threads = 1;
+  const RemeshResult one = remesh(input, options);
+  EXPECT_EQ(one.mesh.points, r.mesh.points);
+  EXPECT_EQ(one.mesh.face_vertices, r.mesh.face_vertices);
 }
 
 TEST(Pipeline, EmptyInputIsRefused) {

@@ -10,18 +10,25 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Largest absolute principal curvature per vertex (0 on the open boundary).
-std::vector<double> max_curvature(const IndexedMesh& mesh, std::vector<double>& vertex_area) {
+// Largest absolute principal curvature per vertex. A vertex on the open boundary or on a crease
+// (an edge whose dihedral angle exceeds the feature angle) has no smooth estimate of its own: the
+// cotangent Laplacian there measures the crease. It takes the mean of its smooth neighbours'
+// values (two rounds, for vertices whose neighbours are all on creases), or 0.
+std::vector<double> max_curvature(const IndexedMesh& mesh, std::optional<double> feature_angle_deg,
+                                  std::vector<double>& vertex_area) {
   const std::size_t nv = mesh.num_vertices();
   std::vector<Vec3> laplace(nv, Vec3::Zero());
   std::vector<double> angle(nv, 0.0);
   std::vector<int> boundary_count(nv, 0);
   vertex_area.assign(nv, 0.0);
-  std::vector<std::pair<std::uint64_t, int>> edges;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> edges;  // (edge, face)
+  std::vector<Vec3> normal(mesh.num_faces());
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
     const auto* v = mesh.face_begin(f);
     const Vec3 &a = mesh.points[v[0]], &b = mesh.points[v[1]], &c = mesh.points[v[2]];
-    const double area = 0.5 * (b - a).cross(c - a).norm();
+    const Vec3 n = (b - a).cross(c - a);
+    const double area = 0.5 * n.norm();
+    normal[f] = area > 0 ? Vec3(n.normalized()) : Vec3::Zero();
     for (int k = 0; k < 3; ++k) {
       const auto i = v[k], j = v[(k + 1) % 3], o = v[(k + 2) % 3];
       const Vec3 e1 = mesh.points[i] - mesh.points[o], e2 = mesh.points[j] - mesh.points[o];
@@ -31,25 +38,54 @@ std::vector<double> max_curvature(const IndexedMesh& mesh, std::vector<double>& 
       const Vec3 da = mesh.points[j] - mesh.points[i], db = mesh.points[o] - mesh.points[i];
       angle[i] += std::atan2(da.cross(db).norm(), da.dot(db));
       vertex_area[i] += area / 3;
-      edges.push_back({(static_cast<std::uint64_t>(std::min(i, j)) << 32) | std::max(i, j), 0});
+      edges.push_back({(static_cast<std::uint64_t>(std::min(i, j)) << 32) | std::max(i, j), static_cast<std::uint32_t>(f)});
     }
   }
   std::sort(edges.begin(), edges.end());
+  const double cos_feature = feature_angle_deg ? std::cos(*feature_angle_deg * kPi / 180) : -2.0;
+  std::vector<std::vector<std::uint32_t>> neighbours(nv);
   for (std::size_t k = 0; k < edges.size();) {
     std::size_t e = k;
     while (e < edges.size() && edges[e].first == edges[k].first) ++e;
-    if (e - k == 1) {
-      ++boundary_count[edges[k].first >> 32];
-      ++boundary_count[edges[k].first & 0xffffffffu];
+    const auto a = static_cast<std::uint32_t>(edges[k].first >> 32);
+    const auto b = static_cast<std::uint32_t>(edges[k].first & 0xffffffffu);
+    neighbours[a].push_back(b);
+    neighbours[b].push_back(a);
+    const bool crease = e - k == 2 && normal[edges[k].second].dot(normal[edges[k + 1].second]) < cos_feature;
+    if (e - k == 1 || crease) {
+      ++boundary_count[a];
+      ++boundary_count[b];
     }
     k = e;
   }
   std::vector<double> kbar(nv, 0.0);
+  std::vector<bool> known(nv, false);
   for (std::size_t i = 0; i < nv; ++i) {
     if (boundary_count[i] > 0 || vertex_area[i] <= 0) continue;
     const double h = 0.5 * laplace[i].norm() / vertex_area[i];
     const double k = (2 * kPi - angle[i]) / vertex_area[i];
     kbar[i] = h + std::sqrt(std::max(0.0, h * h - k));
+    known[i] = true;
+  }
+  for (int round = 0; round < 2; ++round) {
+    std::vector<double> next = kbar;
+    std::vector<bool> next_known = known;
+    for (std::size_t i = 0; i < nv; ++i) {
+      if (known[i]) continue;
+      double sum = 0;
+      int n = 0;
+      for (auto j : neighbours[i])
+        if (known[j]) {
+          sum += kbar[j];
+          ++n;
+        }
+      if (n > 0) {
+        next[i] = sum / n;
+        next_known[i] = true;
+      }
+    }
+    kbar = std::move(next);
+    known = std::move(next_known);
   }
   return kbar;
 }
@@ -65,7 +101,7 @@ SizeField compute_uniform_size_field(double surface_area, std::size_t input_face
   if (quads == 0) throw Error(ErrorKind::kInvalidInput, "target quad count must be positive");
   if (!(surface_area > 0) || !std::isfinite(surface_area))
     throw Error(ErrorKind::kInvalidInput, "surface area must be positive and finite");
-  return {std::sqrt(surface_area / static_cast<double>(quads)), quads, {}};
+  return {std::sqrt(surface_area / static_cast<double>(quads)), quads, {}, static_cast<double>(quads)};
 }
 
 SizeField compute_size_field(const IndexedMesh& mesh, const SizeFieldOptions& options) {
@@ -74,7 +110,7 @@ SizeField compute_size_field(const IndexedMesh& mesh, const SizeFieldOptions& op
   if (!(options.points_per_circle > 0) || !(options.max_ratio >= 1))
     throw Error(ErrorKind::kInvalidInput, "size field: points_per_circle > 0 and max_ratio >= 1 expected");
   std::vector<double> vertex_area;
-  const std::vector<double> kbar = max_curvature(mesh, vertex_area);
+  const std::vector<double> kbar = max_curvature(mesh, options.feature_angle_deg, vertex_area);
   double area = 0;
   for (double a : vertex_area) area += a;
   SizeField field = compute_uniform_size_field(area, mesh.num_faces(), options);
@@ -83,7 +119,8 @@ SizeField compute_size_field(const IndexedMesh& mesh, const SizeFieldOptions& op
   std::vector<double> raw(nv, h);
   if (options.mode == SizeFieldMode::kCurvature) {
     for (std::size_t i = 0; i < nv; ++i)
-      raw[i] = kbar[i] > 0 ? 2 * kPi / (kbar[i] * options.points_per_circle) : h * options.max_ratio;
+      // Radii beyond 1e6 h are flat (round-off of the discrete curvature on planes).
+      raw[i] = kbar[i] * h > 1e-6 ? 2 * kPi / (kbar[i] * options.points_per_circle) : h * options.max_ratio;
   } else if (options.mode == SizeFieldMode::kDensity) {
     if (options.density.size() != nv) throw Error(ErrorKind::kInvalidInput, "size field: one density per vertex expected");
     for (std::size_t i = 0; i < nv; ++i) {
@@ -101,6 +138,8 @@ SizeField compute_size_field(const IndexedMesh& mesh, const SizeFieldOptions& op
       for (auto& r : raw) r = std::clamp(r * s, h / options.max_ratio, h * options.max_ratio);
     }
   }
+  field.expected_quads = 0;
+  for (std::size_t i = 0; i < nv; ++i) field.expected_quads += vertex_area[i] / (raw[i] * raw[i]);
   field.vertex_h = std::move(raw);
   return field;
 }

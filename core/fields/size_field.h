@@ -2,7 +2,8 @@
 // Size field (Zhang et al., sec. 3.2): the target quad edge length over the surface.
 //   - uniform: h = sqrt(area / target_quads), so that quads of side h tile the area;
 //   - curvature-adaptive (Remacle et al.): h_v = 2 pi R_v / Np with R_v = 1 / kbar_v, kbar_v the
-//     largest absolute principal curvature (cotangent mean curvature and angle defect), clamped to
+//     largest absolute principal curvature (cotangent mean curvature and angle defect; creases and
+//     the open boundary take their smooth neighbours' value), clamped to
 //     [h / max_ratio, h * max_ratio] around the uniform h;
 //   - user density: h_v proportional to 1 / sqrt(density_v).
 // The adaptive fields are rescaled so that sum_f area_f / h_f^2 = target_quads.
@@ -31,12 +32,17 @@ struct SizeFieldOptions {
   double points_per_circle = 16;  // Np: edges per osculating circle (kCurvature), > 0
   double max_ratio = 4;           // h stays within [h / max_ratio, h * max_ratio] of the uniform h, >= 1
   std::vector<double> density;    // #V relative quad density (kDensity), > 0
+  // kCurvature: edges with a dihedral angle above this are creases, not curvature (a vertex on
+  // one, or on the open boundary, takes its smooth neighbours' mean curvature); unset: none.
+  std::optional<double> feature_angle_deg = 45.0;
 };
 
 struct SizeField {
   double edge_length = 0;        // target quad edge length h (input units); the uniform value
   std::size_t target_quads = 0;  // the quad count it was derived from
   std::vector<double> vertex_h;  // #V edge length per vertex (empty from compute_uniform_size_field)
+  // sum_v area_v / h_v^2: the quads the field asks for (below target_quads when the clamps bind).
+  double expected_quads = 0;
 };
 
 // A sensible quad count for an input of `input_faces` triangles: half the triangle count,

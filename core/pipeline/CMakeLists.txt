@@ -1,6 +1,7 @@
 # dcquad::pipeline — the remesh() driver: calls segmentation/ and the core stages in order, runs
 # the TBB worker pool, times each stage and builds the job report. Used by the CLI and the server.
 add_library(dcquad_pipeline STATIC
+  fields_stage.cpp
   remesh.cpp
   report_json.cpp
   result_cache.cpp

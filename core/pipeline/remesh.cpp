@@ -21,6 +21,7 @@
 #include "core/mesh/io.h"
 #include "core/mesh/mesh_types.h"
 #include "core/mesh/partition.h"
+#include "core/pipeline/fields_stage.h"
 #include "core/pipeline/submesh_hash.h"
 #include "core/stitching/curve_sampling.h"
 #include "core/stitching/stitching.h"
@@ -261,8 +262,10 @@ OneSided sampled_distances(const std::vector<const IndexedMesh*>& meshes,
   return out;
 }
 
-// The submesh's input triangles in local ids (the same local ids as make_task's).
-IndexedMesh submesh_surface(const TriMesh& mesh, const Partition& partition, int s, std::vector<std::int64_t>& local_of) {
+// The submesh's input triangles in local ids (the task's); `order`, when given, receives the
+// input vertex id of every local vertex.
+IndexedMesh submesh_surface(const TriMesh& mesh, const Partition& partition, int s, std::vector<std::int64_t>& local_of,
+                            std::vector<std::uint32_t>* order = nullptr) {
   IndexedMesh surface;
   std::vector<std::uint32_t> touched;
   for (auto fi : partition.submeshes[s].faces) {
@@ -279,6 +282,7 @@ IndexedMesh submesh_surface(const TriMesh& mesh, const Partition& partition, int
     surface.add_face({tri[0], tri[1], tri[2]});
   }
   for (auto v : touched) local_of[v] = -1;
+  if (order) *order = std::move(touched);
   return surface;
 }
 
@@ -291,27 +295,18 @@ std::vector<std::uint32_t> submesh_curves(const Partition& partition, std::size_
   return out;
 }
 
-// The self-contained task of one submesh: its triangles in local ids and its boundary samples.
-SubmeshTask make_task(const TriMesh& mesh, const Partition& partition, const CurveNetwork& net, int s, double h,
-                      std::vector<std::int64_t>& local_of) {
+// The self-contained task of one submesh: its triangles in local ids, its boundary samples and
+// its restriction of the fields.
+SubmeshTask make_task(const TriMesh& mesh, const Partition& partition, const CurveNetwork& net, const FieldStage& fields,
+                      int s, double h, std::vector<std::int64_t>& local_of) {
   SubmeshTask task;
   task.id = static_cast<std::uint32_t>(s);
   task.edge_length = h;
   const auto& info = partition.submeshes[s];
   std::vector<std::uint32_t> touched;
-  for (auto fi : info.faces) {
-    std::uint32_t tri[3];
-    int k = 0;
-    for (auto v : mesh.fv_range(OpenMesh::FaceHandle(static_cast<int>(fi)))) {
-      if (local_of[v.idx()] < 0) {
-        local_of[v.idx()] = static_cast<std::int64_t>(task.surface.points.size());
-        task.surface.points.push_back(to_eigen(mesh.point(v)));
-        touched.push_back(v.idx());
-      }
-      tri[k++] = static_cast<std::uint32_t>(local_of[v.idx()]);
-    }
-    task.surface.add_face({tri[0], tri[1], tri[2]});
-  }
+  task.surface = submesh_surface(mesh, partition, s, local_of, &touched);
+  restrict_fields(fields, info.faces, touched, task);
+  for (std::size_t i = 0; i < touched.size(); ++i) local_of[touched[i]] = static_cast<std::int64_t>(i);
   auto local = [&](std::uint32_t v) {
     if (local_of[v] < 0) throw Error(ErrorKind::kInternal, "remesh: curve vertex outside its submesh");
     return static_cast<std::uint32_t>(local_of[v]);
@@ -389,9 +384,10 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   report.input_diagonal = diagonal;
   check_cancelled(context);
   const auto t_fields = Clock::now();
-  SizeFieldOptions size_options;
+  SizeFieldOptions size_options = options.size;
   size_options.target_quads = options.target_quads;
-  const SizeField size = compute_size_field(repaired.mesh, size_options);  // per-vertex h (uniform mode)
+  size_options.feature_angle_deg = options.feature_angle_deg;
+  const SizeField size = compute_size_field(repaired.mesh, size_options);  // per-vertex h
   double h = size.edge_length;
   // Incremental runs keep the previous edge length when the target is the same, so that an
   // unchanged submesh gets the same task (the default target follows the triangle count).
@@ -424,6 +420,40 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
                                        std::to_string(partition.curves.size()) + " curves");
   check_cancelled(context);
 
+  // The fields on the whole mesh, with the partition's curves as the cross field's constraints.
+  const auto t_cross = Clock::now();
+  FieldStageOptions field_options;
+  field_options.anisotropic = options.anisotropic;
+  field_options.cross_field = options.anisotropic || options.quad.placement == Placement::kLinfFrontal ||
+                              options.quad.unmatched == UnmatchedMethod::kWave;
+  field_options.cross = options.cross_field;
+  field_options.cross.feature_angle_deg = options.feature_angle_deg;
+  field_options.curl = options.curl;
+  const FieldStage fields = compute_field_stage(repaired.mesh, partition, size, h_half / size.edge_length, field_options);
+  {
+    FieldReport& fr = report.fields;
+    fr.size_mode = options.size.mode == SizeFieldMode::kCurvature ? "curvature"
+                   : options.size.mode == SizeFieldMode::kDensity ? "density"
+                                                                   : "uniform";
+    fr.anisotropic = options.anisotropic;
+    // In the output quad's units (h), as target_edge_length.
+    const auto [lo_size, hi_size] = std::minmax_element(fields.vertex_size.begin(), fields.vertex_size.end());
+    fr.min_edge_length = *lo_size * h / h_half;
+    fr.max_edge_length = *hi_size * h / h_half;
+    fr.expected_quads = size.expected_quads * (size.edge_length / h) * (size.edge_length / h);
+    fr.cross_field = fields.cross.has_value();
+    if (fields.cross) {
+      fr.singularities = fields.cross->singularities.size();
+      fr.total_index = fields.cross->total_index;
+    }
+    if (fields.curl) {
+      fr.curl_energy_before = fields.curl->curl_energy_before;
+      fr.curl_energy_after = fields.curl->curl_energy_after;
+    }
+  }
+  report.timings_ms.fields += ms_since(t_cross);
+  check_cancelled(context);
+
   // Stitching: kappa per curve.
   t0 = Clock::now();
   context.report("stitch", 0);
@@ -431,9 +461,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   for (const auto& c : partition.curves) {
     // eqs. (1-2), (14): kappa0 and weight from the size field along the curve, scaled to the output
     // edge length h_half of the full-quad path.
-    std::vector<double> sizes;
-    for (auto v : c.vertices) sizes.push_back(h_half * size.vertex_h[v] / size.edge_length);
-    const CurveTarget target = stitching_target(curve_polyline(mesh, c), sizes);
+    const CurveTarget target = stitching_target(curve_polyline(mesh, c), curve_sizes(repaired.mesh, fields, c));
     stitch_input.curve_targets.push_back(target.kappa0);
     stitch_input.curve_weights.push_back(target.weight);
     stitch_input.curve_lengths.push_back(c.length);
@@ -503,9 +531,13 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       result_options.edge_length = h_half;
       result_options.max_deviation = options.max_deviation * diagonal;
       result_options.smooth = smooth_options;
+      SubmeshTask scratch;  // the task's fields, for the identity
+      std::vector<std::uint32_t> order;
+      scratch.surface = submesh_surface(mesh, partition, static_cast<int>(s), local_of, &order);
+      restrict_fields(fields, partition.submeshes[s].faces, order, scratch);
+      result_options.fields = hash_task_fields(scratch, h_half, field_options.cross);
       SubmeshReport& sr = report.submeshes[s];
-      sr.geometry_hash =
-          hash_submesh_geometry(submesh_surface(mesh, partition, static_cast<int>(s), local_of), nodes, tolerance);
+      sr.geometry_hash = hash_submesh_geometry(scratch.surface, nodes, tolerance);
       sr.hash = combine_hashes(sr.geometry_hash, hash_submesh_options(result_options));
       sr.reuse_reason = "no previous run";
     }
@@ -646,7 +678,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     std::vector<std::int64_t> local_of(mesh.n_vertices(), -1);
     for (std::size_t s = 0; s < n_sub; ++s) {
       if (hits[s]) continue;  // reused: no task
-      tasks[s] = make_task(mesh, partition, net, static_cast<int>(s), h_half, local_of);
+      tasks[s] = make_task(mesh, partition, net, fields, static_cast<int>(s), h_half, local_of);
       tasks[s].max_deviation = options.max_deviation * diagonal;
     }
   }

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "core/fields/anisotropic_size.h"
+#include "core/fields/cross_field.h"
 #include "core/fields/size_field.h"
 #include "core/merge/smooth.h"
 #include "core/mesh/indexed_mesh.h"
@@ -49,6 +51,15 @@ enum class ReuseQuality {
 
 struct RemeshOptions {
   std::optional<std::size_t> target_quads;       // output quads wanted; unset: from the input size
+  // Fields (issue 4, core/pipeline/fields_stage.h). The size field's mode, Np, ratio and density
+  // (its target_quads is ignored: target_quads above); with `anisotropic`, the (mu, eta) of the
+  // curl minimisation drive the stitching's counts and the frontal placement. The cross field
+  // (with these options; its feature angle is feature_angle_deg below) is computed on the whole
+  // mesh when a stage uses it: anisotropic sizes, quad.placement kLinfFrontal, quad.unmatched kWave.
+  SizeFieldOptions size;
+  bool anisotropic = false;
+  AnisotropicSizeOptions curl;
+  CrossFieldOptions cross_field;
   std::optional<unsigned> threads;               // worker threads; unset: all hardware threads
   std::uint64_t seed = 1;                        // seeds every random choice (overrides quality.seed)
   double feature_angle_deg = 45;                 // dihedral angle of a sharp feature edge (degrees)

@@ -62,6 +62,18 @@ struct StitchingReport {
   std::size_t demoted = 0;
 };
 
+// The fields stage (core/pipeline/fields_stage.h).
+struct FieldReport {
+  std::string size_mode = "uniform";  // uniform | curvature | density
+  bool anisotropic = false;
+  double min_edge_length = 0, max_edge_length = 0;  // the output edge length over the vertices (input units)
+  double expected_quads = 0;                        // the quads the size field asks for (SizeField)
+  bool cross_field = false;                         // computed on the whole mesh
+  std::size_t singularities = 0;                    // of the cross field, interior vertices
+  double total_index = 0;                           // their index sum
+  double curl_energy_before = 0, curl_energy_after = 0;  // anisotropic only
+};
+
 struct StageTimings {
   double load = 0, segment = 0, fields = 0, stitch = 0, quadrangulate = 0, merge = 0, smooth = 0,
          quality = 0, write = 0, total = 0;
@@ -80,6 +92,7 @@ struct RemeshReport {
   unsigned threads = 1;
   double target_edge_length = 0;
   std::size_t target_quads = 0;
+  FieldReport fields;
   std::optional<QualityReport> quality;
   // "full": quality's distances sampled over the whole output; "remeshed": over the re-meshed
   // submeshes only, combined with the previous run's (RemeshOptions::reuse_quality).

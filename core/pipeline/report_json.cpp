@@ -20,6 +20,17 @@ nlohmann::json report_to_json(const RemeshReport& r) {
   j["input"] = {{"vertices", r.input_vertices}, {"faces", r.input_faces}, {"repairs", repairs},
                 {"diagonal", r.input_diagonal}};
   j["target"] = {{"quads", r.target_quads}, {"edge_length", r.target_edge_length}};
+  const FieldReport& f = r.fields;
+  j["fields"] = {{"size_mode", f.size_mode},
+                 {"anisotropic", f.anisotropic},
+                 {"min_edge_length", f.min_edge_length},
+                 {"max_edge_length", f.max_edge_length},
+                 {"expected_quads", f.expected_quads},
+                 {"cross_field", f.cross_field},
+                 {"singularities", f.singularities},
+                 {"total_index", f.total_index},
+                 {"curl_energy_before", f.curl_energy_before},
+                 {"curl_energy_after", f.curl_energy_after}};
   nlohmann::json subs = nlohmann::json::array();
   for (const auto& s : r.submeshes)
     subs.push_back({{"id", s.id},

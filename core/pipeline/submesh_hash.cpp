@@ -157,6 +157,7 @@ std::string hash_submesh_options(const SubmeshResultOptions& o) {
   h.add(o.smooth.max_deviation);
   h.add(static_cast<std::uint64_t>(o.smooth.untangle_rounds));
   h.add(o.smooth.max_curve_sag);
+  h.add(o.fields);
   return h.hex();
 }
 

@@ -57,6 +57,7 @@ struct SubmeshResultOptions {
   double edge_length = 0;   // the task's output edge length h_half (input units)
   double max_deviation = 0; // the task's allowed deviation (input units)
   SmoothOptions smooth;     // the global smoothing (the cached quads are the smoothed ones)
+  std::string fields;       // the task's fields besides its geometry (hash_task_fields, fields_stage.h)
 };
 // Every field enters the hash by value. A new option that changes results must be added here.
 std::string hash_submesh_options(const SubmeshResultOptions& options);

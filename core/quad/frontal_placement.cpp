@@ -52,6 +52,7 @@ struct FaceFrame {
   Vec3 d1, d2;                        // the cross-field frame (unit, tangent)
   Vec2 a1, a2;                        // the frame in uv: pinv d1, pinv d2
   Vec3 normal;                        // unit normal; zero for a degenerate triangle
+  double s1 = 0, s2 = 0;              // point spacing along d1 and d2 (the size field)
 };
 
 struct Placed {
@@ -83,9 +84,11 @@ class FrontalPlacer {
  private:
   void build_frames() {
     const IndexedMesh& m = task_.surface;
-    const CrossField field = compute_cross_field(m, {}, options_.field);
+    // The task's field (the global one restricted), or the submesh's own.
+    std::vector<Vec3> direction = task_.face_direction;
+    if (direction.size() != m.num_faces()) direction = compute_cross_field(m, {}, options_.field).direction;
     frames_.resize(m.num_faces());
-    double area = 0;
+    double budget = 0;  // sum of area / (s1 s2): the points a packing of the field needs
     for (std::size_t f = 0; f < m.num_faces(); ++f) {
       const std::uint32_t* v = m.face_begin(f);
       Mat32 e;
@@ -96,7 +99,8 @@ class FrontalPlacer {
       u.col(1) = param_.uv[v[2]] - param_.uv[v[0]];
       FaceFrame& fr = frames_[f];
       const Vec3 n = e.col(0).cross(e.col(1));
-      area += 0.5 * n.norm();
+      spacing(f, fr);
+      budget += 0.5 * n.norm() / (fr.s1 * fr.s2);
       if (!(n.norm() > 0) || !(std::abs(u.determinant()) > 0)) {
         // A degenerate input or uv triangle: no frame; points never use it.
         fr.pinv.setZero();
@@ -107,15 +111,33 @@ class FrontalPlacer {
       fr.normal = n.normalized();
       // J = E U^-1, so J^+ = U (E^T E)^-1 E^T.
       fr.pinv = u * (e.transpose() * e).inverse() * e.transpose();
-      Vec3 d1 = field.direction[f] - field.direction[f].dot(fr.normal) * fr.normal;
+      Vec3 d1 = direction[f] - direction[f].dot(fr.normal) * fr.normal;
       if (!(d1.norm() > 0)) d1 = e.col(0);
       fr.d1 = d1.normalized();
       fr.d2 = fr.normal.cross(fr.d1);
       fr.a1 = fr.pinv * fr.d1;
       fr.a2 = fr.pinv * fr.d2;
     }
-    max_points_ = static_cast<std::size_t>(options_.max_points_factor * area / (h_ * h_)) + task_.loops[0].size() + 16;
+    max_points_ = static_cast<std::size_t>(options_.max_points_factor * budget) + task_.loops[0].size() + 16;
   }
+
+  // The spacing along d1 and d2 in face f: h scaled by the task's size field (face_size's
+  // (mu, eta), or the mean of vertex_size at the corners) relative to its edge_length.
+  void spacing(std::size_t f, FaceFrame& fr) const {
+    fr.s1 = fr.s2 = h_;
+    if (!(task_.edge_length > 0)) return;
+    if (task_.face_size.size() == task_.surface.num_faces()) {
+      fr.s1 = h_ * task_.face_size[f][0] / task_.edge_length;
+      fr.s2 = h_ * task_.face_size[f][1] / task_.edge_length;
+    } else if (task_.vertex_size.size() == task_.surface.num_vertices()) {
+      const std::uint32_t* v = task_.surface.face_begin(f);
+      const double mean = (task_.vertex_size[v[0]] + task_.vertex_size[v[1]] + task_.vertex_size[v[2]]) / 3;
+      fr.s1 = fr.s2 = h_ * mean / task_.edge_length;
+    }
+  }
+
+  // The isotropic spacing of a face (clearances, hole detection).
+  double local_h(std::uint32_t face) const { return std::sqrt(frames_[face].s1 * frames_[face].s2); }
 
   void seed_boundary() {
     const IndexedMesh& m = task_.surface;
@@ -143,12 +165,12 @@ class FrontalPlacer {
     points_.push_back(p);
   }
 
-  // The surface point at distance h from `from`, in the direction `dir` of its tangent frame:
-  // the target from + s dir is projected onto the surface by Newton steps through the map's
-  // Jacobian, and s is corrected until the distance on the surface is h. Nothing when the
+  // The surface point at distance `length` from `from`, in the direction `dir` of its tangent
+  // frame: the target from + s dir is projected onto the surface by Newton steps through the map's
+  // Jacobian, and s is corrected until the distance on the surface is `length`. Nothing when the
   // projection leaves the domain.
-  std::optional<Placed> step(const Placed& from, const Vec3& dir) const {
-    double s = h_;
+  std::optional<Placed> step(const Placed& from, const Vec3& dir, double length) const {
+    double s = length;
     Vec2 c = from.uv + frames_[from.face].pinv * (s * dir);
     std::optional<UvLocation> loc;
     Vec3 p = from.position;
@@ -159,16 +181,16 @@ class FrontalPlacer {
         if (!loc || frames_[loc->face].normal.isZero()) return std::nullopt;
         const Vec3 r = target - locator_->point(*loc);
         const Vec3 tangent = r - r.dot(frames_[loc->face].normal) * frames_[loc->face].normal;
-        if (tangent.norm() <= 1e-6 * h_) break;
+        if (tangent.norm() <= 1e-6 * length) break;
         c += frames_[loc->face].pinv * r;
       }
       loc = locator_->locate(c);
       if (!loc) return std::nullopt;
       p = locator_->point(*loc);
       const double d = (p - from.position).norm();
-      if (!(d > 1e-6 * h_)) return std::nullopt;
-      if (std::abs(d - h_) <= 1e-4 * h_) break;
-      s *= h_ / d;
+      if (!(d > 1e-6 * length)) return std::nullopt;
+      if (std::abs(d - length) <= 1e-4 * length) break;
+      s *= length / d;
     }
     Placed out;
     out.uv = c;
@@ -212,19 +234,19 @@ class FrontalPlacer {
     return side < 0 ? -best : best;
   }
 
-  // Is an accepted point within the L-infinity box of half-width k h around the candidate, in
-  // the candidate's (d1, d2) frame? The R-tree is queried with the box's uv image (linearised at
-  // the candidate's face) enlarged twice, for the map's variation; the test itself is on the
-  // surface positions.
+  // Is an accepted point within the L-infinity box of half-widths k s1, k s2 around the
+  // candidate, in the candidate's (d1, d2) frame? The R-tree is queried with the box's uv image
+  // (linearised at the candidate's face) enlarged twice, for the map's variation; the test itself
+  // is on the surface positions.
   bool box_occupied(const Placed& c) const {
     const FaceFrame& fr = frames_[c.face];
-    const double r = options_.linf_k * h_;
-    const double ex = 2 * r * (std::abs(fr.a1.x()) + std::abs(fr.a2.x()));
-    const double ey = 2 * r * (std::abs(fr.a1.y()) + std::abs(fr.a2.y()));
+    const double r1 = options_.linf_k * fr.s1, r2 = options_.linf_k * fr.s2;
+    const double ex = 2 * (r1 * std::abs(fr.a1.x()) + r2 * std::abs(fr.a2.x()));
+    const double ey = 2 * (r1 * std::abs(fr.a1.y()) + r2 * std::abs(fr.a2.y()));
     const Box box(BoxPoint(c.uv.x() - ex, c.uv.y() - ey), BoxPoint(c.uv.x() + ex, c.uv.y() + ey));
     for (auto it = tree_.qbegin(bgi::intersects(box)); it != tree_.qend(); ++it) {
       const Vec3 delta = points_[it->second].position - c.position;
-      if (std::abs(delta.dot(fr.d1)) < r && std::abs(delta.dot(fr.d2)) < r) return true;
+      if (std::abs(delta.dot(fr.d1)) < r1 && std::abs(delta.dot(fr.d2)) < r2) return true;
     }
     return false;
   }
@@ -236,11 +258,12 @@ class FrontalPlacer {
       fifo.pop_front();
       const FaceFrame& fr = frames_[from.face];
       if (fr.normal.isZero()) continue;
-      for (const Vec3& dir : {Vec3(fr.d1), Vec3(fr.d2), Vec3(-fr.d1), Vec3(-fr.d2)}) {
-        const auto c = step(from, dir);
+      const std::pair<Vec3, double> moves[4] = {{fr.d1, fr.s1}, {fr.d2, fr.s2}, {-fr.d1, fr.s1}, {-fr.d2, fr.s2}};
+      for (const auto& [dir, length] : moves) {
+        const auto c = step(from, dir, length);
         if (!c || frames_[c->face].normal.isZero()) continue;
         if (!inside_polygon(c->uv)) continue;
-        if (boundary_distance(*c) < options_.boundary_clearance * h_) continue;
+        if (boundary_distance(*c) < options_.boundary_clearance * local_h(c->face)) continue;
         if (box_occupied(*c)) {
           ++rejected_by_box_;
           continue;
@@ -396,9 +419,10 @@ class FrontalPlacer {
           p.uv = q;
           p.position = task_.surface.points[v];
           p.face = loc->face;
-          if (boundary_distance(p) < 0.25 * h_) continue;
+          const double hp = local_h(p.face);
+          if (boundary_distance(p) < 0.25 * hp) continue;
           const bool crowded = std::any_of(points_.begin(), points_.end(), [&](const Placed& o) {
-            return (o.position - p.position).norm() < 0.3 * h_;
+            return (o.position - p.position).norm() < 0.3 * hp;
           });
           if (crowded) continue;
           points_.push_back(p);
@@ -436,14 +460,15 @@ class FrontalPlacer {
         longest = std::max(longest, mesh.calc_edge_length(h));
         centre += points_[mesh.to_vertex_handle(h).idx()].uv / 3.0;
       }
-      if (longest <= options_.hole_edge * h_) continue;
       const auto loc = locator_->locate(centre);
       if (!loc || frames_[loc->face].normal.isZero()) continue;
+      if (longest <= options_.hole_edge * local_h(loc->face)) continue;
       Placed p;
       p.uv = centre;
       p.position = locator_->point(*loc);
       p.face = loc->face;
-      if (inside_polygon(p.uv) && boundary_distance(p) >= options_.boundary_clearance * h_) seeds.push_back(p);
+      if (inside_polygon(p.uv) && boundary_distance(p) >= options_.boundary_clearance * local_h(p.face))
+        seeds.push_back(p);
     }
     // Points may have been removed since the front ran: index them again.
     tree_.clear();

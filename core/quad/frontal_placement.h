@@ -20,6 +20,10 @@
 //     removed; holes the fronts left (triangles with an edge over hole_edge x h) seed the front
 //     again from their centroids; input vertices farther than max_deviation from the result
 //     are inserted.
+// Fields of the task (core/quad/submesh_task.h): task.face_direction, when given, is the frame
+// instead of the submesh's own cross field; h is scaled per face by the size field: along d1 and
+// d2 by task.face_size's (mu, eta) / task.edge_length (anisotropic: the steps and the L-infinity
+// box are mu and eta wide), or by the mean task.vertex_size at its corners / task.edge_length.
 // The result has the same form as remesh_with_fixed_boundary(): its boundary is exactly the
 // samples, in order, with their global ids. Deterministic (FIFO order, no randomness).
 // Thread-safety: re-entrant; no global state.

@@ -39,6 +39,11 @@ class Remesher {
     const double l = options_.target_edge_length;
     high_ = 4.0 / 3.0 * l;
     low_ = 4.0 / 5.0 * l;
+    if (sized()) {  // the size field's range, relative to the uniform target
+      const auto [lo, hi] = std::minmax_element(task_.vertex_size.begin(), task_.vertex_size.end());
+      min_scale_ = *lo / task_.edge_length;
+      max_scale_ = *hi / task_.edge_length;
+    }
     tol_ = options_.max_deviation > 0 ? options_.max_deviation : 0.1 * l;
     for (int it = 0; it < options_.iterations; ++it) {
       split_long_edges();
@@ -76,6 +81,7 @@ class Remesher {
 
  private:
   bool locked(VertexHandle v) const { return mesh_.property(gid_, v) >= 0; }
+  bool sized() const { return task_.vertex_size.size() == task_.surface.num_vertices() && task_.edge_length > 0; }
 
   void insert_samples() {
     // Group the samples by boundary edge, in increasing t.
@@ -107,12 +113,29 @@ class Remesher {
 
   Point project(const Point& p) const { return to_om(surface_.closest_point(to_eigen(p)).point); }
 
+  // The wanted edge length at p: the target scaled by the task's size field at p's closest
+  // surface point (barycentric in task.vertex_size) relative to task.edge_length.
+  double target_at(const Point& p) const {
+    const double l = options_.target_edge_length;
+    if (task_.vertex_size.size() != task_.surface.num_vertices() || !(task_.edge_length > 0)) return l;
+    const ClosestPoint c = surface_.closest_point(to_eigen(p));
+    const std::uint32_t* v = task_.surface.face_begin(surface_.triangle_to_face(c.triangle));
+    const double size = c.barycentric.x() * task_.vertex_size[v[0]] + c.barycentric.y() * task_.vertex_size[v[1]] +
+                        c.barycentric.z() * task_.vertex_size[v[2]];
+    return l * size / task_.edge_length;
+  }
+  double edge_target(EdgeHandle e) const {
+    const auto h = mesh_.halfedge_handle(e, 0);
+    return target_at((mesh_.point(mesh_.from_vertex_handle(h)) + mesh_.point(mesh_.to_vertex_handle(h))) * 0.5);
+  }
+
   void split_long_edges() {
     const std::size_t n = mesh_.n_edges();
     for (std::size_t i = 0; i < n; ++i) {
       const EdgeHandle e(static_cast<int>(i));
       if (mesh_.status(e).deleted() || mesh_.is_boundary(e)) continue;
-      if (mesh_.calc_edge_length(e) <= high_) continue;
+      const double length = mesh_.calc_edge_length(e);
+      if (length <= high_ * min_scale_ || (sized() && length <= 4.0 / 3.0 * edge_target(e))) continue;
       const auto h = mesh_.halfedge_handle(e, 0);
       const Point mid = (mesh_.point(mesh_.from_vertex_handle(h)) + mesh_.point(mesh_.to_vertex_handle(h))) * 0.5;
       const VertexHandle v = mesh_.split(e, project(mid));
@@ -174,8 +197,9 @@ class Remesher {
   bool collapse_keeps_short(HalfedgeHandle h) const {
     const VertexHandle v0 = mesh_.from_vertex_handle(h), v1 = mesh_.to_vertex_handle(h);
     const Point p1 = mesh_.point(v1);
+    const double high = sized() ? 4.0 / 3.0 * target_at(p1) : high_;
     for (auto w : mesh_.vv_range(v0))
-      if ((mesh_.point(w) - p1).norm() > high_) return false;
+      if ((mesh_.point(w) - p1).norm() > high) return false;
     return true;
   }
 
@@ -184,7 +208,8 @@ class Remesher {
     for (std::size_t i = 0; i < n; ++i) {
       const EdgeHandle e(static_cast<int>(i));
       if (mesh_.status(e).deleted() || mesh_.is_boundary(e)) continue;
-      if (mesh_.calc_edge_length(e) >= low_) continue;
+      const double length = mesh_.calc_edge_length(e);
+      if (length >= low_ * max_scale_ || (sized() && length >= 4.0 / 5.0 * edge_target(e))) continue;
       HalfedgeHandle h = mesh_.halfedge_handle(e, 0);
       // Remove an interior vertex; prefer keeping the boundary (or locked) endpoint.
       auto removable = [&](VertexHandle v) { return !locked(v) && !mesh_.is_boundary(v); };
@@ -397,17 +422,27 @@ class Remesher {
     }
   }
 
+  // Tangential relaxation towards the 1-ring centroid; with a size field the neighbours weigh
+  // 1 / (mean size of the edge), which balances |e| / size over the ring (a graded mesh keeps its
+  // grading instead of being evened out).
   void smooth(double lambda) {
     mesh_.update_face_normals();
     mesh_.update_vertex_normals();
     std::vector<Point> target(mesh_.n_vertices());
+    std::vector<double> size;
+    if (sized()) {
+      size.assign(mesh_.n_vertices(), 1.0);
+      for (auto v : mesh_.vertices())
+        if (!mesh_.status(v).deleted()) size[v.idx()] = target_at(mesh_.point(v));
+    }
     for (auto v : mesh_.vertices()) {
       if (mesh_.status(v).deleted() || mesh_.is_boundary(v) || locked(v)) continue;
       Point c(0, 0, 0);
       double w_sum = 0;
       for (auto w : mesh_.vv_range(v)) {
-        c += mesh_.point(w);
-        w_sum += 1;
+        const double weight = size.empty() ? 1.0 : 2.0 / (size[v.idx()] + size[w.idx()]);
+        c += mesh_.point(w) * weight;
+        w_sum += weight;
       }
       if (w_sum == 0) continue;
       c /= w_sum;
@@ -547,6 +582,7 @@ class Remesher {
   TriMesh mesh_;
   OpenMesh::VPropHandleT<std::int64_t> gid_;
   double high_ = 0, low_ = 0, tol_ = 0;
+  double min_scale_ = 1, max_scale_ = 1;  // range of the size field relative to the uniform target
   std::size_t forced_ = 0;  // boundary vertices removed by force_eliminate
   std::vector<Vec3> probes_;  // input surface points the result must stay close to
 };

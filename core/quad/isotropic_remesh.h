@@ -8,6 +8,8 @@
 // surface by more than it (or would leave the removed vertex farther than it from the result) is
 // refused, and a final error-driven pass inserts the input vertices that are still farther than
 // it from the result, so thin features (ears, pins, tips) survive coarse targets.
+// With task.vertex_size (the size field), the split/collapse thresholds 4/3 l and 4/5 l are taken
+// per edge, l = target_edge_length x the size at the edge's midpoint / task.edge_length.
 // Thread-safety: re-entrant; no global state.
 
 #include <cstdint>

@@ -37,7 +37,24 @@ struct SubmeshTask {
   std::vector<std::vector<SharedPoint>> midpoints;
   double edge_length = 0;    // half the coarse triangle edge (input units): output quad edge
   double max_deviation = 0;  // allowed distance between the result and the surface (units)
+  // The global fields restricted to this submesh (issue 4; remesh() fills them from the whole
+  // mesh's size and cross fields). Each is empty or has one entry per vertex / face of `surface`.
+  //  - vertex_size: the output edge length at each vertex, in the units of edge_length (which
+  //    stays the uniform reference); empty: edge_length everywhere.
+  //  - face_size: the anisotropic edge lengths (mu along face_direction, eta across it) per
+  //    face, same units; empty: isotropic (vertex_size).
+  //  - face_direction: the cross field per face (a unit tangent; the cross is it rotated by
+  //    k pi / 2); empty: a quadrangulator that needs a field computes it on `surface` alone. With
+  //    the submesh boundary as a hard constraint both give the same field (cross_field.h).
+  std::vector<double> vertex_size;
+  std::vector<std::array<double, 2>> face_size;
+  std::vector<Vec3> face_direction;
 };
+
+// The size at local vertex v (task.vertex_size, or task.edge_length).
+inline double task_vertex_size(const SubmeshTask& task, std::uint32_t v) {
+  return task.vertex_size.empty() ? task.edge_length : task.vertex_size[v];
+}
 
 // The submesh's all-quad result. Points with a global id are shared curve points; the others
 // belong to this submesh only. In quad-dominant mode (no full-quad split) the result is the

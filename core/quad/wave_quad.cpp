@@ -667,7 +667,10 @@ SubmeshQuads quadrangulate_wave(const SubmeshTask& task, const WaveOptions& opti
   // The combed cross field and the boundary layout, on the input triangles (the field's
   // curvature term reads their dihedral angles; split faces would see one crease each). The
   // cheap refusals happen here, before any split.
-  const Frames input_frames = comb(task.surface, compute_cross_field(task.surface));
+  CrossField field;  // the task's (the global field restricted), or the submesh's own
+  if (task.face_direction.size() == task.surface.num_faces()) field.direction = task.face_direction;
+  else field = compute_cross_field(task.surface);
+  const Frames input_frames = comb(task.surface, field);
   const Layout layout = boundary_layout(task.surface, work.arc, length, input_frames, out);
 
   int splits = 0;

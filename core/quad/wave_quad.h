@@ -3,7 +3,8 @@
 // sec. 5, Fig. 6, eq. 15-16; after Zhang et al., "Wave-based anisotropic quadrangulation", 2010),
 // with a parameterisation-based extraction in the spirit of Fang et al. 2018 (Morse-
 // parameterisation hybridisation). What quadrangulate_wave() computes, in order:
-//  1. A boundary-aligned 4-RoSy cross field on the input triangles (compute_cross_field), combed
+//  1. A boundary-aligned 4-RoSy cross field on the input triangles (task.face_direction, the
+//     global field restricted, or else compute_cross_field on the submesh), combed
 //     face by face. A field with an interior singularity does not comb over the disc (a
 //     mismatch remains): refused (this slice extracts one chart; the singular case is next).
 //  2. The boundary layout: every output boundary edge (2 per sample gap) gets the axis of the
