@@ -1,8 +1,11 @@
 // Disc parameterisation (core/param/harmonic_map.h): bijectivity, linear precision of the
-// mean-value weights, boundary placement, point location and the refusal of non-discs.
+// mean-value weights, boundary placement, point location and the refusal of non-discs; the
+// sparse SPD solve of harmonic systems against a dense Cholesky.
 #include <cmath>
+#include <map>
 #include <random>
 
+#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
 #include "core/error.h"
@@ -137,6 +140,70 @@ TEST(ParameterizeDisc, RefusesABoundaryOfTheWrongSize) {
   DiscParamOptions options;
   options.boundary_uv = std::vector<Vec2>(3, Vec2::Zero());
   EXPECT_THROW(parameterize_disc(mesh, options), Error);
+}
+
+// The Dirichlet graph Laplacian of a mesh over its interior vertices, with random positive edge
+// weights: the matrix of a harmonic map, both triangles stored.
+Eigen::SparseMatrix<double> random_dirichlet_laplacian(const IndexedMesh& mesh, std::mt19937& rng) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) ++directed[{mesh.face_begin(f)[k], mesh.face_begin(f)[(k + 1) % 3]}];
+  std::vector<bool> boundary(mesh.num_vertices(), false);
+  for (const auto& [e, count] : directed)
+    if (!directed.count({e.second, e.first})) boundary[e.first] = boundary[e.second] = true;
+  std::vector<int> unknown(mesh.num_vertices(), -1);
+  int m = 0;
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v)
+    if (!boundary[v]) unknown[v] = m++;
+  std::uniform_real_distribution<double> weight(0.1, 3.0);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (const auto& [e, count] : directed) {
+    if (e.first > e.second && directed.count({e.second, e.first})) continue;  // each edge once
+    const double w = weight(rng);
+    const int a = unknown[e.first], b = unknown[e.second];
+    if (a >= 0) entries.emplace_back(a, a, w);
+    if (b >= 0) entries.emplace_back(b, b, w);
+    if (a >= 0 && b >= 0) {
+      entries.emplace_back(a, b, -w);
+      entries.emplace_back(b, a, -w);
+    }
+  }
+  Eigen::SparseMatrix<double> a(m, m);
+  a.setFromTriplets(entries.begin(), entries.end());
+  return a;
+}
+
+TEST(SolveSpd, MatchesADenseCholeskyOnAHarmonicSystem) {
+  std::mt19937 rng(7);
+  const Eigen::SparseMatrix<double> a = random_dirichlet_laplacian(grid(14, true), rng);
+  ASSERT_EQ(a.rows(), 13 * 13);
+  std::uniform_real_distribution<double> value(-1, 1);
+  Eigen::MatrixXd b(a.rows(), 2);
+  for (Eigen::Index i = 0; i < b.rows(); ++i) b(i, 0) = value(rng), b(i, 1) = value(rng);
+  const Eigen::MatrixXd x = solve_spd(a, b);
+  const Eigen::MatrixXd dense = Eigen::MatrixXd(a).llt().solve(b);
+  ASSERT_EQ(x.rows(), b.rows());
+  ASSERT_EQ(x.cols(), 2);
+  EXPECT_LT((x - dense).norm(), 1e-10 * dense.norm());
+  EXPECT_LT((a * x - b).norm(), 1e-12 * b.norm());
+}
+
+TEST(SolveSpd, RefusesAnIndefiniteMatrixAndMismatchedSizes) {
+  std::mt19937 rng(3);
+  Eigen::SparseMatrix<double> a = random_dirichlet_laplacian(grid(5, false), rng);
+  try {
+    solve_spd(a, Eigen::MatrixXd::Ones(a.rows() + 1, 1));
+    FAIL() << "a right-hand side of the wrong size was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kInvalidInput);
+  }
+  a.coeffRef(2, 2) = -a.coeff(2, 2);
+  try {
+    solve_spd(a, Eigen::MatrixXd::Ones(a.rows(), 1));
+    FAIL() << "an indefinite matrix was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kSolver);
+  }
 }
 
 }  // namespace

@@ -5,7 +5,9 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <utility>
 
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 
 #include "core/error.h"
@@ -171,6 +173,103 @@ DiscParameterization parameterize_disc(const IndexedMesh& disc, const DiscParamO
     if (signed_area(result.uv[t[0]], result.uv[t[1]], result.uv[t[2]]) <= 0) ++result.flipped_triangles;
   }
   return result;
+}
+
+namespace {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+[[noreturn]] void spd_fail(ErrorKind kind, const std::string& what) { throw Error(kind, "solve_spd: " + what); }
+
+// Sparse Cholesky of a full-storage SPD matrix: Eigen's AMD on the pattern (the routine behind
+// AMDOrdering, which would first rebuild A + A^T at a cost above the factorisation's), then
+// SimplicialLLT of the permuted upper triangle, which it takes without a further copy.
+class Cholesky {
+ public:
+  explicit Cholesky(SparseMatrix full) {
+    const int m = static_cast<int>(full.rows());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;  // perm[k]: the k-th eliminated
+    {
+      // The pattern alone (1-byte values, never read), with the elbow room the routine would
+      // otherwise reallocate to: fresh memory is expensive here (page faults).
+      const Eigen::Index nnz = full.nonZeros();
+      Eigen::SparseMatrix<char> pattern(m, m);
+      pattern.reserve(nnz + nnz / 5 + 2 * static_cast<Eigen::Index>(m) + 1);
+      pattern.resizeNonZeros(nnz);
+      std::copy(full.outerIndexPtr(), full.outerIndexPtr() + m + 1, pattern.outerIndexPtr());
+      std::copy(full.innerIndexPtr(), full.innerIndexPtr() + nnz, pattern.innerIndexPtr());
+      Eigen::internal::minimum_degree_ordering(pattern, perm);  // destroys the pattern
+    }
+    at_.assign(static_cast<std::size_t>(m), 0);
+    for (int k = 0; k < m; ++k) at_[static_cast<std::size_t>(perm.indices()[k])] = k;
+    // The upper triangle of the permuted matrix: a counting sort by column, then each short
+    // column sorted by row.
+    SparseMatrix upper(m, m);
+    int* outer = upper.outerIndexPtr();
+    std::fill(outer, outer + m + 1, 0);
+    for (int c = 0; c < m; ++c)
+      for (SparseMatrix::InnerIterator it(full, c); it; ++it) {
+        const int r = at_[static_cast<std::size_t>(it.row())], k = at_[static_cast<std::size_t>(c)];
+        if (r <= k) ++outer[k + 1];
+      }
+    for (int k = 0; k < m; ++k) outer[k + 1] += outer[k];
+    upper.resizeNonZeros(outer[m]);
+    int* inner = upper.innerIndexPtr();
+    double* values = upper.valuePtr();
+    std::vector<int> fill(outer, outer + m);
+    for (int c = 0; c < m; ++c)
+      for (SparseMatrix::InnerIterator it(full, c); it; ++it) {
+        const int r = at_[static_cast<std::size_t>(it.row())], k = at_[static_cast<std::size_t>(c)];
+        if (r > k) continue;
+        const int slot = fill[static_cast<std::size_t>(k)]++;
+        inner[slot] = r;
+        values[slot] = it.value();
+      }
+    for (int k = 0; k < m; ++k)
+      for (int i = outer[k] + 1; i < outer[k + 1]; ++i) {
+        const int r = inner[i];
+        const double value = values[i];
+        int j = i;
+        for (; j > outer[k] && inner[j - 1] > r; --j) {
+          inner[j] = inner[j - 1];
+          values[j] = values[j - 1];
+        }
+        inner[j] = r;
+        values[j] = value;
+      }
+    SparseMatrix().swap(full);  // released before the factor is allocated
+    llt_.analyzePattern(upper);
+    llt_.factorize(upper);
+    if (llt_.info() != Eigen::Success) spd_fail(ErrorKind::kSolver, "the matrix is not positive definite");
+  }
+
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const {
+    const Eigen::Index m = b.rows();
+    Eigen::MatrixXd permuted(m, b.cols());
+    for (Eigen::Index c = 0; c < m; ++c) permuted.row(at_[static_cast<std::size_t>(c)]) = b.row(c);
+    const Eigen::MatrixXd y = llt_.solve(permuted);
+    if (llt_.info() != Eigen::Success) spd_fail(ErrorKind::kSolver, "the Cholesky solve failed");
+    Eigen::MatrixXd x(m, b.cols());
+    for (Eigen::Index c = 0; c < m; ++c) x.row(c) = y.row(at_[static_cast<std::size_t>(c)]);
+    return x;
+  }
+
+ private:
+  std::vector<int> at_;  // at_[c]: the position of unknown c in the elimination order
+  Eigen::SimplicialLLT<SparseMatrix, Eigen::Upper, Eigen::NaturalOrdering<int>> llt_;
+};
+
+}  // namespace
+
+Eigen::MatrixXd solve_spd(Eigen::SparseMatrix<double> a, const Eigen::MatrixXd& b) {
+  if (a.rows() != a.cols() || a.rows() != b.rows())
+    spd_fail(ErrorKind::kInvalidInput, "a " + std::to_string(a.rows()) + " x " + std::to_string(a.cols()) +
+                                           " matrix with " + std::to_string(b.rows()) + " right-hand side rows");
+  if (!a.isCompressed()) spd_fail(ErrorKind::kInvalidInput, "the matrix is not compressed");
+  if (a.rows() == 0) return Eigen::MatrixXd(0, b.cols());
+  const Eigen::MatrixXd x = Cholesky(std::move(a)).solve(b);
+  if (!x.allFinite()) spd_fail(ErrorKind::kSolver, "the solution is not finite");
+  return x;
 }
 
 UvLocator::UvLocator(const IndexedMesh& mesh, const std::vector<Vec2>& uv) : mesh_(mesh), uv_(uv) {

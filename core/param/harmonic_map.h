@@ -17,6 +17,8 @@
 #include <optional>
 #include <vector>
 
+#include <Eigen/SparseCore>
+
 #include "core/mesh/indexed_mesh.h"
 
 namespace dcquad {
@@ -51,6 +53,18 @@ std::vector<std::uint32_t> disc_boundary_loop(const IndexedMesh& disc);
 // \throw as disc_boundary_loop(); Error(kInvalidInput) if boundary_uv has the wrong size or a
 //        non-finite value; Error(kSolver) if the linear system is singular (a disconnected mesh).
 DiscParameterization parameterize_disc(const IndexedMesh& disc, const DiscParamOptions& options = {});
+
+// solve_spd(): X with A X = B for a symmetric positive definite sparse A (the systems of
+// harmonic maps: Dirichlet graph Laplacians with positive weights). A stores both triangles,
+// compressed, column-major (CSC = CSR by symmetry); B is #A x k. Sparse Cholesky (Eigen
+// SimplicialLLT) after Eigen's approximate minimum degree ordering, which is called on A's
+// pattern directly: the AMDOrdering wrapper first rebuilds A + A^T, and that cost more than the
+// factorisation on mesh Laplacians of 10^3..10^4 unknowns. `a` is taken by value (move it in:
+// it is released before the factor is allocated). Deterministic, re-entrant.
+// \pre a is symmetric (only its pattern's symmetry and its values are used, not checked).
+// \throw Error(kInvalidInput) on mismatched sizes or an uncompressed a; Error(kSolver) if the
+//        factorisation fails (a not positive definite) or the result is not finite.
+Eigen::MatrixXd solve_spd(Eigen::SparseMatrix<double> a, const Eigen::MatrixXd& b);
 
 // Where a uv point lies: a triangle and barycentric coordinates (summing to 1).
 struct UvLocation {

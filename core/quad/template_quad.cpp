@@ -10,8 +10,8 @@
 #include <memory>
 #include <queue>
 #include <string>
+#include <utility>
 
-#include <Eigen/SparseCholesky>
 
 #include "core/error.h"
 #include "core/geometry/quad_shape.h"
@@ -35,38 +35,85 @@ const char* kind_name(QuadTemplate kind) {
 
 // ---- boundary loops and arc length ----------------------------------------------------------
 
-// The directed edges of an all-triangle mesh, sorted, with their face: edge a -> b of face f.
+// The directed edges of an all-triangle mesh with their face (edge a -> b of face f, the face on
+// its left), as rows per start vertex a sorted by b: the vertex adjacency in CSR form, built by a
+// counting sort in O(#F) (no global sort, no tree), so lookups scan one short row.
 class DirectedEdges {
  public:
-  explicit DirectedEdges(const IndexedMesh& mesh) {
-    edges_.reserve(3 * mesh.num_faces());
-    for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+  explicit DirectedEdges(const IndexedMesh& mesh) : start_(mesh.num_vertices() + 1, 0) {
+    const std::size_t nf = mesh.num_faces(), nv = mesh.num_vertices();
+    for (std::size_t f = 0; f < nf; ++f) {
       if (mesh.face_degree(f) != 3) fail(ErrorKind::kInvalidInput, "face " + std::to_string(f) + " is not a triangle");
       const std::uint32_t* v = mesh.face_begin(f);
       for (int k = 0; k < 3; ++k) {
-        if (v[k] >= mesh.num_vertices()) fail(ErrorKind::kInvalidInput, "a face index is out of range");
-        edges_.push_back({key(v[k], v[(k + 1) % 3]), static_cast<std::uint32_t>(f)});
+        if (v[k] >= nv) fail(ErrorKind::kInvalidInput, "a face index is out of range");
+        ++start_[v[k] + 1];
       }
     }
-    std::sort(edges_.begin(), edges_.end());
-    for (std::size_t i = 1; i < edges_.size(); ++i)
-      if (edges_[i].first == edges_[i - 1].first) fail(ErrorKind::kTopology, "an edge is used twice in the same direction");
+    for (std::size_t a = 0; a < nv; ++a) start_[a + 1] += start_[a];
+    target_.resize(3 * nf);
+    face_.resize(3 * nf);
+    corner_slot_.resize(3 * nf);
+    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t f = 0; f < nf; ++f) {
+      const std::uint32_t* v = mesh.face_begin(f);
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t slot = fill[v[k]]++;
+        target_[slot] = v[(k + 1) % 3];
+        face_[slot] = static_cast<std::uint32_t>(3 * f + static_cast<std::size_t>(k));  // the corner, for now
+      }
+    }
+    for (std::size_t a = 0; a < nv; ++a) {  // insertion sort of each (short) row by target
+      for (std::uint32_t i = start_[a] + 1; i < start_[a + 1]; ++i) {
+        const std::uint32_t t = target_[i], c = face_[i];
+        std::uint32_t j = i;
+        for (; j > start_[a] && target_[j - 1] > t; --j) {
+          target_[j] = target_[j - 1];
+          face_[j] = face_[j - 1];
+        }
+        target_[j] = t;
+        face_[j] = c;
+      }
+      for (std::uint32_t i = start_[a] + 1; i < start_[a + 1]; ++i)
+        if (target_[i] == target_[i - 1]) fail(ErrorKind::kTopology, "an edge is used twice in the same direction");
+    }
+    for (std::uint32_t slot = 0; slot < face_.size(); ++slot) {
+      corner_slot_[face_[slot]] = slot;
+      face_[slot] /= 3;
+    }
+  }
+  std::size_t size() const { return target_.size(); }
+  // The slot of edge a -> b, if there is one.
+  std::optional<std::uint32_t> slot(std::uint32_t a, std::uint32_t b) const {
+    if (a + 1 >= start_.size()) return std::nullopt;
+    for (std::uint32_t i = start_[a]; i < start_[a + 1]; ++i)
+      if (target_[i] == b) return i;
+    return std::nullopt;
   }
   std::optional<std::uint32_t> face(std::uint32_t a, std::uint32_t b) const {
-    const std::uint64_t k = key(a, b);
-    auto it = std::lower_bound(edges_.begin(), edges_.end(), std::make_pair(k, std::uint32_t{0}));
-    if (it == edges_.end() || it->first != k) return std::nullopt;
-    return it->second;
+    const auto i = slot(a, b);
+    if (!i) return std::nullopt;
+    return face_[*i];
   }
+  // Slots [row_begin(a), row_end(a)) are the edges out of a, by increasing target.
+  std::uint32_t row_begin(std::uint32_t a) const { return start_[a]; }
+  std::uint32_t row_end(std::uint32_t a) const { return start_[a + 1]; }
+  std::uint32_t target(std::uint32_t slot) const { return target_[slot]; }
+  std::uint32_t face_at(std::uint32_t slot) const { return face_[slot]; }
+  // The slot of face f's edge from its corner k to corner k + 1.
+  std::uint32_t corner_slot(std::size_t f, int k) const { return corner_slot_[3 * f + static_cast<std::size_t>(k)]; }
   // Calls f(a, b, face) for every directed edge, in (a, b) order.
   template <class F>
   void for_each(F&& f) const {
-    for (const auto& [k, face] : edges_) f(static_cast<std::uint32_t>(k >> 32), static_cast<std::uint32_t>(k), face);
+    for (std::uint32_t a = 0; a + 1 < start_.size(); ++a)
+      for (std::uint32_t i = start_[a]; i < start_[a + 1]; ++i) f(a, target_[i], face_[i]);
   }
 
  private:
-  static std::uint64_t key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; }
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> edges_;
+  std::vector<std::uint32_t> start_;        // #V + 1 row offsets
+  std::vector<std::uint32_t> target_;       // per slot: b
+  std::vector<std::uint32_t> face_;         // per slot: the face on the left
+  std::vector<std::uint32_t> corner_slot_;  // per face corner (3 f + k): its edge's slot
 };
 
 // next[a] = b for every boundary edge a -> b (the surface on its left).
@@ -79,7 +126,14 @@ std::map<std::uint32_t, std::uint32_t> boundary_next(const DirectedEdges& edges)
   });
   return next;
 }
-std::map<std::uint32_t, std::uint32_t> boundary_next(const IndexedMesh& mesh) { return boundary_next(DirectedEdges(mesh)); }
+
+// A triangle mesh with its edge rows and boundary, built once and handed on to the Domain.
+struct EdgedMesh {
+  IndexedMesh mesh;
+  DirectedEdges edges;
+  std::map<std::uint32_t, std::uint32_t> next;  // boundary_next(edges)
+  explicit EdgedMesh(IndexedMesh m) : mesh(std::move(m)), edges(mesh), next(boundary_next(edges)) {}
+};
 
 // Number of boundary loops.
 std::size_t count_loops(const std::map<std::uint32_t, std::uint32_t>& next) {
@@ -346,12 +400,24 @@ Side boundary_side(const Layout& layout, std::uint32_t offset, std::size_t loop_
 
 // ---- the parameterised surface ------------------------------------------------------------
 
+// tan(theta / 2) of a triangle's angle theta between edges of lengths l1 and l2 with dot product
+// `cosine_scaled` = l1 l2 cos(theta), given twice the triangle's area (= l1 l2 sin(theta)):
+// sin / (1 + cos), no trigonometric call.
+double half_angle_tangent(double twice_area, double cosine_scaled, double l1, double l2) {
+  const double lengths = l1 * l2, denominator = lengths + cosine_scaled;
+  if (denominator > 1e-12 * lengths) return twice_area / denominator;
+  return std::tan(0.5 * std::atan2(twice_area, cosine_scaled));  // theta near pi (or a zero edge)
+}
+
 // uv of every vertex with the boundary fixed and the interior solving sum_j w_ij (u_j - u_i) = 0
 // with w_ij = m_ij + m_ji, Floater's mean-value weights symmetrised: positive, so the map is a
 // bijection onto the convex boundary polygon (Tutte-Floater), and symmetric, so the interior
-// system is positive definite and one sparse Cholesky factorisation (Eigen SimplicialLDLT)
-// solves it, about 10x faster than the LU of the non-symmetric system on 10^4 unknowns.
-std::vector<Vec2> symmetric_mean_value_map(const IndexedMesh& mesh, const std::vector<std::uint32_t>& loop,
+// system is positive definite: one sparse Cholesky factorisation (solve_spd(), harmonic_map.h)
+// solves it for both coordinates. The matrix is assembled straight into compressed form from the
+// edge rows (no triplets, no sort): w_ij is the sum over the (one or two) faces of edge ij of
+// (tan(a_i / 2) + tan(a_j / 2)) / |x_i - x_j|, with a_i, a_j the face's angles at i and j. \pre every boundary vertex is in `loop` (one boundary loop).
+std::vector<Vec2> symmetric_mean_value_map(const IndexedMesh& mesh, const DirectedEdges& edges,
+                                           const std::vector<std::uint32_t>& loop,
                                            const std::vector<Vec2>& boundary_uv_by_vertex) {
   const std::size_t n = mesh.num_vertices();
   std::vector<Vec2> uv(n, Vec2::Zero());
@@ -364,54 +430,97 @@ std::vector<Vec2> symmetric_mean_value_map(const IndexedMesh& mesh, const std::v
   for (std::size_t v = 0; v < n; ++v)
     if (unknown[v] >= 0) unknown[v] = m++;
   if (m == 0) return uv;
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(12 * mesh.num_faces() + static_cast<std::size_t>(m));
-  std::vector<double> diagonal(static_cast<std::size_t>(m), 0.0);
+  const std::size_t mm = static_cast<std::size_t>(m);
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m, 2);
-  auto couple = [&](std::uint32_t i, std::uint32_t j, double w) {  // w (u_i - u_j)^2 in the energy
-    const int a = unknown[i], b = unknown[j];
-    if (a >= 0) diagonal[static_cast<std::size_t>(a)] += w;
-    if (b >= 0) diagonal[static_cast<std::size_t>(b)] += w;
-    if (a >= 0 && b >= 0) {
-      triplets.emplace_back(a, b, -w);
-      triplets.emplace_back(b, a, -w);
-    } else if (a >= 0) {
-      rhs.row(a) += w * uv[j].transpose();
-    } else if (b >= 0) {
-      rhs.row(b) += w * uv[i].transpose();
+  // The full symmetric matrix over the unknowns, column c (vertex v) sorted by row: -w_vb for
+  // the unknown neighbours b and the diagonal sum_b w_vb; the fixed neighbours go to the
+  // right-hand side. Built in place (counts, then values): fresh memory costs page faults.
+  Eigen::SparseMatrix<double> full(m, m);
+  {
+    int* outer = full.outerIndexPtr();
+    outer[0] = 0;
+    for (std::uint32_t v = 0; v < n; ++v) {
+      const int c = unknown[v];
+      if (c < 0) continue;
+      int count = 1;
+      for (std::uint32_t s = edges.row_begin(v); s < edges.row_end(v); ++s) count += unknown[edges.target(s)] >= 0;
+      outer[c + 1] = outer[c] + count;
     }
-  };
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-    const std::uint32_t* t = mesh.face_begin(f);
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t i = t[k], j = t[(k + 1) % 3], l = t[(k + 2) % 3];
-      const Vec3 e1 = mesh.points[j] - mesh.points[i], e2 = mesh.points[l] - mesh.points[i];
-      const double half_tan = std::tan(0.5 * std::atan2(e1.cross(e2).norm(), e1.dot(e2)));
-      couple(i, j, half_tan / std::max(e1.norm(), 1e-300));
-      couple(i, l, half_tan / std::max(e2.norm(), 1e-300));
+    full.resizeNonZeros(outer[mm]);
+  }
+  {
+    // Each face's share of the weight of its three edges, per directed edge slot.
+    std::vector<double> share(edges.size(), 0.0);
+    for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+      const std::uint32_t* t = mesh.face_begin(f);
+      const Vec3& p0 = mesh.points[t[0]];
+      const Vec3& p1 = mesh.points[t[1]];
+      const Vec3& p2 = mesh.points[t[2]];
+      const Vec3 e01 = p1 - p0, e12 = p2 - p1, e20 = p0 - p2;
+      const double l01 = e01.norm(), l12 = e12.norm(), l20 = e20.norm(), twice_area = e01.cross(e20).norm();
+      const double h0 = half_angle_tangent(twice_area, -e01.dot(e20), l01, l20),
+                   h1 = half_angle_tangent(twice_area, -e12.dot(e01), l12, l01),
+                   h2 = half_angle_tangent(twice_area, -e20.dot(e12), l20, l12);
+      share[edges.corner_slot(f, 0)] = (h0 + h1) / std::max(l01, 1e-300);
+      share[edges.corner_slot(f, 1)] = (h1 + h2) / std::max(l12, 1e-300);
+      share[edges.corner_slot(f, 2)] = (h2 + h0) / std::max(l20, 1e-300);
+    }
+    int* inner = full.innerIndexPtr();
+    double* values = full.valuePtr();
+    for (std::uint32_t v = 0; v < n; ++v) {
+      const int c = unknown[v];
+      if (c < 0) continue;
+      int k = full.outerIndexPtr()[c], diagonal = -1;
+      double sum = 0;
+      for (std::uint32_t s = edges.row_begin(v); s < edges.row_end(v); ++s) {
+        const std::uint32_t b = edges.target(s);
+        const auto twin = edges.slot(b, v);
+        if (!twin) fail(ErrorKind::kInternal, "an interior vertex lies on a boundary edge");
+        const double w = share[s] + share[*twin];
+        sum += w;
+        if (unknown[b] < 0) {
+          rhs.row(c) += w * uv[b].transpose();
+          continue;
+        }
+        if (diagonal < 0 && unknown[b] > c) {
+          diagonal = k;
+          inner[k++] = c;
+        }
+        inner[k] = unknown[b];
+        values[k++] = -w;
+      }
+      if (diagonal < 0) {
+        diagonal = k;
+        inner[k++] = c;
+      }
+      values[diagonal] = sum;
     }
   }
-  for (int r = 0; r < m; ++r) triplets.emplace_back(r, r, diagonal[static_cast<std::size_t>(r)]);
-  Eigen::SparseMatrix<double> a(m, m);
-  a.setFromTriplets(triplets.begin(), triplets.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
-  if (solver.info() != Eigen::Success) fail(ErrorKind::kSolver, "the harmonic system is singular (a disconnected surface?)");
-  const Eigen::MatrixXd x = solver.solve(rhs);
-  if (solver.info() != Eigen::Success || !x.allFinite()) fail(ErrorKind::kSolver, "the harmonic solve failed");
+  Eigen::MatrixXd x;
+  try {
+    x = solve_spd(std::move(full), rhs);
+  } catch (const Error& e) {
+    fail(ErrorKind::kSolver, std::string("the harmonic system: ") + e.what() + " (a disconnected surface?)");
+  }
   for (std::size_t v = 0; v < n; ++v)
     if (unknown[v] >= 0) uv[v] = x.row(unknown[v]).transpose();
   return uv;
 }
 
 // The surface (with the cylinder cut open) mapped to [0, width] x [0, height], and the lift of
-// uv points back to it. The cylinder's u is periodic.
+// uv points back to it. The cylinder's u is periodic. A point is located by walking across the
+// triangles from the last located one (towards the edge of the most negative barycentric
+// coordinate), so the template's vertices, lifted in layout order, each take a few steps and no
+// search structure is built; a walk that leaves the domain or runs long falls back to a
+// UvLocator built then. Not thread-safe (the walk's start is state): one Domain per call.
 class Domain {
  public:
-  Domain(IndexedMesh mesh, const std::vector<Vec2>& boundary_uv_by_vertex, double width, double height, bool periodic,
+  Domain(EdgedMesh surface, const std::vector<Vec2>& boundary_uv_by_vertex, double width, double height, bool periodic,
          TemplateMapWeights weights)
-      : mesh_(std::move(mesh)), width_(width), height_(height), periodic_(periodic) {
+      : mesh_(std::move(surface.mesh)), edges_(std::move(surface.edges)), width_(width), height_(height),
+        periodic_(periodic) {
     // The order of disc_boundary_loop(): from the lowest boundary vertex, the mesh on the left.
-    const auto next = boundary_next(mesh_);
+    const auto& next = surface.next;
     if (next.empty()) fail(ErrorKind::kInternal, "the mapped surface has no boundary");
     std::vector<std::uint32_t> loop;
     for (std::uint32_t v = next.begin()->first; loop.empty() || v != loop.front(); v = next.at(v)) {
@@ -419,7 +528,7 @@ class Domain {
       if (loop.size() > next.size()) fail(ErrorKind::kInternal, "the mapped surface's boundary does not close");
     }
     if (weights == TemplateMapWeights::kSymmetricMeanValue) {
-      uv_ = symmetric_mean_value_map(mesh_, loop, boundary_uv_by_vertex);
+      uv_ = symmetric_mean_value_map(mesh_, edges_, loop, boundary_uv_by_vertex);
     } else {
       DiscParamOptions options;
       std::vector<Vec2> fixed;
@@ -428,7 +537,9 @@ class Domain {
       options.boundary_uv = std::move(fixed);
       uv_ = parameterize_disc(mesh_, options).uv;
     }
-    locator_.emplace(mesh_, uv_);
+    if (mesh_.num_faces() == 0) fail(ErrorKind::kInternal, "the mapped surface has no face");
+    walk_limit_ = 64 + static_cast<std::size_t>(8 * std::sqrt(static_cast<double>(mesh_.num_faces())));
+    hint_.assign(static_cast<std::size_t>(kHints) * kHints, kNoFace);
   }
   Domain(const Domain&) = delete;
   Domain& operator=(const Domain&) = delete;
@@ -439,7 +550,12 @@ class Domain {
   };
   Lifted lift(Vec2 p) const {
     if (periodic_) p.x() = wrap(p.x(), width_);
-    auto location = locator_->locate(p);
+    const std::size_t cell = hint_cell(p);
+    std::optional<UvLocation> location = walk(p, hint_[cell] != kNoFace ? hint_[cell] : last_face_);
+    if (!location) {
+      if (!locator_) locator_.emplace(mesh_, uv_);
+      location = locator_->locate(p);
+    }
     if (!location) {
       const UvLocation nearest = locator_->locate_nearest(p);
       const std::uint32_t* t = mesh_.face_begin(nearest.face);
@@ -449,9 +565,11 @@ class Domain {
         fail(ErrorKind::kSolver, "a template vertex falls outside the parameter domain");
       location = nearest;
     }
+    last_face_ = hint_[cell] = location->face;
     const std::uint32_t* t = mesh_.face_begin(location->face);
-    const Vec3 n = (mesh_.points[t[1]] - mesh_.points[t[0]]).cross(mesh_.points[t[2]] - mesh_.points[t[0]]);
-    return {locator_->point(*location), n.normalized()};
+    const Vec3 &a = mesh_.points[t[0]], &b = mesh_.points[t[1]], &c = mesh_.points[t[2]];
+    const Eigen::Vector3d& w = location->barycentric;
+    return {w[0] * a + w[1] * b + w[2] * c, (b - a).cross(c - a).normalized()};
   }
   // 3D length of the lifted segment a -> b (sampled).
   double lifted_length(const Vec2& a, const Vec2& b, int samples = 16) const {
@@ -466,11 +584,59 @@ class Domain {
   }
 
  private:
+  static double signed_area(const Vec2& a, const Vec2& b, const Vec2& c) {
+    return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+  }
+
+  // The cell of p in a kHints x kHints grid over the domain: walks start from the last face
+  // located in p's cell (else the last one overall), so a jump (the next row of the template,
+  // the cylinder's wrap) does not cross the whole domain.
+  std::size_t hint_cell(const Vec2& p) const {
+    auto index = [](double t) {
+      return static_cast<std::size_t>(std::clamp(std::isfinite(t) ? t * kHints : 0.0, 0.0, kHints - 1.0));
+    };
+    return index(p.y() / height_) * kHints + index(p.x() / width_);
+  }
+
+  // The triangle holding p (barycentric coordinates >= -1e-10, as UvLocator::locate), found by
+  // walking from face f; nullopt when the walk leaves the domain, meets a degenerate triangle
+  // or takes more than walk_limit_ steps.
+  std::optional<UvLocation> walk(const Vec2& p, std::uint32_t f) const {
+    if (!p.allFinite()) return std::nullopt;
+    for (std::size_t step = 0; step < walk_limit_; ++step) {
+      const std::uint32_t* t = mesh_.face_begin(f);
+      const Vec2 &a = uv_[t[0]], &b = uv_[t[1]], &c = uv_[t[2]];
+      const double area = signed_area(a, b, c);
+      if (std::abs(area) < 1e-300) return std::nullopt;
+      const double l0 = signed_area(p, b, c) / area, l1 = signed_area(a, p, c) / area;
+      const Eigen::Vector3d bc(l0, l1, 1 - l0 - l1);
+      int k = 0;
+      for (int j = 1; j < 3; ++j)
+        if (bc[j] < bc[k]) k = j;
+      if (bc[k] >= -1e-10) {
+        Eigen::Vector3d clamped = bc.cwiseMax(0.0);
+        clamped /= clamped.sum();
+        return UvLocation{f, clamped};
+      }
+      // Across the edge opposite corner k, into the neighbour.
+      const auto next = edges_.face(t[(k + 2) % 3], t[(k + 1) % 3]);
+      if (!next) return std::nullopt;
+      f = *next;
+    }
+    return std::nullopt;
+  }
+
   IndexedMesh mesh_;
+  DirectedEdges edges_;
   double width_, height_;
   bool periodic_;
   std::vector<Vec2> uv_;
-  std::optional<UvLocator> locator_;
+  std::size_t walk_limit_ = 0;
+  static constexpr int kHints = 32;
+  static constexpr std::uint32_t kNoFace = std::numeric_limits<std::uint32_t>::max();
+  mutable std::uint32_t last_face_ = 0;
+  mutable std::vector<std::uint32_t> hint_;  // per cell: the last face located there, or kNoFace
+  mutable std::optional<UvLocator> locator_;
 };
 
 double mean_edge(const std::vector<OutputLoop>& loops) {
@@ -499,8 +665,9 @@ struct RectangleMap {
 RectangleMap map_to_rectangle(const SubmeshTask& task, const std::array<std::size_t, 4>& corner_out,
                               TemplateMapWeights weights) {
   RectangleMap map;
-  IndexedMesh mesh = task.surface;
-  const auto next = boundary_next(mesh);
+  EdgedMesh surface(task.surface);
+  IndexedMesh& mesh = surface.mesh;
+  const auto& next = surface.next;
   if (count_loops(next) != 1) fail(ErrorKind::kTopology, "the surface is not a disc");
   LoopArc arc = loop_arc(mesh, next, task.loops[0][0].from);
   map.out = output_loop(task, 0, arc, mesh);
@@ -509,7 +676,9 @@ RectangleMap map_to_rectangle(const SubmeshTask& task, const std::array<std::siz
   for (int k = 0; k < 4; ++k) c[k] = map.out.arc[corner_out[k]];
   c[4] = c[0] + length;
   std::array<std::uint32_t, 4> corner_vertex{};
+  const std::size_t unsplit = mesh.num_vertices();
   for (int k = 0; k < 4; ++k) corner_vertex[k] = boundary_vertex_at(mesh, arc, c[k]);
+  if (mesh.num_vertices() != unsplit) surface = EdgedMesh(std::move(mesh));  // a corner split an edge
   for (int k = 0; k < 4; ++k)
     for (int j = 0; j < k; ++j)
       if (corner_vertex[k] == corner_vertex[j]) fail(ErrorKind::kInvalidInput, "two corners fall on one input vertex");
@@ -529,7 +698,7 @@ RectangleMap map_to_rectangle(const SubmeshTask& task, const std::array<std::siz
   for (int k = 0; k < 4; ++k) boundary_uv[corner_vertex[k]] = corner_uv[k];
   for (std::size_t k = 0; k < map.out.size(); ++k) map.out_uv.push_back(side_uv(map.out.arc[k]));
   for (int k = 0; k < 4; ++k) map.out_uv[corner_out[k]] = corner_uv[k];
-  map.domain = std::make_unique<Domain>(std::move(mesh), boundary_uv, map.width, map.height, false, weights);
+  map.domain = std::make_unique<Domain>(std::move(surface), boundary_uv, map.width, map.height, false, weights);
   return map;
 }
 
@@ -555,16 +724,11 @@ CylinderMap map_to_periodic_rectangle(const SubmeshTask& task, TemplateMapWeight
     fail(ErrorKind::kInvalidInput, "both task loops lie on the same boundary loop");
 
   // The seam: a shortest interior edge path from loop 0 to loop 1 (Dijkstra, ties by vertex id).
-  std::vector<std::vector<std::pair<std::uint32_t, double>>> adjacent(n);
-  face_of.for_each([&](std::uint32_t a, std::uint32_t b, std::uint32_t) {  // interior edges once
-    if (a < b && face_of.face(b, a)) {
-      const double w = (mesh.points[a] - mesh.points[b]).norm();
-      adjacent[a].push_back({b, w});
-      adjacent[b].push_back({a, w});
-    }
-  });
+  // Interior edges of v: v -> w whose twin w -> v exists, by increasing w.
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
   std::vector<std::int64_t> prev(n, -1);
+  std::vector<char> on_loop1(n, 0);
+  for (auto v : probe1.seq) on_loop1[v] = 1;
   using Item = std::pair<double, std::uint32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   for (auto v : probe0.seq) {
@@ -576,11 +740,14 @@ CylinderMap map_to_periodic_rectangle(const SubmeshTask& task, TemplateMapWeight
     const auto [d, v] = queue.top();
     queue.pop();
     if (d > dist[v]) continue;
-    if (probe1.index.count(v)) {
+    if (on_loop1[v]) {
       end = v;
       break;
     }
-    for (const auto& [w, length] : adjacent[v]) {
+    for (std::uint32_t slot = face_of.row_begin(v); slot < face_of.row_end(v); ++slot) {
+      const std::uint32_t w = face_of.target(slot);
+      if (!face_of.slot(w, v)) continue;  // a boundary edge
+      const double length = (mesh.points[v] - mesh.points[w]).norm();
       if (d + length < dist[w]) {
         dist[w] = d + length;
         prev[w] = v;
@@ -600,9 +767,13 @@ CylinderMap map_to_periodic_rectangle(const SubmeshTask& task, TemplateMapWeight
     seam_edge[{seam[i], seam[i + 1]}] = true;
     seam_edge[{seam[i + 1], seam[i]}] = true;
   }
-  std::vector<std::vector<std::uint32_t>> faces_at(n);
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f)
-    for (int k = 0; k < 3; ++k) faces_at[mesh.face_begin(f)[k]].push_back(static_cast<std::uint32_t>(f));
+  // The faces at v: one per edge out of v (the face on its left), by increasing face id.
+  auto faces_at = [&](std::uint32_t v) {
+    std::vector<std::uint32_t> faces;
+    for (std::uint32_t slot = face_of.row_begin(v); slot < face_of.row_end(v); ++slot) faces.push_back(face_of.face_at(slot));
+    std::sort(faces.begin(), faces.end());
+    return faces;
+  };
   IndexedMesh cut = mesh;
   std::map<std::uint32_t, std::size_t> seam_index;
   for (std::size_t i = 0; i <= k_end; ++i) seam_index[seam[i]] = i;
@@ -611,12 +782,13 @@ CylinderMap map_to_periodic_rectangle(const SubmeshTask& task, TemplateMapWeight
     cut.points.push_back(mesh.points[v]);
     const std::uint32_t copy = static_cast<std::uint32_t>(n + i);
     // Fans of the faces around v, joined across non-seam interior edges at v.
+    const std::vector<std::uint32_t> fan = faces_at(v);
     std::map<std::uint32_t, std::uint32_t> parent;
-    for (auto f : faces_at[v]) parent[f] = f;
+    for (auto f : fan) parent[f] = f;
     std::function<std::uint32_t(std::uint32_t)> find = [&](std::uint32_t f) {
       return parent[f] == f ? f : parent[f] = find(parent[f]);
     };
-    for (auto f : faces_at[v]) {
+    for (auto f : fan) {
       const std::uint32_t* t = mesh.face_begin(f);
       for (int k = 0; k < 3; ++k) {
         if (t[k] != v) continue;
@@ -628,7 +800,7 @@ CylinderMap map_to_periodic_rectangle(const SubmeshTask& task, TemplateMapWeight
     std::vector<std::uint32_t> right;
     if (i > 0) right.push_back(face_of.face(seam[i], seam[i - 1]).value());
     if (i < k_end) right.push_back(face_of.face(seam[i + 1], seam[i]).value());
-    for (auto f : faces_at[v]) {
+    for (auto f : fan) {
       bool on_right = false;
       for (auto r : right) on_right = on_right || find(f) == find(r);
       if (!on_right) continue;
@@ -649,7 +821,8 @@ CylinderMap map_to_periodic_rectangle(const SubmeshTask& task, TemplateMapWeight
   const double w = map.width, h = map.height;
 
   // Boundary uv along the cut loop: loop 0 (v = 0), the seam at u = w, loop 1 (v = h), the seam at u = 0.
-  const auto cut_next = boundary_next(cut);
+  EdgedMesh cut_surface(std::move(cut));
+  const auto& cut_next = cut_surface.next;
   auto original = [&](std::uint32_t v) { return v < n ? v : seam[v - n]; };
   std::uint32_t start = seam[0];
   for (std::uint32_t candidate : {seam[0], static_cast<std::uint32_t>(n)}) {
@@ -658,7 +831,7 @@ CylinderMap map_to_periodic_rectangle(const SubmeshTask& task, TemplateMapWeight
         !seam_index.count(original(it->second)))
       start = candidate;
   }
-  std::vector<Vec2> boundary_uv(cut.num_vertices(), Vec2::Zero());
+  std::vector<Vec2> boundary_uv(cut_surface.mesh.num_vertices(), Vec2::Zero());
   int phase = 0;
   std::size_t visited = 0;
   std::uint32_t v = start;
@@ -700,7 +873,7 @@ CylinderMap map_to_periodic_rectangle(const SubmeshTask& task, TemplateMapWeight
   map.out[1] = output_loop(task, 1, arc1, mesh);
   for (double s : map.out[0].arc) map.out_u[0].push_back(w * wrap(s, l0) / l0);
   for (double s : map.out[1].arc) map.out_u[1].push_back(w * (1 - wrap(s, l1) / l1));
-  map.domain = std::make_unique<Domain>(std::move(cut), boundary_uv, w, h, true, weights);
+  map.domain = std::make_unique<Domain>(std::move(cut_surface), boundary_uv, w, h, true, weights);
   return map;
 }
 

@@ -20,13 +20,14 @@
 // Mapping: the template's domain is a rectangle of the submesh's proportions; the boundary is
 // mapped to it by arc length (corners to corners; a corner inside an input edge splits it), the
 // interior by a harmonic map with (symmetrised) mean-value weights, bijective since the domain is
-// convex (TemplateMapWeights; point location by UvLocator, core/param/harmonic_map.h). The
-// cylinder is first cut along a shortest interior edge path between its loops and mapped to a
-// periodic rectangle. The subdivided template is laid out in the domain by transfinite (Coons)
+// convex (TemplateMapWeights; core/param/harmonic_map.h). The cylinder is first cut along a
+// shortest interior edge path between its loops and mapped to a periodic rectangle. The subdivided template is laid out in the domain by transfinite (Coons)
 // interpolation of its boundary points, and each vertex is lifted to the surface through its
-// triangle and barycentric coordinates (so it lies on the input). Boundary vertices are exactly
-// the task's samples and midpoints (global ids), in loop order: 2 output edges per sample gap.
-// Cost: one sparse Cholesky solve over the submesh's input vertices, then O(output) work.
+// triangle (found by walking the parameterised triangles from the previous vertex's; UvLocator
+// as the fallback) and barycentric coordinates (so it lies on the input). Boundary vertices are
+// exactly the task's samples and midpoints (global ids), in loop order: 2 output edges per
+// sample gap. Cost: O(#input triangles) assembly and one sparse Cholesky solve over the
+// submesh's interior input vertices (solve_spd()), then O(output) work plus the walks.
 // A pure function of its inputs: deterministic, re-entrant, no global state.
 
 #include <cstdint>
