@@ -10,7 +10,8 @@
 //   dcquad hexmesh IN OUT.msh [--size H] [--threads T] [--report R.json] (client/hexmesh_command.h)
 //   dcquad remesh IN OUT --html R.html; dcquad view OUT [--ref IN] [--report R.json] --html R.html
 //   dcquad --version
-//   remote mode (client/remote/cli_commands.h): dcquad remesh IN OUT --server ADDR [...],
+//   remote mode (client/remote/cli_commands.h): dcquad remesh IN OUT --server ADDR [...]
+//                 [--reuse PREVIOUS_REPORT.json | --reuse-job ID],
 //   dcquad jobs, dcquad attach ID [OUT], dcquad cancel ID
 // Exit codes: 0 success, 1 usage error, 2 invalid input, 3 topology refused, 4 resource limit,
 // 5 internal or solver failure, 6 cancelled, 7 I/O error, 8 server unreachable or auth refused.
@@ -321,14 +322,16 @@ int run_cli(int argc, char** argv) {
                    "run them locally\n";
       return 1;
     }
-    if (*remesh && cache_flags.reuse_report && remesh->get_option("--server")->count() > 0) {
-      std::cerr << "dcquad: --reuse reads a local report; a server job reuses another job through "
-                   "JobSpec.reuse_job_id, which the remote client does not send yet\n";
+    if (*remesh && remesh->get_option("--server")->count() > 0 &&
+        (cache_flags.cache_dir || cache_flags.no_cache || remesh->get_option("--cache-size-mb")->count() > 0)) {
+      std::cerr << "dcquad: --cache-dir, --no-cache and --cache-size-mb are local; the server keeps its own "
+                   "result cache (dcquad-server --cache-dir, --cache-size-mb)\n";
       return 1;
     }
     options.target_quads = target_quads;
     options.threads = threads;
-    if (const auto code = remote_commands.run(in, out, options, report_path, quiet)) return *code;
+    if (const auto code = remote_commands.run(in, out, options, report_path, quiet, cache_flags.reuse_report))
+      return *code;
 #endif
     if (*remesh) {
       options.target_quads = target_quads;

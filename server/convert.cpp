@@ -1,6 +1,7 @@
 #include "server/convert.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -116,6 +117,78 @@ IndexedMesh decode_mesh(const v1::MeshHeader& header, const std::string& payload
   mesh.face_offsets.resize(nf + 1);
   for (std::uint64_t f = 0; f <= nf; ++f) mesh.face_offsets[f] = static_cast<std::uint32_t>(f * deg);
   return mesh;
+}
+
+namespace {
+
+// A 128-bit identity or digest as the core writes it: 32 lower-case hex digits.
+bool is_identity(const std::string& s) {
+  return s.size() == 32 &&
+         std::all_of(s.begin(), s.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
+}
+
+std::string checked_identity(const std::string& s, const std::string& field) {
+  if (!is_identity(s))
+    throw invalid(field + " must be 32 lower-case hex digits, got " + std::to_string(s.size()) + " characters");
+  return s;
+}
+
+}  // namespace
+
+PreviousRun to_core_previous_run(const v1::PreviousRun& in) {
+  PreviousRun out;
+  if (!(in.edge_length() > 0) || !std::isfinite(in.edge_length()))
+    throw invalid("reuse_run.edge_length must be positive and finite");
+  if (!(in.diagonal() >= 0) || !std::isfinite(in.diagonal())) throw invalid("reuse_run.diagonal must be >= 0 and finite");
+  out.edge_length = in.edge_length();
+  out.target_quads = static_cast<std::size_t>(in.target_quads());
+  out.diagonal = in.diagonal();
+  out.submeshes.reserve(static_cast<std::size_t>(in.submeshes_size()));
+  for (int i = 0; i < in.submeshes_size(); ++i) {
+    const v1::PreviousRun::Submesh& s = in.submeshes(i);
+    const std::string field = "reuse_run.submeshes[" + std::to_string(i) + "]";
+    PreviousSubmesh p;
+    p.hash = checked_identity(s.hash(), field + ".hash");
+    p.geometry_hash = checked_identity(s.geometry_hash(), field + ".geometry_hash");
+    if (s.has_result()) p.result = checked_identity(s.result(), field + ".result");
+    out.submeshes.push_back(std::move(p));
+  }
+  out.curves.reserve(static_cast<std::size_t>(in.curves_size()));
+  for (int i = 0; i < in.curves_size(); ++i) {
+    const v1::PreviousRun::Curve& c = in.curves(i);
+    const std::string field = "reuse_run.curves[" + std::to_string(i) + "]";
+    if (c.kappa() < 0 || c.kappa() > (1 << 24)) throw invalid(field + ".kappa must be in [0, 2^24]");
+    out.curves.push_back({checked_identity(c.identity(), field + ".identity"), c.kappa()});
+  }
+  auto distance = [](bool has, double value, const char* field) -> std::optional<double> {
+    if (!has) return std::nullopt;
+    if (!(value >= 0) || !std::isfinite(value)) throw invalid(std::string(field) + " must be >= 0 and finite");
+    return value;
+  };
+  out.hausdorff = distance(in.has_hausdorff(), in.hausdorff(), "reuse_run.hausdorff");
+  out.mean_distance = distance(in.has_mean_distance(), in.mean_distance(), "reuse_run.mean_distance");
+  return out;
+}
+
+v1::PreviousRun to_wire_previous_run(const PreviousRun& in) {
+  v1::PreviousRun out;
+  out.set_edge_length(in.edge_length);
+  out.set_target_quads(in.target_quads);
+  out.set_diagonal(in.diagonal);
+  for (const PreviousSubmesh& s : in.submeshes) {
+    v1::PreviousRun::Submesh* p = out.add_submeshes();
+    p->set_hash(s.hash);
+    p->set_geometry_hash(s.geometry_hash);
+    if (s.result) p->set_result(*s.result);
+  }
+  for (const PreviousCurve& c : in.curves) {
+    v1::PreviousRun::Curve* p = out.add_curves();
+    p->set_identity(c.identity);
+    p->set_kappa(c.kappa);
+  }
+  if (in.hausdorff) out.set_hausdorff(*in.hausdorff);
+  if (in.mean_distance) out.set_mean_distance(*in.mean_distance);
+  return out;
 }
 
 v1::Stage stage_from_label(const std::string& label) {

@@ -10,6 +10,7 @@
 #include "core/mesh/indexed_mesh.h"
 #include "core/mesh/io.h"
 #include "core/pipeline/remesh.h"
+#include "core/pipeline/reuse.h"
 #include "proto/dcquad/v1/remesh.pb.h"
 
 namespace dcquad::server {
@@ -28,6 +29,12 @@ std::string file_extension(v1::MeshFormat format);
 // Decodes an uploaded payload. PACKED: checks the header's counts against the payload size.
 // File formats: read_mesh() on the bytes. Does not repair (the caller runs repair_mesh).
 IndexedMesh decode_mesh(const v1::MeshHeader& header, const std::string& payload, const std::string& name);
+
+// Incremental re-meshing (JobSpec.reuse_run). to_core_previous_run checks what a client may send:
+// every identity and digest 32 lower-case hex digits, edge_length > 0 and finite, diagonal >= 0,
+// kappa in [0, 2^24], distances finite and >= 0; \throw Error(kInvalidInput) naming the field.
+PreviousRun to_core_previous_run(const v1::PreviousRun& run);
+v1::PreviousRun to_wire_previous_run(const PreviousRun& run);
 
 // The wire stage of a progress label of RunContext::report ("segment", "quadrangulate", ...).
 v1::Stage stage_from_label(const std::string& label);

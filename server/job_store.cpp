@@ -155,6 +155,7 @@ struct JobStore::Impl {
   std::size_t reserved = 0;  // slots held by uploads
   std::size_t running = 0;
   std::uint64_t seq = 0;
+  std::uint64_t submeshes_reused = 0, submeshes_remeshed = 0;  // jobs that asked for reuse
   bool accepting = true;
   bool stopping = false;                 // workers take no new jobs
   std::atomic<bool> hard_stop{false};    // running jobs are cancelled
@@ -204,6 +205,39 @@ struct JobStore::Impl {
     }
   }
 
+  // --- reuse_job_id (takes the lock; parses outside it) ---
+  ReuseBasis reuse_basis(const std::string& id) const {
+    ReuseBasis basis;
+    const std::string shown = "'" + id.substr(0, 64) + (id.size() > 64 ? "...'" : "'");
+    std::string report;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      const auto it = jobs.find(id);
+      if (it == jobs.end()) {
+        basis.lookup = ReuseLookup::kUnknownJob;
+        basis.message = "reuse_job_id: no job " + shown +
+                        " on this server (never submitted here, or expired after the retention time); "
+                        "send the previous job's report instead (reuse_run: dcquad remesh --server ... --reuse R.json)";
+        return basis;
+      }
+      basis.stage = it->second->info.stage();
+      report = it->second->outcome.report_json;
+    }
+    if (basis.stage != v1::STAGE_DONE || report.empty()) {
+      basis.lookup = ReuseLookup::kNotDone;
+      basis.message = "reuse_job_id: job " + shown + " is " + v1::Stage_Name(basis.stage) + ", not STAGE_DONE";
+      return basis;
+    }
+    try {
+      basis.run = to_wire_previous_run(previous_run_from_json(nlohmann::json::parse(report)));
+      basis.lookup = ReuseLookup::kFound;
+    } catch (const std::exception& e) {  // Error(kInvalidInput) or a JSON parse error
+      basis.lookup = ReuseLookup::kNoIdentities;
+      basis.message = "reuse_job_id: job " + shown + " cannot be reused: " + e.what();
+    }
+    return basis;
+  }
+
   // --- running a job (no lock held) ---
   void run(const std::shared_ptr<Job>& job) {
     if (job->cancel_requested) {
@@ -251,25 +285,15 @@ struct JobStore::Impl {
     try {
       RemeshOptions ro = to_core_options(job->spec.options(), options.threads_per_job);
       ro.cache = cache;
-      if (!job->spec.reuse_job_id().empty()) {
-        // The previous job's report (checked DONE at Submit; it may have expired since).
-        std::string previous_report;
-        {
-          std::lock_guard<std::mutex> lock(mutex);
-          const auto it = jobs.find(job->spec.reuse_job_id());
-          if (it != jobs.end() && it->second->outcome.stage == v1::STAGE_DONE)
-            previous_report = it->second->outcome.report_json;
-        }
-        if (previous_report.empty()) {
-          spdlog::warn("event=reuse_unavailable job={} reuse_job_id={}", job->id, job->spec.reuse_job_id());
-        } else {
-          try {
-            ro.reuse = previous_run_from_json(nlohmann::json::parse(previous_report));
-          } catch (const std::exception& e) {
-            spdlog::warn("event=reuse_unavailable job={} reuse_job_id={} error=\"{}\"", job->id,
-                         job->spec.reuse_job_id(), e.what());
-          }
-        }
+      if (job->spec.has_reuse_run()) {  // checked at Submit (a spool file could still be damaged)
+        ro.reuse = to_core_previous_run(job->spec.reuse_run());
+      } else if (!job->spec.reuse_job_id().empty()) {
+        // A spec spooled before submit() stored reuse_run: resolve the id now, if it still exists.
+        ReuseBasis basis = reuse_basis(job->spec.reuse_job_id());
+        if (basis.lookup == ReuseLookup::kFound)
+          ro.reuse = to_core_previous_run(basis.run);
+        else
+          spdlog::warn("event=reuse_unavailable job={} error=\"{}\"", job->id, basis.message);
       }
       if (options.executor_for_job) {  // coordinator: tasks go to the workers
         ro.submesh_executor = options.executor_for_job(job->id, ro.seed, context);
@@ -300,6 +324,10 @@ struct JobStore::Impl {
         job->outcome.result_sha256 = digest;
         job->outcome.result_bytes = bytes.size();
         job->outcome.report_json = report;
+        if (result.report.reuse.requested) {
+          submeshes_reused += result.report.reuse.reused;
+          submeshes_remeshed += result.report.reuse.remeshed;
+        }
         const auto n = static_cast<std::uint32_t>(result.report.submeshes.size());
         for (const auto& s : result.report.submeshes) {
           if (!s.fallback) continue;
@@ -314,8 +342,9 @@ struct JobStore::Impl {
         }
       }
       finish(*job, v1::STAGE_DONE, std::nullopt, "", "", true);
-      spdlog::info("event=job_done job={} ms={:.0f} quads={}", job->id,
-                   std::chrono::duration<double, std::milli>(Clock::now() - start).count(), result.mesh.num_faces());
+      spdlog::info("event=job_done job={} ms={:.0f} quads={} reuse={} reused={} remeshed={}", job->id,
+                   std::chrono::duration<double, std::milli>(Clock::now() - start).count(), result.mesh.num_faces(),
+                   result.report.reuse.requested, result.report.reuse.reused, result.report.reuse.remeshed);
     } catch (const Error& e) {
       if (e.kind() == ErrorKind::kCancelled) {
         if (deadline_hit) {
@@ -422,6 +451,10 @@ struct JobStore::Impl {
     std::vector<std::shared_ptr<Job>> requeue;
     for (const auto& entry : fs::directory_iterator(options.spool_dir)) {
       if (!entry.is_directory() || entry.path().filename() == kCacheDir) continue;
+      if (cache) {  // a cache directory placed inside the spool is not a job either
+        std::error_code same_ec;
+        if (fs::equivalent(entry.path(), cache->directory(), same_ec)) continue;
+      }
       auto job = std::make_shared<Job>();
       job->id = entry.path().filename().string();
       job->dir = entry.path();
@@ -516,8 +549,10 @@ JobStore::JobStore(JobStoreOptions options) : impl_(std::make_unique<Impl>()) {
   if (ec) throw Error(ErrorKind::kIo, "cannot create spool directory " + impl_->options.spool_dir.string());
   if (impl_->options.result_cache) {
     try {
-      impl_->cache = std::make_shared<ResultCache>(
-          ResultCacheOptions{impl_->options.spool_dir / kCacheDir, impl_->options.result_cache_bytes});
+      const fs::path dir = impl_->options.result_cache_dir.empty() ? impl_->options.spool_dir / kCacheDir
+                                                                   : impl_->options.result_cache_dir;
+      impl_->cache = std::make_shared<ResultCache>(ResultCacheOptions{dir, impl_->options.result_cache_bytes});
+      spdlog::info("event=result_cache dir={} max_bytes={}", dir.string(), impl_->options.result_cache_bytes);
     } catch (const Error& e) {
       spdlog::warn("event=result_cache_off error=\"{}\"", e.what());
     }
@@ -551,18 +586,15 @@ std::string JobStore::load_summary() const {
 }
 
 std::string JobStore::submit(Slot slot, const v1::JobSpec& spec, const std::string& payload, IndexedMesh input) {
-  if (!spec.reuse_job_id().empty()) {
-    std::lock_guard<std::mutex> lock(impl_->mutex);
-    const auto it = impl_->jobs.find(spec.reuse_job_id());
-    if (it == impl_->jobs.end())
-      throw Error(ErrorKind::kInvalidInput, "reuse_job_id: no job '" + spec.reuse_job_id().substr(0, 64) + "' on this server");
-    if (it->second->outcome.stage != v1::STAGE_DONE || it->second->outcome.report_json.empty())
-      throw Error(ErrorKind::kInvalidInput, "reuse_job_id: job '" + spec.reuse_job_id() + "' is not DONE");
-  }
   auto job = std::make_shared<Job>();
+  job->spec = spec;
+  if (!spec.reuse_job_id().empty() && !spec.has_reuse_run()) {  // stored by value (see the header)
+    ReuseBasis basis = impl_->reuse_basis(spec.reuse_job_id());
+    if (basis.lookup != ReuseLookup::kFound) throw Error(ErrorKind::kInvalidInput, basis.message);
+    *job->spec.mutable_reuse_run() = std::move(basis.run);
+  }
   job->id = new_job_id();
   job->dir = impl_->options.spool_dir / job->id;
-  job->spec = spec;
   job->input = std::make_shared<IndexedMesh>(std::move(input));
   if (spec.has_timeout_seconds() && spec.timeout_seconds() > 0)
     job->deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
@@ -577,7 +609,7 @@ std::string JobStore::submit(Slot slot, const v1::JobSpec& spec, const std::stri
   if (ec) throw Error(ErrorKind::kIo, "cannot create " + job->dir.string());
   try {
     write_atomically(job->dir / ("input." + file_extension(spec.mesh().format())), payload);
-    write_atomically(job->dir / "spec.pb", spec.SerializeAsString());
+    write_atomically(job->dir / "spec.pb", job->spec.SerializeAsString());
     write_atomically(job->dir / "info.pb", job->info.SerializeAsString());  // accepted from here on
   } catch (...) {
     fs::remove_all(job->dir, ec);
@@ -593,6 +625,19 @@ std::string JobStore::submit(Slot slot, const v1::JobSpec& spec, const std::stri
   impl_->queue.push_back(job);
   impl_->changed.notify_all();
   return job->id;
+}
+
+ReuseBasis JobStore::reuse_basis(const std::string& id) const { return impl_->reuse_basis(id); }
+
+fs::path JobStore::result_cache_dir() const { return impl_->cache ? impl_->cache->directory() : fs::path(); }
+
+JobStore::ReuseStats JobStore::reuse_stats() const {
+  ReuseStats stats;
+  if (impl_->cache) stats.cache = impl_->cache->stats();
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  stats.submeshes_reused = impl_->submeshes_reused;
+  stats.submeshes_remeshed = impl_->submeshes_remeshed;
+  return stats;
 }
 
 std::optional<EventBatch> JobStore::wait_events(const std::string& id, std::uint64_t after_seq,

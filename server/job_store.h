@@ -16,8 +16,18 @@
 //                              stop cleanly; a job the server died during 3 times is failed at
 //                              the next start ("not retried")
 //   <spool>/result-cache/      the result cache of incremental re-meshing, shared by all jobs
-//                              (core/pipeline/result_cache.h); a job with JobSpec.reuse_job_id
-//                              reuses that DONE job's unchanged submeshes
+//                              (core/pipeline/result_cache.h), unless result_cache_dir puts it
+//                              elsewhere; a job with JobSpec.reuse_job_id reuses that DONE job's
+//                              unchanged submeshes, one with JobSpec.reuse_run those of a run the
+//                              client names by value (its report, e.g. from before a restart)
+// Incremental re-meshing: a job's spec.pb holds its reuse basis by value (submit() resolves
+// reuse_job_id into reuse_run), so a re-queued job still reuses after a restart, and after the
+// previous job expired. Two jobs may write the same cache entry at once: every write goes to a
+// unique temporary file renamed into place, so readers see one whole entry; equal inputs and
+// options give equal entries (remesh() is deterministic), so neither job's report is invalidated.
+// The same submesh in two different parts may get different entries under one key (smoothing
+// reaches across its curves): the later write wins and reusing the other job re-meshes that
+// submesh ("cache entry is not the previous run's") — slower, never wrong.
 // At start-up the store reloads the spool: terminal jobs are served again (within the retention
 // time), accepted jobs that had not ended (queued, or running when the server stopped) are queued
 // again; a job whose files cannot be read or resumed is kept as FAILED with the reason. So an
@@ -40,6 +50,7 @@
 #include "core/error.h"
 #include "core/mesh/indexed_mesh.h"
 #include "core/pipeline/remesh.h"
+#include "core/pipeline/result_cache.h"
 #include "core/run_context.h"
 #include "proto/dcquad/v1/remesh.pb.h"
 
@@ -60,10 +71,28 @@ struct JobStoreOptions {
   // With executor_for_job: a job runs at least this many threads, so that this many tasks are
   // in flight at once (the extra threads wait on the network, not on the CPU).
   unsigned tasks_in_flight_per_job = 8;
-  // Incremental re-meshing: every job's submesh results go to <spool>/result-cache (bounded by
-  // result_cache_bytes, least recently used first out); false: no cache, reuse_job_id reuses nothing.
+  // Incremental re-meshing: every job's submesh results go to the result cache (bounded by
+  // result_cache_bytes, least recently used first out, trimmed after every job); false: no cache,
+  // reuse_job_id and reuse_run reuse nothing.
   bool result_cache = true;
   std::uint64_t result_cache_bytes = std::uint64_t{1} << 30;
+  // The cache directory (created if missing); empty: <spool_dir>/result-cache. Several servers
+  // (or a restarted one on another spool) may share it.
+  std::filesystem::path result_cache_dir;
+};
+
+// What reuse_job_id names, for Submit (JobStore::reuse_basis).
+enum class ReuseLookup {
+  kFound,          // a DONE job whose report has submesh identities: `run` is set
+  kUnknownJob,     // no such job (never submitted here, or expired after the retention time)
+  kNotDone,        // the job is queued, running, FAILED or CANCELLED (`stage`)
+  kNoIdentities,   // DONE, but its report has no submesh identities (written before issue 13)
+};
+struct ReuseBasis {
+  ReuseLookup lookup = ReuseLookup::kUnknownJob;
+  v1::PreviousRun run;                   // kFound
+  v1::Stage stage = v1::STAGE_UNSPECIFIED;  // the job's stage, when it exists
+  std::string message;                   // names the job id and the reason, for a refusal
 };
 
 // New events of a job since a sequence number (see JobStore::wait_events).
@@ -110,10 +139,24 @@ class JobStore {
   bool accepting() const;
   std::string load_summary() const;  // "N queued (M max), K running" for messages
 
-  // Accepts a checked upload: writes the spool files, queues the job and returns its id.
+  // Accepts a checked upload: writes the spool files, queues the job and returns its id. A
+  // reuse_job_id without reuse_run is resolved here (reuse_basis()) and stored as reuse_run.
   // \throw Error(kIo) if the spool cannot be written (the job is then not accepted);
-  //        Error(kInvalidInput) if spec.reuse_job_id names no job, or one that is not DONE.
+  //        Error(kInvalidInput) if spec.reuse_job_id is not kFound (the service checks it first,
+  //        to answer NOT_FOUND / FAILED_PRECONDITION before the upload is read).
   std::string submit(Slot slot, const v1::JobSpec& spec, const std::string& payload, IndexedMesh input);
+
+  // The previous run a job with reuse_job_id `id` would reuse (a copy, taken under the lock).
+  ReuseBasis reuse_basis(const std::string& id) const;
+  // The shared result cache's directory; empty when the cache is off.
+  std::filesystem::path result_cache_dir() const;
+  // Incremental re-meshing since the store started (server/metrics.h renders it).
+  struct ReuseStats {
+    std::optional<ResultCacheStats> cache;  // the shared cache's counters; unset: no cache
+    std::uint64_t submeshes_reused = 0;     // over the DONE jobs that asked for reuse
+    std::uint64_t submeshes_remeshed = 0;
+  };
+  ReuseStats reuse_stats() const;
 
   // Events after `after_seq` (0: all), waiting up to `timeout` for at least one.
   // std::nullopt for an unknown job.

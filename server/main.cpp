@@ -2,7 +2,11 @@
 //   dcquad-server [--listen 127.0.0.1:50051] [--spool DIR] [--max-concurrent N] [--max-queued N]
 //                 [--threads-per-job T] [--max-input-mb M] [--retention S] [--shutdown-grace S]
 //                 [--tls-cert F --tls-key F [--tls-client-ca F]] [--token-file F] [--log-level L]
+//                 [--cache-dir DIR] [--cache-size-mb M] [--no-cache]
 //   dcquad-server --version
+// Incremental re-meshing (issue 13): one result cache shared by all jobs, <spool>/result-cache
+// unless --cache-dir says otherwise (keep it across restarts and spools to keep reusing),
+// bounded by --cache-size-mb (least recently used entries go first).
 // Roles (issue 10; deploy/README.md):
 //   --role standalone    the default: jobs run in this process
 //   --role coordinator   --workers dns:///dcquad-workers:50051 | ip:port,ip:port  [--task-deadline-ms MS]
@@ -84,6 +88,15 @@ int run(int argc, char** argv) {
   app.add_option("--token-file", token_file, "file holding the bearer token clients must send")
       ->check(CLI::ExistingFile);
   app.add_option("--log-level", log_level, "debug, info, warn or error")->capture_default_str();
+  std::string cache_dir;
+  double cache_size_mb = 1024;
+  bool no_cache = false;
+  auto* cache_dir_option = app.add_option(
+      "--cache-dir", cache_dir, "result cache of incremental re-meshing, shared by all jobs (default: <spool>/result-cache)");
+  app.add_option("--cache-size-mb", cache_size_mb, "the result cache's size bound, MiB")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_flag("--no-cache", no_cache, "no result cache: reuse_job_id and reuse_run reuse nothing")
+      ->excludes(cache_dir_option);
   std::string role = "standalone";
   app.add_option("--role", role, "standalone, coordinator or worker")
       ->check(CLI::IsMember({"standalone", "coordinator", "worker"}))->capture_default_str();
@@ -163,6 +176,9 @@ int run(int argc, char** argv) {
         spool.empty() ? std::filesystem::temp_directory_path() / "dcquad-spool" : std::filesystem::path(spool);
     config.store.threads_per_job = threads_per_job.value_or(std::max(1u, hw / config.store.max_concurrent));
     config.store.retention = std::chrono::seconds(static_cast<long long>(retention_s));
+    config.store.result_cache = !no_cache;
+    config.store.result_cache_dir = cache_dir;
+    config.store.result_cache_bytes = static_cast<std::uint64_t>(cache_size_mb * 1024 * 1024);
     config.service.max_input_bytes = static_cast<std::size_t>(max_input_mb * 1024 * 1024);
     if (tls_cert) config.tls_cert_pem = read_text(*tls_cert);
     if (tls_key) config.tls_key_pem = read_text(*tls_key);

@@ -14,6 +14,10 @@
 //   dcquad_worker_tasks_running / _waiting  gauges (worker): tasks running, tasks queued for a slot
 //   dcquad_task_latency_seconds             histogram: coordinator, per successful remote attempt;
 //                                           worker, per task run
+//   dcquad_result_cache_events_total{event} counter: the shared result cache's "hit", "miss",
+//                                           "damaged" reads, "write"s and "evicted" entries
+//   dcquad_submeshes_reuse_total{outcome}   counter: submeshes of DONE jobs that asked for reuse,
+//                                           "reused" or "remeshed"
 // Thread-safety: every member function may be called from any thread.
 
 #include <functional>

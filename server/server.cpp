@@ -43,6 +43,19 @@ void collect_jobs(const JobStore& store, Metrics& metrics) {
   metrics.set("dcquad_job_queue_depth", "", count["queued"]);
 }
 
+// Incremental re-meshing: the shared result cache's counters and the submeshes reused, at every scrape.
+void collect_reuse(const JobStore& store, Metrics& metrics) {
+  const JobStore::ReuseStats stats = store.reuse_stats();
+  metrics.set("dcquad_submeshes_reuse_total", "outcome=\"reused\"", static_cast<double>(stats.submeshes_reused));
+  metrics.set("dcquad_submeshes_reuse_total", "outcome=\"remeshed\"", static_cast<double>(stats.submeshes_remeshed));
+  if (!stats.cache) return;
+  const ResultCacheStats& c = *stats.cache;
+  const std::pair<const char*, std::size_t> events[] = {
+      {"hit", c.hits}, {"miss", c.misses}, {"damaged", c.damaged}, {"write", c.writes}, {"evicted", c.evicted}};
+  for (const auto& [event, n] : events)
+    metrics.set("dcquad_result_cache_events_total", std::string("event=\"") + event + "\"", static_cast<double>(n));
+}
+
 }  // namespace
 
 struct RunningServer::Impl {
@@ -89,6 +102,11 @@ std::unique_ptr<RunningServer> RunningServer::start(const ServerConfig& config) 
     impl.metrics.describe("dcquad_job_queue_depth", Metrics::Type::kGauge, "jobs accepted and waiting to run");
     JobStore* store = impl.store.get();
     impl.metrics.add_collector([store](Metrics& m) { collect_jobs(*store, m); });
+    impl.metrics.describe("dcquad_result_cache_events_total", Metrics::Type::kCounter,
+                          "result cache reads (hit, miss, damaged), writes and evictions");
+    impl.metrics.describe("dcquad_submeshes_reuse_total", Metrics::Type::kCounter,
+                          "submeshes of jobs that asked for reuse, reused or re-meshed");
+    impl.metrics.add_collector([store](Metrics& m) { collect_reuse(*store, m); });
   } else {
     TaskServiceOptions task_options = config.task;
     if (!task_options.token) task_options.token = config.service.token;

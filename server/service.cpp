@@ -32,9 +32,18 @@ grpc::Status RemesherService::Submit(grpc::ServerContext* context, grpc::ServerR
   v1::UploadRequest message;
   if (!reader->Read(&message) || !message.has_spec())
     return {grpc::StatusCode::INVALID_ARGUMENT, "upload must start with a JobSpec"};
-  const v1::JobSpec spec = message.spec();
+  v1::JobSpec spec = message.spec();
   const v1::MeshHeader& header = spec.mesh();
   if (grpc::Status s = check_upload_spec(spec, options_.max_input_bytes); !s.ok()) return s;
+  if (!spec.reuse_job_id().empty()) {  // before the upload is read: resolved once, stored by value
+    ReuseBasis basis = store_.reuse_basis(spec.reuse_job_id());
+    switch (basis.lookup) {
+      case ReuseLookup::kFound: *spec.mutable_reuse_run() = std::move(basis.run); break;
+      case ReuseLookup::kUnknownJob: return {grpc::StatusCode::NOT_FOUND, basis.message};
+      case ReuseLookup::kNotDone:
+      case ReuseLookup::kNoIdentities: return {grpc::StatusCode::FAILED_PRECONDITION, basis.message};
+    }
+  }
   std::optional<JobStore::Slot> slot = store_.reserve();
   if (!slot) {
     if (!store_.accepting()) return {grpc::StatusCode::UNAVAILABLE, "server is shutting down"};

@@ -13,6 +13,11 @@ grpc::Status check_upload_spec(const v1::JobSpec& spec, std::size_t max_input_by
   try {
     (void)to_core_format(header.format());
     (void)to_core_options(spec.options(), 1);
+    if (spec.has_reuse_run()) {
+      if (!spec.reuse_job_id().empty())
+        return {grpc::StatusCode::INVALID_ARGUMENT, "reuse_job_id and reuse_run are exclusive; send one"};
+      (void)to_core_previous_run(spec.reuse_run());
+    }
   } catch (const Error& e) {
     return to_status(e.kind(), e.what());
   }

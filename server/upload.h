@@ -20,7 +20,8 @@
 namespace dcquad::server {
 
 // The checks of a JobSpec before any byte is read: format and options in range, byte_size at
-// most `max_input_bytes`, a 32-byte sha256.
+// most `max_input_bytes`, a 32-byte sha256, a well-formed reuse_run and not both reuse_run and
+// reuse_job_id (whether that job exists is the store's business: RemesherService::Submit).
 grpc::Status check_upload_spec(const v1::JobSpec& spec, std::size_t max_input_bytes);
 
 class UploadAssembler {

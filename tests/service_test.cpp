@@ -1,6 +1,7 @@
 // dcquad-server over loopback (127.0.0.1, port 0): byte identity with the local pipeline, chunked
 // large uploads, bad inputs and their status codes, admission, cancel and deadlines, re-attach
-// (also across a restart on the same spool), bearer tokens and TLS.
+// (also across a restart on the same spool), bearer tokens and TLS; incremental re-meshing
+// (reuse_job_id, reuse_run, the shared result cache, its size cap, restarts, the CLI's --reuse).
 
 #include <chrono>
 #include <cmath>
@@ -12,13 +13,17 @@
 #include <sstream>
 #include <thread>
 
+#include <sys/wait.h>
+
 #include <grpcpp/grpcpp.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include "client/remote/remote_client.h"
 #include "core/mesh/io.h"
 #include "core/pipeline/remesh.h"
+#include "core/pipeline/reuse.h"
 #include "proto/dcquad/v1/remesh.grpc.pb.h"
 #include "server/server.h"
 #include "tests/test_util.h"
@@ -432,6 +437,315 @@ TEST_F(ServiceTest, TlsWithATestCertificate) {
   plain.deadline = testing::scaled_time(std::chrono::seconds(3));
   RemoteClient insecure(plain);
   EXPECT_THROW(insecure.list(), RemoteError);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+}
+
+// ---- incremental re-meshing through the service (issue 13) ------------------------------------
+
+// A job run to its end and fetched.
+struct FinishedJob {
+  std::string id;
+  remote::JobResult result;
+  nlohmann::json report;
+};
+
+FinishedJob run_to_done(RemoteClient& client, const remote::JobRequest& request) {
+  FinishedJob job;
+  job.id = client.submit(request);
+  const remote::JobEvent last = client.watch(job.id);
+  EXPECT_EQ(last.stage, "done") << last.error_kind << ": " << last.error_message;
+  if (last.stage != "done") return job;
+  job.result = client.fetch(job.id);
+  job.report = nlohmann::json::parse(job.result.report_json);
+  return job;
+}
+
+// Every submesh of `report` was reused ("hash match"), none re-meshed.
+void expect_all_reused(const nlohmann::json& report) {
+  ASSERT_TRUE(report.contains("reuse"));
+  EXPECT_TRUE(report["reuse"]["requested"].get<bool>());
+  ASSERT_FALSE(report["submeshes"].empty());
+  EXPECT_EQ(report["reuse"]["reused"].get<std::size_t>(), report["submeshes"].size());
+  EXPECT_EQ(report["reuse"]["remeshed"].get<std::size_t>(), 0u);
+  for (const auto& s : report["submeshes"])
+    EXPECT_TRUE(s["reused"].get<bool>()) << "submesh " << s["id"] << ": " << s["reuse_reason"];
+}
+
+// The cache entries (and leftover temporary files) in a result cache directory.
+std::pair<std::size_t, std::size_t> cache_files(const fs::path& dir) {
+  std::size_t entries = 0, temporaries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.find(".tmp.") != std::string::npos) ++temporaries;
+    else if (e.path().extension() == ".entry") ++entries;
+  }
+  return {entries, temporaries};
+}
+
+remote::JobRequest cube_job(int n = 6) {
+  remote::JobRequest r = packed_job(testing::make_cube(n, true));
+  r.options.target_quads = 800;
+  r.name = "cube";
+  return r;
+}
+
+TEST_F(ServiceTest, ReuseJobIdOfTheSameInputReusesEverySubmeshAndGivesTheSameBytes) {
+  start();
+  remote::JobRequest request = file_job("fandisk.off");
+  request.options.target_quads = 3000;
+  const FinishedJob first = run_to_done(*client_, request);
+  ASSERT_FALSE(first.result.mesh.empty());
+  EXPECT_EQ(first.report["reuse"]["cached"].get<std::size_t>(), first.report["submeshes"].size());
+  request.reuse_job_id = first.id;
+  const FinishedJob second = run_to_done(*client_, request);
+  expect_all_reused(second.report);
+  ASSERT_EQ(second.report["submeshes"].size(), first.report["submeshes"].size());
+  for (std::size_t i = 0; i < first.report["submeshes"].size(); ++i)
+    EXPECT_EQ(second.report["submeshes"][i]["hash"], first.report["submeshes"][i]["hash"]) << "submesh " << i;
+  EXPECT_EQ(second.result.mesh.size(), first.result.mesh.size());
+  EXPECT_TRUE(second.result.mesh == first.result.mesh) << "a fully reused job's output differs from the first";
+  // The operator sees it (Prometheus text; the collectors run at render()).
+  server::Metrics& metrics = server_->metrics();
+  const std::string text = metrics.render();
+  const double n = static_cast<double>(first.report["submeshes"].size());
+  EXPECT_EQ(metrics.value("dcquad_submeshes_reuse_total", "outcome=\"reused\""), n) << text;
+  EXPECT_EQ(metrics.value("dcquad_submeshes_reuse_total", "outcome=\"remeshed\""), 0.0) << text;
+  EXPECT_GE(metrics.value("dcquad_result_cache_events_total", "event=\"hit\""), n) << text;
+  EXPECT_GE(metrics.value("dcquad_result_cache_events_total", "event=\"write\""), n) << text;
+  // The job's spool keeps what it reused by value (so a restart or the first job's expiry does
+  // not lose it).
+  v1::JobSpec stored;
+  ASSERT_TRUE(stored.ParseFromString(read_bytes(spool_ / second.id / "spec.pb")));
+  EXPECT_EQ(stored.reuse_job_id(), first.id);
+  EXPECT_EQ(stored.reuse_run().submeshes_size(), static_cast<int>(first.report["submeshes"].size()));
+}
+
+TEST_F(ServiceTest, ReuseAfterAnEditReMeshesOnlyTheChangedSubmeshes) {
+  start();
+  IndexedMesh cube = testing::make_cube(6, true);
+  const FinishedJob first = run_to_done(*client_, [&] {
+    remote::JobRequest r = packed_job(cube);
+    r.options.target_quads = 800;
+    return r;
+  }());
+  ASSERT_FALSE(first.result.mesh.empty());
+  // The edit: a bump in the middle of the top face (its boundary, hence every curve, stays).
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo, top = -lo;  // an axis-aligned cube
+  for (const Vec3& p : cube.points) {
+    lo = std::min(lo, p.x());
+    hi = std::max(hi, p.x());
+    top = std::max(top, p.z());
+  }
+  const double eps = 1e-9 * (hi - lo);
+  std::size_t moved = 0;
+  for (Vec3& p : cube.points) {
+    const bool inside = p.x() > lo + eps && p.x() < hi - eps && p.y() > lo + eps && p.y() < hi - eps;
+    if (std::abs(p.z() - top) < eps && inside) {
+      p = Vec3(p.x(), p.y(), p.z() + 0.02 * (hi - lo));
+      ++moved;
+    }
+  }
+  ASSERT_GT(moved, 0u);
+  remote::JobRequest edited = packed_job(cube);
+  edited.options.target_quads = 800;
+  edited.reuse_job_id = first.id;
+  const FinishedJob second = run_to_done(*client_, edited);
+  ASSERT_FALSE(second.result.mesh.empty());
+  const nlohmann::json& reuse = second.report["reuse"];
+  const std::size_t n = second.report["submeshes"].size();
+  EXPECT_GE(reuse["remeshed"].get<std::size_t>(), 1u);
+  EXPECT_GE(reuse["reused"].get<std::size_t>(), 1u);
+  EXPECT_EQ(reuse["reused"].get<std::size_t>() + reuse["remeshed"].get<std::size_t>(), n);
+  // The bumped face is the one re-meshed submesh; the rest come back from the cache.
+  std::size_t changed = 0;
+  for (const auto& s : second.report["submeshes"]) {
+    if (s["reuse_reason"] == "changed") ++changed;
+    EXPECT_EQ(s["reused"].get<bool>(), s["reuse_reason"] == "hash match") << s.dump();
+  }
+  EXPECT_EQ(changed, 1u) << reuse.dump();
+  const nlohmann::json& q = second.report["quality"];
+  EXPECT_EQ(q["quads"], q["faces"]);
+  EXPECT_EQ(q["boundary_edges"].get<std::size_t>(), 0u);
+  EXPECT_EQ(q["non_manifold_edges"].get<std::size_t>(), 0u);
+}
+
+TEST_F(ServiceTest, ReuseOfAnUnknownOrUnfinishedJobIsRefusedBeforeTheUploadWithTheId) {
+  server::ServerConfig config = test_config(spool_);
+  config.store.run_jobs = false;  // submitted jobs stay queued
+  start(config);
+  remote::JobRequest request = cube_job(3);
+  request.reuse_job_id = "0123456789abcdef-no-such-job";
+  std::string message = expect_code([&] { client_->submit(request); }, grpc::StatusCode::NOT_FOUND);
+  EXPECT_NE(message.find("0123456789abcdef-no-such-job"), std::string::npos) << message;
+  EXPECT_NE(message.find("reuse_job_id"), std::string::npos) << message;
+  EXPECT_TRUE(client_->list().empty()) << "a refused job was accepted";
+
+  request.reuse_job_id.clear();
+  const std::string queued = client_->submit(request);
+  request.reuse_job_id = queued;
+  message = expect_code([&] { client_->submit(request); }, grpc::StatusCode::FAILED_PRECONDITION);
+  EXPECT_NE(message.find(queued), std::string::npos) << message;
+  EXPECT_NE(message.find("STAGE_QUEUED"), std::string::npos) << message;
+
+  // Both ways at once, or a malformed previous run: INVALID_ARGUMENT naming the field.
+  PreviousRun previous;
+  previous.edge_length = 0.1;
+  previous.submeshes.push_back({"0123456789abcdef0123456789abcdef", "0123456789abcdef0123456789abcdef", std::nullopt});
+  request.reuse = previous;
+  message = expect_code([&] { client_->submit(request); }, grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(message.find("exclusive"), std::string::npos) << message;
+  request.reuse_job_id.clear();
+  request.reuse->submeshes[0].hash = "not-a-hash";
+  message = expect_code([&] { client_->submit(request); }, grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(message.find("reuse_run.submeshes[0].hash"), std::string::npos) << message;
+  request.reuse->submeshes[0].hash = previous.submeshes[0].hash;
+  request.reuse->edge_length = std::numeric_limits<double>::quiet_NaN();
+  message = expect_code([&] { client_->submit(request); }, grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(message.find("reuse_run.edge_length"), std::string::npos) << message;
+  EXPECT_EQ(client_->list().size(), 1u);
+  expect_serving();
+}
+
+TEST_F(ServiceTest, TwoConcurrentJobsWritingTheSameCacheEntriesStayReusable) {
+  server::ServerConfig config = test_config(spool_);
+  config.store.max_concurrent = 2;  // both jobs run at once and write the same submesh hashes
+  config.store.threads_per_job = 1;
+  start(config);
+  const remote::JobRequest request = cube_job();
+  const std::string a = client_->submit(request);
+  const std::string b = client_->submit(request);
+  ASSERT_EQ(client_->watch(a).stage, "done");
+  ASSERT_EQ(client_->watch(b).stage, "done");
+  const remote::JobResult ra = client_->fetch(a), rb = client_->fetch(b);
+  EXPECT_TRUE(ra.mesh == rb.mesh);
+  const nlohmann::json report_a = nlohmann::json::parse(ra.report_json);
+  const nlohmann::json report_b = nlohmann::json::parse(rb.report_json);
+  const std::size_t n = report_a["submeshes"].size();
+  for (std::size_t i = 0; i < n; ++i)  // equal entries: neither job's digests were invalidated
+    EXPECT_EQ(report_a["submeshes"][i]["result"], report_b["submeshes"][i]["result"]) << "submesh " << i;
+  const auto [entries, temporaries] = cache_files(spool_ / "result-cache");
+  EXPECT_EQ(entries, n) << "one entry per submesh hash, shared by both jobs";
+  EXPECT_EQ(temporaries, 0u);
+  for (const std::string& previous : {a, b}) {
+    remote::JobRequest again = request;
+    again.reuse_job_id = previous;
+    const FinishedJob reused = run_to_done(*client_, again);
+    expect_all_reused(reused.report);
+    EXPECT_TRUE(reused.result.mesh == ra.mesh);
+  }
+}
+
+TEST_F(ServiceTest, ReuseSurvivesARestartAndANewSpoolWithTheSameCacheDir) {
+  const fs::path cache = make_temp_dir("cache");
+  server::ServerConfig config = test_config(spool_);
+  config.store.result_cache_dir = cache;
+  start(config);
+  const remote::JobRequest request = cube_job();
+  const FinishedJob first = run_to_done(*client_, request);
+  ASSERT_FALSE(first.result.mesh.empty());
+  EXPECT_FALSE(fs::exists(spool_ / "result-cache")) << "--cache-dir moves the cache out of the spool";
+  EXPECT_EQ(cache_files(cache).first, first.report["submeshes"].size());
+
+  // Same spool, jobs held: a job reusing the first is accepted and spooled with what it reuses...
+  server_.reset();
+  server::ServerConfig held = config;
+  held.store.run_jobs = false;
+  start(held);
+  remote::JobRequest again = request;
+  again.reuse_job_id = first.id;
+  const std::string second = client_->submit(again);
+  server_.reset();
+  // ...so it still reuses after a restart in which the first job is gone (expired, say).
+  fs::remove_all(spool_ / first.id);
+  start(config);
+  ASSERT_EQ(client_->watch(second).stage, "done");
+  const remote::JobResult second_result = client_->fetch(second);
+  expect_all_reused(nlohmann::json::parse(second_result.report_json));
+  EXPECT_TRUE(second_result.mesh == first.result.mesh);
+  expect_code([&] { client_->submit(again); }, grpc::StatusCode::NOT_FOUND);
+
+  // A new spool over the same cache: the job ids are gone, the previous report still works.
+  server_.reset();
+  const fs::path other_spool = make_temp_dir("spool2");
+  config.store.spool_dir = other_spool;
+  start(config);
+  again.reuse_job_id.clear();
+  again.reuse = previous_run_from_json(first.report);
+  const FinishedJob third = run_to_done(*client_, again);
+  expect_all_reused(third.report);
+  EXPECT_TRUE(third.result.mesh == first.result.mesh);
+  server_.reset();
+  std::error_code ec;
+  fs::remove_all(other_spool, ec);
+  fs::remove_all(cache, ec);
+}
+
+TEST_F(ServiceTest, ACacheDirInsideTheSpoolIsNotTakenForAJobAfterARestart) {
+  server::ServerConfig config = test_config(spool_);
+  config.store.result_cache_dir = spool_ / "my-cache";  // a directory without info.pb, like an aborted upload
+  start(config);
+  const FinishedJob first = run_to_done(*client_, cube_job());
+  ASSERT_FALSE(first.result.mesh.empty());
+  const std::size_t entries = cache_files(spool_ / "my-cache").first;
+  EXPECT_EQ(entries, first.report["submeshes"].size());
+  server_.reset();
+  start(config);
+  EXPECT_EQ(client_->list().size(), 1u);
+  EXPECT_EQ(cache_files(spool_ / "my-cache").first, entries) << "the restart removed the cache";
+  remote::JobRequest again = cube_job();
+  again.reuse_job_id = first.id;
+  expect_all_reused(run_to_done(*client_, again).report);
+}
+
+TEST_F(ServiceTest, ACacheSizeCapEvictsEntriesAndReuseThenReMeshes) {
+  server::ServerConfig config = test_config(spool_);
+  config.store.result_cache_bytes = 1;  // every entry is evicted after its job
+  start(config);
+  remote::JobRequest request = cube_job();
+  const FinishedJob first = run_to_done(*client_, request);
+  ASSERT_FALSE(first.result.mesh.empty());
+  EXPECT_EQ(cache_files(spool_ / "result-cache").first, 0u);
+  request.reuse_job_id = first.id;
+  const FinishedJob second = run_to_done(*client_, request);
+  ASSERT_FALSE(second.result.mesh.empty());
+  EXPECT_EQ(second.report["reuse"]["reused"].get<std::size_t>(), 0u);
+  EXPECT_EQ(second.report["reuse"]["remeshed"].get<std::size_t>(), second.report["submeshes"].size());
+  for (const auto& s : second.report["submeshes"]) {
+    EXPECT_FALSE(s["reused"].get<bool>());
+    EXPECT_EQ(s["reuse_reason"], "cache entry missing or damaged");
+  }
+  EXPECT_EQ(second.report["quality"]["quads"], second.report["quality"]["faces"]);
+}
+
+TEST_F(ServiceTest, CliRemeshOnTheServerWithReuseOfAReport) {
+  start();
+  const fs::path dir = make_temp_dir("cli-reuse");
+  write_mesh((dir / "cube.obj").string(), testing::make_cube(6, true));
+  const std::string remesh = std::string(DCQUAD_BIN_DIR) + "/dcquad remesh " + (dir / "cube.obj").string() + " ";
+  const std::string server = " --server 127.0.0.1:" + std::to_string(server_->port()) + " --target-quads 800 --quiet";
+  const std::string first = remesh + (dir / "a.obj").string() + server + " --report " + (dir / "a.json").string();
+  ASSERT_EQ(std::system(first.c_str()), 0) << first;
+  const std::string second = remesh + (dir / "b.obj").string() + server + " --reuse " + (dir / "a.json").string() +
+                             " --report " + (dir / "b.json").string();
+  ASSERT_EQ(std::system(second.c_str()), 0) << second;
+  EXPECT_EQ(read_bytes(dir / "a.obj"), read_bytes(dir / "b.obj"));
+  expect_all_reused(nlohmann::json::parse(read_bytes(dir / "b.json")));
+  // --reuse-job with an unknown id: exit 2 (not found), the id in the message.
+  const std::string unknown = remesh + (dir / "c.obj").string() + server + " --reuse-job feedfacefeedface 2> " +
+                              (dir / "err.txt").string();
+  const int status = std::system(unknown.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string err = read_bytes(dir / "err.txt");
+  EXPECT_NE(err.find("NOT_FOUND"), std::string::npos) << err;
+  EXPECT_NE(err.find("feedfacefeedface"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "c.obj"));
+  // The local cache flags are refused with --server (usage error).
+  const std::string local_flag = remesh + (dir / "c.obj").string() + server + " --no-cache 2> /dev/null";
+  const int usage = std::system(local_flag.c_str());
+  ASSERT_TRUE(WIFEXITED(usage));
+  EXPECT_EQ(WEXITSTATUS(usage), 1);
   std::error_code ec;
   fs::remove_all(dir, ec);
 }

@@ -14,6 +14,7 @@
 #include "client/remote/remote_client.h"
 #include "core/error.h"
 #include "core/mesh/io.h"
+#include "core/pipeline/reuse.h"
 
 namespace dcquad::remote {
 namespace {
@@ -159,6 +160,11 @@ int follow_and_fetch(RemoteClient& client, const std::string& id, const std::opt
   } else if (!quiet) {
     std::cout << "job:     " << id << "\n";
     if (out) std::cout << "output:  " << *out << " (" << result.mesh.size() << " bytes)\n";
+    const nlohmann::json report = nlohmann::json::parse(result.report_json, nullptr, false);
+    if (report.is_object() && report.contains("reuse") && report["reuse"].value("requested", false))
+      std::cout << "reuse:   " << report["reuse"].value("reused", 0) << " of " << report["submeshes"].size()
+                << " submeshes reused, " << report["reuse"].value("remeshed", 0) << " re-meshed ("
+                << report["reuse"].value("released", 0) << " released)\n";
   }
   return 0;
 }
@@ -170,6 +176,7 @@ struct RemoteCommands::Impl {
   CLI::App *jobs = nullptr, *attach = nullptr, *cancel = nullptr;
   Flags remesh_flags, jobs_flags, attach_flags, cancel_flags;
   std::optional<double> timeout_s;
+  std::optional<std::string> reuse_job;
   std::string job_id;
   std::optional<std::string> attach_out, attach_report, attach_html;
 };
@@ -180,6 +187,10 @@ RemoteCommands::RemoteCommands(CLI::App& app, CLI::App& remesh) : impl_(std::mak
   add_flags(remesh, m.remesh_flags, true);
   remesh.add_option("--timeout", m.timeout_s, "remote: the job's time budget on the server, seconds")
       ->check(CLI::PositiveNumber);
+  auto* reuse_job = remesh.add_option(
+      "--reuse-job", m.reuse_job,
+      "remote: reuse the unchanged submeshes of this DONE job of the server (--reuse R.json sends a report instead)");
+  if (CLI::Option* reuse = remesh.get_option_no_throw("--reuse")) reuse_job->excludes(reuse);
   m.jobs = app.add_subcommand("jobs", "list the jobs of a dcquad-server");
   add_flags(*m.jobs, m.jobs_flags, false);
   m.attach = app.add_subcommand("attach", "follow a server job by id, then download its result");
@@ -196,9 +207,14 @@ RemoteCommands::RemoteCommands(CLI::App& app, CLI::App& remesh) : impl_(std::mak
 RemoteCommands::~RemoteCommands() = default;
 
 std::optional<int> RemoteCommands::run(const std::string& in, const std::string& out, const RemeshOptions& options,
-                                       const std::optional<std::string>& report_path, bool quiet) {
+                                       const std::optional<std::string>& report_path, bool quiet,
+                                       const std::optional<std::string>& reuse_report_path) {
   Impl& m = *impl_;
   const bool remote_remesh = *m.remesh && m.remesh_flags.server.has_value();
+  if (*m.remesh && m.reuse_job && !remote_remesh) {
+    std::cerr << "dcquad: --reuse-job names a server job; it needs --server (locally: --reuse R.json)\n";
+    return 1;
+  }
   if (!remote_remesh && !*m.jobs && !*m.attach && !*m.cancel) return std::nullopt;
   const Flags& flags = remote_remesh ? m.remesh_flags
                        : *m.jobs     ? m.jobs_flags
@@ -214,6 +230,13 @@ std::optional<int> RemoteCommands::run(const std::string& in, const std::string&
       request.output_format = format_from_path(out);
       request.timeout_seconds = m.timeout_s;
       request.name = in;
+      if (m.reuse_job) request.reuse_job_id = *m.reuse_job;
+      if (reuse_report_path) {  // the previous job's report, e.g. from `remesh --server ... --report`
+        const std::string text = read_text(*reuse_report_path);
+        nlohmann::json report = nlohmann::json::parse(text, nullptr, false);
+        if (report.is_discarded()) throw Error(ErrorKind::kInvalidInput, *reuse_report_path + ": not JSON");
+        request.reuse = previous_run_from_json(report);
+      }
       const std::string id = client.submit(request);
       if (!flags.json && !quiet) std::cerr << "dcquad: job " << id << " accepted by " << *flags.server << '\n';
       return follow_and_fetch(client, id, out, report_path, flags.json, quiet);

@@ -1,6 +1,10 @@
 #pragma once
 // The remote mode of build/bin/dcquad (client/main.cpp), over RemoteClient:
 //   dcquad remesh IN OUT --server ADDR [local options] [--report R] [--json] [--timeout S]
+//                 [--reuse PREVIOUS_REPORT.json | --reuse-job ID]
+//     (incremental re-meshing on the server: --reuse sends the previous run read from a report,
+//     e.g. one `remesh --server --report` wrote; --reuse-job names a DONE job of that server. The
+//     server keeps its own result cache: --cache-dir, --no-cache, --cache-size-mb are local only.)
 //   dcquad jobs   [--server ADDR] [--json]
 //   dcquad attach ID [OUT] [--server ADDR] [--report R] [--html R.html] [--json]
 //   dcquad cancel ID [--server ADDR]
@@ -29,10 +33,12 @@ class RemoteCommands {
   ~RemoteCommands();
 
   // After parsing: if the command line asked for a remote command, runs it and returns its exit
-  // code; std::nullopt for the local mode. `in`, `out`, `options`, `report_path`, `quiet` are
-  // what the local `remesh` parsed.
+  // code; std::nullopt for the local mode. `in`, `out`, `options`, `report_path`, `quiet` and
+  // `reuse_report_path` (--reuse) are what the local `remesh` parsed.
+  // \throw Error(kIo / kInvalidInput) if the --reuse report cannot be read or is not a job report.
   std::optional<int> run(const std::string& in, const std::string& out, const RemeshOptions& options,
-                         const std::optional<std::string>& report_path, bool quiet);
+                         const std::optional<std::string>& report_path, bool quiet,
+                         const std::optional<std::string>& reuse_report_path = std::nullopt);
 
  private:
   struct Impl;

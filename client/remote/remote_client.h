@@ -17,6 +17,7 @@
 #include "core/mesh/indexed_mesh.h"
 #include "core/mesh/io.h"
 #include "core/pipeline/remesh.h"
+#include "core/pipeline/reuse.h"
 
 namespace dcquad::remote {
 
@@ -55,6 +56,11 @@ struct JobRequest {
   MeshFormat output_format = MeshFormat::kObj;
   std::optional<double> timeout_seconds;  // the job's own budget on the server
   std::string name;                       // label shown by `dcquad jobs`
+  // Incremental re-meshing (at most one of the two; both: INVALID_ARGUMENT): a DONE job of the
+  // same server whose unchanged submeshes to reuse (unknown: NOT_FOUND), or a previous run by
+  // value, read from its report with previous_run_from_json() (core/pipeline/reuse.h).
+  std::string reuse_job_id;
+  std::optional<PreviousRun> reuse;
 };
 
 // PACKED bytes of a mesh whose faces all have `degree` vertices (see the proto).
