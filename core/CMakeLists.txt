@@ -40,6 +40,7 @@ add_library(dcquad_core STATIC
   quad/transfer.cpp
   merge/merge.cpp
   merge/smooth.cpp
+  merge/untangle.cpp
   metrics/quality_json.cpp
 )
 add_library(dcquad::core ALIAS dcquad_core)

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/geometry/quad_shape.h"
+#include "core/merge/untangle.h"
 
 namespace dcquad {
 
@@ -63,6 +64,19 @@ SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& v
     double m = std::numeric_limits<double>::infinity();
     for (auto i = vf_off[v]; i < vf_off[v + 1]; ++i) m = std::min(m, face_sj(vf[i]));
     return m;
+  };
+  // The quality guard, quad by quad: no incident quad may end below min(its value before,
+  // min_scaled_jacobian). (A guard on the star's minimum alone lets a good quad sink to the
+  // level of a folded neighbour, and the star settle at a negative minimum.)
+  std::vector<double> star_before;
+  auto record_star = [&](std::size_t v) {
+    star_before.clear();
+    for (auto i = vf_off[v]; i < vf_off[v + 1]; ++i) star_before.push_back(face_sj(vf[i]));
+  };
+  auto star_kept = [&](std::size_t v) {
+    for (auto i = vf_off[v]; i < vf_off[v + 1]; ++i)
+      if (face_sj(vf[i]) < std::min(star_before[i - vf_off[v]], options.min_scaled_jacobian)) return false;
+    return true;
   };
   const std::vector<Vec3> original = mesh.points;
   // Distance from the vertex's original position to its incident quads (two triangles each).
@@ -124,10 +138,10 @@ SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& v
     const std::size_t last = std::min(segments, slot.segment + window + 1);
     const auto [q, seg] = closest_on_polyline(cv.polyline, target, first, last);
     const Vec3 old = pts[v];
-    const double before = min_sj_around(v);
+    record_star(v);
     const double sag_before = options.max_curve_sag > 0 ? chord_sag(slot) : 0;
     pts[v] = q;
-    if (min_sj_around(v) >= std::min(before, options.min_scaled_jacobian) &&
+    if (star_kept(v) &&
         (options.max_deviation <= 0 || original_distance(v) <= options.max_deviation) &&
         (options.max_curve_sag <= 0 || chord_sag(slot) <= std::max(sag_before, options.max_curve_sag))) {
       slot.segment = seg;
@@ -157,13 +171,11 @@ SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& v
       }
       const Vec3 old = pts[v];
       const double before = min_sj_around(v);
+      record_star(v);
       const Vec3 target = old + options.lambda * (c / count - old);
-      auto keeps_shape = [&](double floor) {
-        return min_sj_around(v) >= floor &&
-               (options.max_deviation <= 0 || original_distance(v) <= options.max_deviation);
-      };
+      auto near_anchor = [&] { return options.max_deviation <= 0 || original_distance(v) <= options.max_deviation; };
       pts[v] = surfaces[owner]->closest_point(target).point;
-      if (keeps_shape(std::min(before, options.min_scaled_jacobian))) {
+      if (star_kept(v) && near_anchor()) {
         ++result.moves;
         continue;
       }
@@ -173,7 +185,7 @@ SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& v
       const bool near_surface = options.max_deviation > 0 &&
                                 surfaces[owner]->closest_point(target).squared_distance <=
                                     options.max_deviation * options.max_deviation;
-      if (before < options.min_scaled_jacobian && near_surface && keeps_shape(before + 1e-9)) {
+      if (before < options.min_scaled_jacobian && near_surface && min_sj_around(v) >= before + 1e-9 && near_anchor()) {
         ++result.moves;
         ++result.untangled;
         continue;
@@ -182,52 +194,17 @@ SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& v
       ++result.rejected;
     }
   }
-  // Untangling: vertices of quads still below min_scaled_jacobian search the surface around them
-  // (pattern search, projected candidates) for the position that maximises their worst quad.
-  for (int round = 0; round < options.untangle_rounds; ++round) {
-    std::size_t improved = 0;
-    for (std::size_t v = 0; v < nv; ++v) {
-      const int owner = vertex_owner[v];
-      if (owner < 0 || vf_off[v] == vf_off[v + 1]) continue;
-      double best = min_sj_around(v);
-      if (best >= options.min_scaled_jacobian) continue;
-      // Tangent frame from the incident quads' normals; step from the incident edge lengths.
-      Vec3 normal = Vec3::Zero();
-      double step = 0;
-      int edges = 0;
-      for (auto i = vf_off[v]; i < vf_off[v + 1]; ++i) {
-        const auto* q = result.mesh.face_begin(vf[i]);
-        normal += (pts[q[2]] - pts[q[0]]).cross(pts[q[3]] - pts[q[1]]);
-        for (int k = 0; k < 4; ++k)
-          if (q[k] == v) {
-            step += (pts[q[(k + 1) % 4]] - pts[v]).norm();
-            ++edges;
-          }
-      }
-      if (normal.squaredNorm() == 0 || edges == 0) continue;
-      normal.normalize();
-      step = 0.25 * step / edges;
-      const Vec3 u = normal.unitOrthogonal(), w = normal.cross(u);
-      const Vec3 start = pts[v];
-      Vec3 best_pos = start;
-      for (int shrink = 0; shrink < 6; ++shrink, step *= 0.5) {
-        for (int d = 0; d < 8; ++d) {
-          const double a = d * 0.78539816339744831;
-          const Vec3 candidate = best_pos + step * (std::cos(a) * u + std::sin(a) * w);
-          pts[v] = surfaces[owner]->closest_point(candidate).point;
-          const double sj = min_sj_around(v);
-          if (sj > best + 1e-6 && (options.max_deviation <= 0 || original_distance(v) <= options.max_deviation)) {
-            best = sj;
-            best_pos = pts[v];
-          }
-        }
-        pts[v] = best_pos;
-      }
-      if (best_pos != start) ++improved;
-    }
-    result.untangled += improved;
-    if (improved == 0) break;
-  }
+  // Untangling: vertices of quads still below min_scaled_jacobian move to where their worst
+  // quad is best (core/merge/untangle.h), against the same anchors and bounds.
+  UntangleOptions untangle;
+  untangle.target_scaled_jacobian = options.min_scaled_jacobian;
+  untangle.max_rounds = options.untangle_rounds;
+  untangle.max_deviation = options.max_deviation;
+  untangle.max_curve_sag = options.max_curve_sag;
+  UntangleResult untangled = untangle_quad_mesh(result.mesh, original, vertex_owner, surfaces, curves, untangle);
+  result.mesh = std::move(untangled.mesh);
+  result.untangled += untangled.moves;
+  result.curve_moves += untangled.curve_moves;
   return result;
 }
 

@@ -134,7 +134,7 @@ CurveIdentity hash_curve(const std::vector<Vec3>& polyline, double tolerance) {
 
 std::string hash_submesh_options(const SubmeshResultOptions& o) {
   Hasher h;
-  h.add(std::string("submesh-options-v1"));
+  h.add(std::string("submesh-options-v2"));  // v2: smoothing untangles (cached quads differ)
   h.add(static_cast<std::uint64_t>(o.quad.remesh_iterations));
   h.add(static_cast<std::uint64_t>(o.quad.blossom.pair_weight));
   h.add(static_cast<std::uint64_t>(o.quad.blossom.quality_weight));

@@ -44,7 +44,9 @@ SubmeshQuads refine_to_quads(const TriMesh& mesh, const std::vector<std::int64_t
     return static_cast<std::uint32_t>(out.points.size() - 1);
   };
   auto project = [&](const Vec3& p) { return surface.closest_point(p).point; };
+  const auto coarse_vertices = static_cast<std::uint32_t>(mesh.n_vertices());
   auto is_boundary_edge = [&](std::uint32_t a, std::uint32_t b) {
+    if (a >= coarse_vertices || b >= coarse_vertices) return false;  // an ear split's new point
     const auto h = mesh.find_halfedge(OpenMesh::VertexHandle(static_cast<int>(a)), OpenMesh::VertexHandle(static_cast<int>(b)));
     return h.is_valid() && mesh.is_boundary(mesh.edge_handle(h));
   };
@@ -84,6 +86,72 @@ SubmeshQuads refine_to_quads(const TriMesh& mesh, const std::vector<std::int64_t
     const auto k = static_cast<std::size_t>(split_at);
     pieces.push_back({poly[k], poly[(k + 1) % 4], poly[(k + 2) % 4]});
     pieces.push_back({poly[k], poly[(k + 2) % 4], poly[(k + 3) % 4]});
+  }
+
+  // A triangle that is a boundary sample's only polygon (an ear: both of its edges there are
+  // boundary edges) gives the sample one output quad, nearly flat where the shared midpoints
+  // make the corner wide: the ear and the polygon across its third edge are split through that
+  // edge's midpoint, so the sample gets two polygons (and the far polygon no flat corner).
+  {
+    std::unordered_map<std::uint64_t, std::size_t> piece_of_edge;  // directed coarse edge -> piece
+    auto key = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; };
+    for (std::size_t i = 0; i < pieces.size(); ++i)
+      for (std::size_t k = 0; k < pieces[i].size(); ++k)
+        piece_of_edge.emplace(key(pieces[i][k], pieces[i][(k + 1) % pieces[i].size()]), i);
+    std::vector<char> touched(pieces.size(), 0);
+    std::vector<std::vector<std::uint32_t>> added;
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      if (pieces[i].size() != 3 || touched[i]) continue;
+      for (std::size_t k = 0; k < 3; ++k) {
+        const std::uint32_t v = pieces[i][k], next = pieces[i][(k + 1) % 3], prev = pieces[i][(k + 2) % 3];
+        if (vertex_global_id[v] < 0 || !is_boundary_edge(v, next) || !is_boundary_edge(prev, v) ||
+            is_boundary_edge(next, prev))
+          continue;
+        const auto across = piece_of_edge.find(key(prev, next));
+        if (across == piece_of_edge.end() || touched[across->second]) continue;
+        const Vec3& p = out.points[v];
+        const Vec3 m_next = shared_midpoint(v, next).position, m_prev = shared_midpoint(prev, v).position;
+        if (corner_angle_deg(p, m_next, m_prev) <= options.max_boundary_corner_deg) continue;
+        const Vec3 normal = (out.points[next] - p).cross(out.points[prev] - p);
+        const Vec3 split = project(0.5 * (out.points[next] + out.points[prev]));
+        const Vec3 towards = 0.5 * (p + split);
+        const double one = corner_sine(p, m_next, m_prev, normal);
+        const double two = std::min(corner_sine(p, m_next, towards, normal), corner_sine(p, towards, m_prev, normal));
+        if (!(two > one)) continue;
+        const std::uint32_t m = add_point(split, -1);
+        const std::size_t j = across->second;
+        const auto& far = pieces[j];
+        const std::size_t n_far = far.size();
+        std::size_t at = 0;  // far[at] = prev, far[at + 1] = next
+        while (far[at] != prev) ++at;
+        auto far_vertex = [&](std::size_t offset) { return far[(at + offset) % n_far]; };
+        added.push_back({v, next, m});
+        added.push_back({v, m, prev});
+        if (n_far == 3) {
+          added.push_back({prev, m, far_vertex(2)});
+          added.push_back({m, next, far_vertex(2)});
+        } else {  // the pentagon (prev, m, next, x, y): one triangle and one quad, shorter new edge
+          const std::uint32_t x = far_vertex(2), y = far_vertex(3);
+          if ((out.points[x] - split).squaredNorm() <= (out.points[y] - split).squaredNorm()) {
+            added.push_back({m, next, x});
+            added.push_back({m, x, y, prev});
+          } else {
+            added.push_back({m, next, x, y});
+            added.push_back({m, y, prev});
+          }
+        }
+        touched[i] = touched[j] = 1;
+        break;
+      }
+    }
+    if (!added.empty()) {
+      std::vector<std::vector<std::uint32_t>> kept;
+      kept.reserve(pieces.size() + added.size());
+      for (std::size_t i = 0; i < pieces.size(); ++i)
+        if (!touched[i]) kept.push_back(std::move(pieces[i]));
+      for (auto& a : added) kept.push_back(std::move(a));
+      pieces = std::move(kept);
+    }
   }
 
   std::unordered_map<std::uint64_t, std::uint32_t> midpoint_of_edge;

@@ -10,6 +10,9 @@
 //    is refined as its two triangles, split through that sample, when the shared midpoints make
 //    the sample's corner wider than max_boundary_corner_deg (its one output quad there would be
 //    nearly flat) and the two corners of the split are both better than that one;
+//  - a triangle that is a boundary sample's only polygon (an ear), under the same corner test,
+//    is split with the polygon across its third edge through that edge's (projected) midpoint,
+//    which becomes a coarse point: the sample gets two polygons;
 //  - where a curve bends between two samples, its midpoint lies inside the coarse polygon and
 //    folds the refined quads if the centre stays at the centroid: the centre follows the shared
 //    midpoints' offsets from their chords (a quad's by half, the centre of the Coons patch
