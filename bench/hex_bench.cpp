@@ -1,8 +1,11 @@
-// dcquad-hex-bench [MESH] [--vertices N] [--threads T] [--report R.json] — issue 11: times the
+// dcquad-hex-bench [MESH] [--vertices N] [--threads T] [--report R.json] [--frame axes]
+// [--no-split] [--project] — issue 11: times the
 // hex-dominant mesher (core/hex/hex_mesh.h) on a volume of about N vertices (default 130,000,
 // the size of the slides' CUBO / BLADES examples). The size h is chosen from the enclosed volume:
 // h = cbrt(V / (N - surface vertices)), one uniform size. Prints the slides' columns and the time
-// per stage; exits 1 if a mesh is invalid (inverted elements).
+// per stage; exits 1 if a mesh is invalid (inverted elements). --frame axes: world axes instead of
+// the principal normal directions; --no-split: boundary edges are not split to 3 h; --project: the
+// lattice's boundary pass (HexMeshOptions::project_to_surface).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,11 +24,18 @@ int main(int argc, char** argv) {
   double vertices = 130000;
   unsigned threads = 0;
   std::string report;
+  bool axes = false, split = true, project = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--vertices") && i + 1 < argc) {
       vertices = std::atof(argv[++i]);
     } else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) {
       threads = static_cast<unsigned>(std::atoi(argv[++i]));
+    } else if (!std::strcmp(argv[i], "--frame") && i + 1 < argc) {
+      axes = !std::strcmp(argv[++i], "axes");
+    } else if (!std::strcmp(argv[i], "--no-split")) {
+      split = false;
+    } else if (!std::strcmp(argv[i], "--project")) {
+      project = true;
     } else if (!std::strcmp(argv[i], "--report") && i + 1 < argc) {
       report = argv[++i];
     } else {
@@ -40,6 +50,9 @@ int main(int argc, char** argv) {
     dcquad::HexMeshOptions options;
     options.size = std::cbrt(domain.enclosed_volume() / interior);
     options.recombine.threads = threads;
+    if (axes) options.frame = dcquad::VolumeFrameKind::kAxisAligned;
+    if (!split) options.boundary_edge_factor.reset();
+    options.project_to_surface = project;
     const dcquad::HexMeshResult r = dcquad::hex_dominant_mesh(surface, options);
     const nlohmann::json j = dcquad::hex_mesh_report_json(r);
     std::printf("hex-dominant mesh of %s, h = %.5g (target %.0f vertices), threads %s\n", path.c_str(), r.size, vertices,

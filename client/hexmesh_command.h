@@ -1,6 +1,6 @@
 #pragma once
 // `dcquad hexmesh IN OUT.msh [--size H] [--threads T] [--report R.json] [--frame axes|normals]
-//                 [--seeding lattice|surface]`
+//                 [--seeding lattice|surface] [--boundary-pass on|off]`
 // Hex-dominant volume mesh of a closed surface (core/hex/hex_mesh.h): writes Gmsh MSH 4.1 with
 // hexahedra, prisms, pyramids and tetrahedra, prints the slides' columns (vertices, % hex / prism /
 // pyramid / tet by count and by volume, min scaled Jacobian per type, time per stage) and
@@ -24,7 +24,7 @@ class HexmeshCommand {
 
  private:
   CLI::App* command_ = nullptr;
-  std::string input_, output_, frame_ = "normals", seeding_ = "lattice";
+  std::string input_, output_, frame_ = "normals", seeding_ = "lattice", boundary_pass_ = "off";
   std::optional<std::string> report_;
   std::optional<double> size_;
   unsigned threads_ = 0;

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "core/error.h"
@@ -10,6 +12,7 @@
 #include "core/hex/hex_mesh.h"
 #include "core/hex/io_msh_volume.h"
 #include "core/hex/recombine.h"
+#include "core/hex/tetrahedralize.h"
 #include "core/hex/volume_mesh.h"
 #include "core/mesh/io.h"
 
@@ -66,6 +69,79 @@ std::vector<Tetrahedron> oriented(const std::vector<Vec3>& p, std::vector<Tetrah
   for (Tetrahedron& t : tets)
     if (tet_volume(p, t) < 0) std::swap(t[2], t[3]);
   return tets;
+}
+
+
+// Closed surface of a union of voxels [i, i+1] x [j, j+1] x [k, k+1] * s: every face between a
+// filled and an empty voxel as 2 triangles, outward; coordinates are exact multiples of s.
+IndexedMesh voxel_surface(const std::set<std::array<int, 3>>& filled, const Vec3& s) {
+  IndexedMesh m;
+  std::map<std::array<int, 3>, std::uint32_t> ids;
+  const auto id = [&](std::array<int, 3> c) {
+    const auto it = ids.find(c);
+    if (it != ids.end()) return it->second;
+    const auto n = static_cast<std::uint32_t>(m.points.size());
+    m.points.push_back(Vec3(c[0], c[1], c[2]).cwiseProduct(s));
+    ids[c] = n;
+    return n;
+  };
+  for (const auto& v : filled)
+    for (int axis = 0; axis < 3; ++axis)
+      for (const int side : {0, 1}) {
+        std::array<int, 3> nb = v;
+        nb[static_cast<std::size_t>(axis)] += side ? 1 : -1;
+        if (filled.count(nb)) continue;
+        const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+        std::array<std::uint32_t, 4> q{};
+        for (int c = 0; c < 4; ++c) {
+          std::array<int, 3> p = v;
+          p[static_cast<std::size_t>(axis)] += side;
+          p[static_cast<std::size_t>(u)] += (c == 1 || c == 2) ? 1 : 0;
+          p[static_cast<std::size_t>(w)] += (c >= 2) ? 1 : 0;
+          q[static_cast<std::size_t>(c)] = id(p);
+        }
+        // (u, w) counter-clockwise seen from +axis is outward for side 1.
+        if (side) {
+          m.add_face({q[0], q[1], q[2]});
+          m.add_face({q[0], q[2], q[3]});
+        } else {
+          m.add_face({q[0], q[2], q[1]});
+          m.add_face({q[0], q[3], q[2]});
+        }
+      }
+  return m;
+}
+
+std::vector<std::array<std::uint32_t, 3>> triangles_of(const IndexedMesh& m) {
+  std::vector<std::array<std::uint32_t, 3>> t(m.num_faces());
+  for (std::size_t f = 0; f < m.num_faces(); ++f) std::copy(m.face_begin(f), m.face_begin(f) + 3, t[f].begin());
+  return t;
+}
+
+// Every face of `tets` is shared by two of them or is one triangle of `boundary`, and every
+// boundary triangle is a face of exactly one tetrahedron, lying on its inner side.
+void expect_conforming(const std::vector<Vec3>& p, const std::vector<Tetrahedron>& tets,
+                       const std::vector<std::array<std::uint32_t, 3>>& boundary) {
+  std::map<std::array<std::uint32_t, 3>, int> uses;
+  for (const Tetrahedron& t : tets) {
+    ASSERT_GT(tet_volume(p, t), 0);
+    for (int k = 0; k < 4; ++k) {
+      std::array<std::uint32_t, 3> f{t[static_cast<std::size_t>((k + 1) % 4)], t[static_cast<std::size_t>((k + 2) % 4)],
+                                     t[static_cast<std::size_t>((k + 3) % 4)]};
+      std::sort(f.begin(), f.end());
+      ++uses[f];
+    }
+  }
+  std::set<std::array<std::uint32_t, 3>> on_boundary;
+  for (auto f : boundary) {
+    std::sort(f.begin(), f.end());
+    on_boundary.insert(f);
+    EXPECT_EQ(uses[f], 1) << "a boundary triangle must be a face of exactly one inside tetrahedron";
+  }
+  std::size_t open = 0;
+  for (const auto& [f, n] : uses)
+    if (n == 1 && !on_boundary.count(f)) ++open;
+  EXPECT_EQ(open, 0u) << "faces used once that are not boundary triangles";
 }
 
 TEST(ClosedSurface, InsideOutsideAndVolumeOfABox) {
@@ -265,6 +341,102 @@ TEST(HexMesh, ClosedCadMeshVolumeAndValidity) {
   double pct = 0;
   for (const char* t : {"hexahedron", "prism", "pyramid", "tetrahedron"}) pct += j["elements"][t]["percent_volume"].get<double>();
   EXPECT_NEAR(pct, 100.0, 1e-6);
+}
+
+// An L-shaped block of 3 coarse voxels (12 x 2 triangles on its boundary, a concave edge) filled
+// with a fine lattice: the Delaunay tetrahedra do not contain the long boundary triangles, so the
+// recovery must split and flip them; the kept tetrahedra then tile exactly the enclosed volume.
+TEST(Tetrahedralize, BoundedKeepsTheBoundaryAndTheEnclosedVolume) {
+  const IndexedMesh surface = voxel_surface({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, Vec3(1, 1, 1));
+  const ClosedSurface domain(surface);
+  ASSERT_NEAR(domain.enclosed_volume(), 3.0, 1e-12);
+  std::vector<Vec3> points = surface.points;
+  const std::size_t surface_count = points.size();
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 5; ++k) {
+        const Vec3 q(0.1 + 0.2 * i + 0.013 * j, 0.1 + 0.2 * j + 0.007 * k, 0.1 + 0.2 * k + 0.011 * i);
+        if (domain.inside(q)) points.push_back(q);
+      }
+  ASSERT_GT(points.size(), surface_count + 100);
+  const BoundedTetrahedralization r =
+      tetrahedralize_bounded(points, triangles_of(surface), {}, [&](const Vec3& c) { return domain.inside(c); });
+  EXPECT_EQ(r.missing_triangles, 0u);
+  EXPECT_EQ(r.inconsistent_faces, 0u);
+  EXPECT_GT(r.steiner_points + r.flips, 0u) << "the coarse boundary is not Delaunay: recovery had work to do";
+  double v = 0;
+  for (const Tetrahedron& t : r.tets) v += tet_volume(r.points, t);
+  EXPECT_NEAR(v, 3.0, 1e-9);
+  expect_conforming(r.points, r.tets, r.boundary);
+  // Points inserted into the boundary (step 0) are kept as boundary vertices.
+  std::vector<Vec3> with_extra = points;
+  with_extra.push_back({0.5, 0.3, 0.0});  // on the bottom face, inside triangle (0,0,0)-(1,1,0)-(1,0,0)
+  std::vector<BoundaryPoint> extra;
+  const auto tris = triangles_of(surface);
+  for (std::uint32_t t = 0; t < tris.size(); ++t) {
+    const Vec3 &a = surface.points[tris[t][0]], &b = surface.points[tris[t][1]], &c = surface.points[tris[t][2]];
+    const Vec3 q = with_extra.back();
+    const Vec3 n = (b - a).cross(c - a);
+    const bool in = n.dot((b - a).cross(q - a)) > 0 && n.dot((c - b).cross(q - b)) > 0 && n.dot((a - c).cross(q - c)) > 0;
+    if (std::abs(n.normalized().dot(q - a)) < 1e-12 && in) extra.push_back({static_cast<std::uint32_t>(with_extra.size() - 1), t});
+  }
+  ASSERT_EQ(extra.size(), 1u);
+  const BoundedTetrahedralization e = tetrahedralize_bounded(with_extra, tris, extra, [&](const Vec3& c) { return domain.inside(c); });
+  EXPECT_EQ(e.missing_triangles, 0u);
+  v = 0;
+  for (const Tetrahedron& t : e.tets) v += tet_volume(e.points, t);
+  EXPECT_NEAR(v, 3.0, 1e-9);
+  expect_conforming(e.points, e.tets, e.boundary);
+  bool used = false;
+  for (const auto& t : e.boundary) used = used || std::find(t.begin(), t.end(), extra[0].point) != t.end();
+  EXPECT_TRUE(used);
+}
+
+TEST(Tetrahedralize, SplitLongEdgesKeepsTheSurface) {
+  const IndexedMesh surface = voxel_surface({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, Vec3(1, 1, 1));
+  std::vector<Vec3> p = surface.points;
+  auto tris = triangles_of(surface);
+  const std::size_t added = split_long_edges(p, tris, 0.3);
+  EXPECT_EQ(p.size(), surface.points.size() + added);
+  double volume = 0;
+  for (const auto& t : tris) {
+    volume += p[t[0]].dot(p[t[1]].cross(p[t[2]])) / 6;
+    for (int k = 0; k < 3; ++k) EXPECT_LE((p[t[static_cast<std::size_t>(k)]] - p[t[static_cast<std::size_t>((k + 1) % 3)]]).norm(), 0.3);
+  }
+  EXPECT_NEAR(volume, 3.0, 1e-12);
+}
+
+// Regression (1002_tray_bottom at 0 % hexahedra): a plate 2.3 h thick held at most one layer of
+// interior lattice points (>= h/2 from both faces), and one layer makes no hexahedron. The boundary
+// pass moves the lattice nodes near the faces onto them: layers of hexahedra through the plate.
+TEST(HexMesh, ThinPlateGetsHexahedra) {
+  const double h = 1.0;
+  const IndexedMesh surface = voxel_surface({{0, 0, 0}}, Vec3(9.2, 2.3, 9.2) * h);  // 12 triangles
+  HexMeshOptions options;
+  options.size = h;
+  options.frame = VolumeFrameKind::kAxisAligned;
+  options.project_to_surface = true;
+  const HexMeshResult r = hex_dominant_mesh(surface, options);
+  EXPECT_EQ(r.missing_boundary_triangles, 0u);
+  EXPECT_LT(r.volume_error, 1e-9) << "meshed " << r.meshed_volume << " enclosed " << r.enclosed_volume;
+  EXPECT_EQ(r.inverted.count, 0u);
+  const ElementTypeStats& hex = r.by_type[static_cast<std::size_t>(ElementType::kHexahedron)];
+  EXPECT_GT(hex.volume, 0.2 * r.enclosed_volume);
+  options.project_to_surface = false;
+  const HexMeshResult old = hex_dominant_mesh(surface, options);
+  EXPECT_LT(old.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].volume, hex.volume);
+}
+
+// A coarse CAD tessellation (t13_data: long thin triangles, concave edges) lost 21.8 % of its
+// volume when tetrahedra were kept by their centroid; the recovered boundary keeps all of it.
+TEST(HexMesh, CoarseCadTessellationKeepsItsVolume) {
+  const IndexedMesh mesh = read_mesh(std::string(DCQUAD_MESH_DIR) + "/t13_data.stl");
+  HexMeshOptions options;
+  options.size = 4.0;
+  const HexMeshResult r = hex_dominant_mesh(mesh, options);
+  EXPECT_EQ(r.missing_boundary_triangles, 0u);
+  EXPECT_LT(r.volume_error, 1e-3) << "meshed " << r.meshed_volume << " enclosed " << r.enclosed_volume;
+  EXPECT_EQ(r.inverted.count, 0u);
 }
 
 TEST(HexMesh, OpenOrNonManifoldSurfacesAreRefused) {

@@ -95,21 +95,41 @@ HexMeshResult hex_dominant_mesh(const IndexedMesh& surface, const HexMeshOptions
   po.seeding = options.seeding;
   po.box_factor = options.box_factor;
   po.surface_factor = options.surface_factor;
+  po.project_to_surface = options.project_to_surface;
   po.max_points = options.max_points;
   PointInsertionResult points = insert_points_frontal(boundary, domain, bvh, out.frame, po);
   out.surface_vertices = points.surface_points;
-  out.interior_points = points.points.size() - points.surface_points;
+  out.interior_points = points.interior_end - points.surface_points;
+  out.boundary_points = points.points.size() - points.interior_end;
   out.timings_ms.points = ms_since(t0);
   context.report("points", 1);
   context.throw_if_cancelled();
 
   t0 = Clock::now();
-  auto tets = delaunay_tetrahedra(points.points, [&](const Vec3& c) { return domain.inside(c); });
-  // Slivers of 4 (nearly) coplanar surface vertices lie on a flat part of the boundary: their
-  // volume is below what doubles resolve, so they would count as inverted. They are dropped.
+  std::vector<std::array<std::uint32_t, 3>> triangles(boundary.num_faces());
+  for (std::size_t f = 0; f < boundary.num_faces(); ++f)
+    std::copy(boundary.face_begin(f), boundary.face_begin(f) + 3, triangles[f].begin());
+  std::vector<BoundaryPoint> on_surface(points.projected_face.size());
+  for (std::size_t i = 0; i < on_surface.size(); ++i)
+    on_surface[i] = {static_cast<std::uint32_t>(points.interior_end + i), points.projected_face[i]};
+  BoundedTetrahedralizationOptions to;
+  to.min_edge_length = 1e-4 * out.size;
+  if (options.boundary_edge_factor) to.max_boundary_edge = *options.boundary_edge_factor * out.size;
+  BoundedTetrahedralization bounded =
+      tetrahedralize_bounded(std::move(points.points), std::move(triangles), on_surface,
+                             [&](const Vec3& c) { return domain.inside(c); }, to);
+  out.split_input_edges = bounded.split_edges;
+  out.steiner_points = bounded.steiner_points;
+  out.recovery_rounds = bounded.rounds;
+  out.missing_boundary_triangles = bounded.missing_triangles;
+  std::vector<Vec3>& all_points = bounded.points;
+  std::vector<Tetrahedron>& tets = bounded.tets;
+  // Slivers of 4 (nearly) coplanar points (on a flat part of the boundary, or 4 corners of a
+  // lattice cell's face, coplanar up to rounding) are positive in exact arithmetic but their
+  // volume is below what doubles resolve, so they would count as inverted. They are dropped (a
+  // zero-volume gap between the faces around them).
   const auto flat_on_boundary = [&](const Tetrahedron& t) {
-    if (std::any_of(t.begin(), t.end(), [&](std::uint32_t v) { return v >= points.surface_points; })) return false;
-    const Vec3 *p[4] = {&points.points[t[0]], &points.points[t[1]], &points.points[t[2]], &points.points[t[3]]};
+    const Vec3 *p[4] = {&all_points[t[0]], &all_points[t[1]], &all_points[t[2]], &all_points[t[3]]};
     double longest = 0;
     for (int i = 0; i < 4; ++i)
       for (int j = i + 1; j < 4; ++j) longest = std::max(longest, (*p[i] - *p[j]).norm());
@@ -125,7 +145,7 @@ HexMeshResult hex_dominant_mesh(const IndexedMesh& surface, const HexMeshOptions
   context.throw_if_cancelled();
 
   t0 = Clock::now();
-  RecombineResult rec = recombine_tetrahedra(points.points, tets, options.recombine);
+  RecombineResult rec = recombine_tetrahedra(all_points, tets, options.recombine);
   out.timings_ms.recombine = ms_since(t0);
   out.timings_ms.hexahedra = rec.hex_ms;
   out.timings_ms.prisms = rec.prism_ms;
@@ -180,8 +200,11 @@ nlohmann::json hex_mesh_report_json(const HexMeshResult& r) {
   j["inverted_elements"] = r.inverted.count;
   j["nonconforming_quad_faces"] = r.nonconforming_quad_faces;
   j["flat_boundary_tets_dropped"] = r.flat_boundary_tets;
+  j["boundary_recovery"] = {{"split_input_edges", r.split_input_edges}, {"steiner_points", r.steiner_points}, {"rounds", r.recovery_rounds},
+                            {"missing_triangles", r.missing_boundary_triangles}};
   j["candidates"] = {{"hexahedra", r.hex_candidates}, {"prisms", r.prism_candidates}, {"pyramids", r.pyramid_candidates}};
-  j["points"] = {{"surface", r.surface_vertices}, {"interior", r.interior_points}, {"tetrahedra", r.tetrahedra}};
+  j["points"] = {{"surface", r.surface_vertices}, {"interior", r.interior_points}, {"boundary", r.boundary_points},
+                 {"tetrahedra", r.tetrahedra}};
   j["frame"] = {{r.frame(0, 0), r.frame(1, 0), r.frame(2, 0)}, {r.frame(0, 1), r.frame(1, 1), r.frame(2, 1)},
                 {r.frame(0, 2), r.frame(1, 2), r.frame(2, 2)}};
   const auto& t = r.timings_ms;

@@ -4,15 +4,19 @@
 //   1. validate: repair_mesh (core/mesh/repair.h); refused unless the repaired surface is closed
 //      (no boundary edge), manifold and oriented outward, with positive enclosed volume;
 //   2. frame: one global frame (core/hex/point_insertion.h, compute_volume_frame);
-//   3. points: L-infinity insertion at the uniform size h (insert_points_frontal, `seeding`);
-//   4. tetrahedralize: Delaunay of the surface vertices and the points, tetrahedra with their
-//      centroid inside the surface kept (core/hex/tetrahedralize.h);
+//   3. points: L-infinity insertion at the uniform size h (insert_points_frontal, `seeding`), and
+//      with project_to_surface the lattice nodes near the surface moved onto it;
+//   4. tetrahedralize: boundary-conforming Delaunay (core/hex/tetrahedralize.h,
+//      tetrahedralize_bounded): the moved points inserted into the boundary, boundary edges longer
+//      than boundary_edge_factor * h split, missing boundary triangles recovered by coplanar flips
+//      and edge midpoints, and the inside tetrahedra found by a flood fill across the boundary;
+//      so the tetrahedra fill exactly the enclosed volume (missing_boundary_triangles = 0);
 //   5. recombine: hexahedra, then prisms, then pyramids (core/hex/recombine.h);
 //   6. check: inverted elements (core/hex/volume_mesh.h) and the meshed volume against the
 //      enclosed volume.
-// Limits: the boundary is the input triangulation, used as it is (no surface remeshing), and it is
-// not enforced in the tetrahedralisation: where the Delaunay tetrahedra do not contain a surface
-// triangle, the meshed volume differs from the enclosed one (reported as volume_error).
+// Limits: the boundary is the input triangulation, refined but not remeshed (no frontal L-inf
+// surface path), and the frame is global. If the recovery gives up (max rounds or Steiner
+// points), the tetrahedra are kept by their centroid and volume_error says what was lost.
 // \throw Error(kInvalidInput) (bad size, empty), Error(kTopology) (open, non-manifold,
 // non-orientable, or not enclosing a positive volume), Error(kResourceExhausted) (too many points),
 // Error(kCancelled) via `context`.
@@ -38,7 +42,11 @@ struct HexMeshOptions {
   VolumeFrameKind frame = VolumeFrameKind::kPrincipalNormals;  // global frame of the points
   PointSeeding seeding = PointSeeding::kLattice;  // one lattice front, or every surface vertex
   double box_factor = 0.7;      // L-inf exclusion half-width of point insertion, units of h
+  bool project_to_surface = false;  // the lattice's boundary pass (point_insertion.h); off: see README
   double surface_factor = 0.5;  // interior points keep this distance to the surface, units of h
+  // Boundary edges longer than this x h (after the boundary pass) are split at their midpoints
+  // before the tetrahedralisation (tetrahedralize.h; the surface is unchanged); unset: none.
+  std::optional<double> boundary_edge_factor = 3.0;
   std::size_t max_points = 5'000'000;  // limit on points (Error(kResourceExhausted) above)
   RecombineOptions recombine;  // qualities, prisms/pyramids on, threads (0 = all cores)
 };
@@ -54,8 +62,13 @@ struct HexMeshResult {
   double size = 0;                      // h used
   Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();
   std::size_t surface_vertices = 0, interior_points = 0;
+  std::size_t boundary_points = 0;      // lattice nodes moved onto the surface (point_insertion.h)
   std::size_t tetrahedra = 0;           // before recombination
-  std::size_t flat_boundary_tets = 0;   // slivers of 4 surface vertices with |det| <= 1e-9 l^3, dropped
+  std::size_t flat_boundary_tets = 0;   // slivers with |det| <= 1e-9 l^3 (l: longest edge), dropped
+  std::size_t split_input_edges = 0;    // midpoints of long boundary edges (boundary_edge_factor)
+  std::size_t steiner_points = 0;       // boundary midpoints inserted by the recovery (tetrahedralize.h)
+  std::size_t recovery_rounds = 0;
+  std::size_t missing_boundary_triangles = 0;  // not recovered (0: the tets fill the enclosed volume)
   std::array<ElementTypeStats, kElementTypeCount> by_type{};  // indexed by ElementType
   double enclosed_volume = 0, meshed_volume = 0;
   double volume_error = 0;              // |meshed - enclosed| / enclosed

@@ -127,6 +127,8 @@ PointInsertionResult insert_points_frontal(const IndexedMesh& surface, const Clo
     out.points.push_back(c);
     return true;
   };
+  long lattice_n[3] = {0, 0, 0};
+  Vec3 lattice_lo = Vec3::Zero();
   if (options.seeding == PointSeeding::kLattice && !out.points.empty()) {
     Vec3 lo = to_frame * out.points[0], hi = lo;
     for (const Vec3& p : out.points) {
@@ -135,10 +137,11 @@ PointInsertionResult insert_points_frontal(const IndexedMesh& surface, const Clo
     }
     const Vec3 span = (hi - lo) / h;
     if (span.maxCoeff() > 1e6) throw Error(ErrorKind::kResourceExhausted, "hex mesh: size too small for the domain");
-    const auto n = [&](int k) { return static_cast<long>(std::floor(span[k])) + 1; };
-    for (long k = 0; k < n(2); ++k)
-      for (long j = 0; j < n(1); ++j)
-        for (long i = 0; i < n(0); ++i)
+    for (int a = 0; a < 3; ++a) lattice_n[a] = static_cast<long>(std::floor(span[a])) + 1;
+    lattice_lo = lo;
+    for (long k = 0; k < lattice_n[2]; ++k)
+      for (long j = 0; j < lattice_n[1]; ++j)
+        for (long i = 0; i < lattice_n[0]; ++i)
           propose(frame * (lo + h * Vec3(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k))));
   }
   while (!queue.empty()) {
@@ -150,6 +153,66 @@ PointInsertionResult insert_points_frontal(const IndexedMesh& surface, const Clo
           queue.push_back(static_cast<std::uint32_t>(out.points.size() - 1));
       }
     }
+  }
+  // Boundary pass (lattice seeding): the lattice nodes nearer to the surface than
+  // surface_factor * h are moved to their closest surface point.
+  out.interior_end = out.points.size();
+  if (options.seeding == PointSeeding::kLattice && options.project_to_surface && !out.points.empty()) {
+    LinfGrid on_surface(box);
+    for (std::uint32_t i = 0; i < out.surface_points; ++i) on_surface.add(to_frame * out.points[i]);
+    const double margin = options.edge_margin * h;
+    // Edges between coplanar triangles (the 4th point within 1e-6 of the longest edge from the
+    // plane): their triangles are retriangulated together later, so a point may come as close as
+    // 1e-3 h to them.
+    std::unordered_map<std::uint64_t, std::uint32_t> first_face;
+    std::unordered_map<std::uint64_t, char> flat_edge;
+    const auto edge_key = [](std::uint32_t a, std::uint32_t b) {
+      return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+    };
+    for (std::uint32_t f = 0; f < surface.num_faces(); ++f) {
+      const std::uint32_t* v = surface.face_begin(f);
+      for (int e = 0; e < 3; ++e) {
+        const std::uint64_t key = edge_key(v[e], v[(e + 1) % 3]);
+        const auto [it, fresh] = first_face.try_emplace(key, f);
+        if (fresh) continue;
+        const std::uint32_t* w = surface.face_begin(it->second);
+        const Vec3 &a = surface.points[w[0]], &b = surface.points[w[1]], &c = surface.points[w[2]];
+        const Vec3 n = (b - a).cross(c - a).normalized();
+        const Vec3& d = surface.points[v[(e + 2) % 3]];
+        const double l = std::max({(a - b).norm(), (b - c).norm(), (c - a).norm(), (d - a).norm()});
+        flat_edge[key] = std::abs(n.dot(d - a)) <= 1e-6 * l ? 1 : 0;
+      }
+    }
+    for (long k = 0; k < lattice_n[2]; ++k)
+      for (long j = 0; j < lattice_n[1]; ++j)
+        for (long i = 0; i < lattice_n[0]; ++i) {
+          const Vec3 c = frame * (lattice_lo + h * Vec3(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k)));
+          const ClosestPoint cp = bvh.closest_point(c, hint);
+          hint = cp.triangle;
+          if (!(cp.squared_distance < near2)) continue;
+          const std::uint32_t face = bvh.triangle_to_face(cp.triangle);
+          const std::uint32_t* v = surface.face_begin(face);
+          bool near_edge = false;
+          for (int e = 0; e < 3 && !near_edge; ++e) {
+            const Vec3 &a = surface.points[v[e]], &b = surface.points[v[(e + 1) % 3]];
+            const double t = std::clamp((cp.point - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+            const auto flat = flat_edge.find(edge_key(v[e], v[(e + 1) % 3]));
+            const bool coplanar = flat != flat_edge.end() && flat->second;
+            near_edge = (cp.point - (a + t * (b - a))).norm() < (coplanar ? 1e-3 * h : margin);
+          }
+          if (near_edge) {
+            ++out.rejected_near_edge;
+            continue;
+          }
+          const Vec3 u = to_frame * cp.point;
+          if (on_surface.any_within(u, box)) continue;
+          if (out.points.size() >= options.max_points)
+            throw Error(ErrorKind::kResourceExhausted,
+                        "hex mesh: more than " + std::to_string(options.max_points) + " points; use a larger size");
+          on_surface.add(u);
+          out.points.push_back(cp.point);
+          out.projected_face.push_back(face);
+        }
   }
   return out;
 }

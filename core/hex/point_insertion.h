@@ -15,8 +15,13 @@
 // instead and the queue stays empty. Each popped point p proposes p +- h*axis_i (i = 0, 1, 2, in that order); a proposal is
 // kept when (1) no kept point q has |frame^T (p' - q)|_inf < box_factor * h (uniform grid hash),
 // (2) it is inside the surface (ClosedSurface), (3) its distance to the surface is at least
-// surface_factor * h (TriangleBVH). Kept points are pushed on the queue. The result is
-// deterministic: one sequential pass in a fixed order.
+// surface_factor * h (TriangleBVH). Kept points are pushed on the queue. Boundary pass (kLattice,
+// project_to_surface): every lattice node nearer to the surface than surface_factor * h (inside
+// or outside) is moved to its closest surface point, which is kept unless it is within
+// edge_margin * h of an edge of its surface triangle or rule (1) holds against the surface
+// vertices and the boundary points kept before it: the lattice then ends on the surface (a thin
+// wall gets layers of hexahedra, a face aligned with the frame gets the lattice's quads). The
+// result is deterministic: sequential passes in a fixed order.
 // \throw Error(kInvalidInput) if size <= 0 or not finite; Error(kResourceExhausted) if more than
 // max_points points would be kept.
 // Thread-safety: re-entrant (reads its inputs only).
@@ -52,10 +57,17 @@ struct PointInsertionOptions {
   double box_factor = 0.7;         // k: L-inf exclusion half-width, in units of h, (0, 1)
   double surface_factor = 0.5;     // minimum distance of an interior point to the surface, units of h
   std::size_t max_points = 5'000'000;  // limit on kept points (surface vertices included)
+  bool project_to_surface = true;  // kLattice: the boundary pass (see above) on
+  double edge_margin = 0.25;       // boundary pass: minimum distance to a surface edge, units of h
 };
 
 struct PointInsertionResult {
-  std::vector<Vec3> points;        // surface vertices first (same indices), then interior points
+  // Surface vertices first (same indices), then interior points up to interior_end, then the
+  // points of the boundary pass, each on surface face projected_face[i - interior_end].
+  std::vector<Vec3> points;
+  std::size_t interior_end = 0;
+  std::vector<std::uint32_t> projected_face;
+  std::size_t rejected_near_edge = 0;  // boundary pass: closest point within edge_margin of an edge
   std::size_t surface_points = 0;  // how many of `points` are surface vertices
   std::size_t proposed = 0;        // proposals made
   std::size_t rejected_box = 0;    // by rule (1)

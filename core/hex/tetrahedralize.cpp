@@ -2,10 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
+#include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/Delaunay_triangulation_cell_base_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include "core/error.h"
@@ -15,44 +24,402 @@ namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Kernel>;
-using DataStructure = CGAL::Triangulation_data_structure_3<VertexBase>;
+using CellBase = CGAL::Triangulation_cell_base_with_info_3<int, Kernel, CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
+using DataStructure = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>;
 using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
+using VertexBase2 = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Kernel>;
+using Delaunay2 = CGAL::Delaunay_triangulation_2<Kernel, CGAL::Triangulation_data_structure_2<VertexBase2>>;
+using Tet = std::array<std::uint32_t, 4>;
+using Tri = std::array<std::uint32_t, 3>;
+
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+Kernel::Point_3 to_cgal(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
+
+void check_finite(const std::vector<Vec3>& points) {
+  if (points.size() < 4) throw Error(ErrorKind::kInvalidInput, "tetrahedralize: fewer than 4 points");
+  for (const Vec3& p : points)
+    if (!p.allFinite()) throw Error(ErrorKind::kInvalidInput, "tetrahedralize: non-finite coordinate");
+}
+
+Delaunay build(const std::vector<Vec3>& points) {
+  std::vector<std::pair<Kernel::Point_3, std::uint32_t>> input;
+  input.reserve(points.size());
+  for (std::uint32_t i = 0; i < points.size(); ++i) input.emplace_back(to_cgal(points[i]), i);
+  return Delaunay(input.begin(), input.end());
+}
+
+// Canonical form of a positive cell: smallest index first, orientation kept.
+Tet canonical(const Delaunay::Cell_handle& c, const std::vector<Vec3>& points) {
+  Tet t{};
+  for (int k = 0; k < 4; ++k) t[static_cast<std::size_t>(k)] = c->vertex(k)->info();
+  const Vec3 &a = points[t[0]], &b = points[t[1]], &cc = points[t[2]], &d = points[t[3]];
+  // CGAL cells are positive in exact arithmetic; the double test only matters for slivers.
+  if ((b - a).cross(cc - a).dot(d - a) < 0) std::swap(t[2], t[3]);
+  const auto mn = std::min_element(t.begin(), t.end()) - t.begin();
+  static constexpr int kRot[4][4] = {{0, 1, 2, 3}, {1, 2, 0, 3}, {2, 0, 1, 3}, {3, 0, 2, 1}};
+  return {t[static_cast<std::size_t>(kRot[mn][0])], t[static_cast<std::size_t>(kRot[mn][1])],
+          t[static_cast<std::size_t>(kRot[mn][2])], t[static_cast<std::size_t>(kRot[mn][3])]};
+}
+
+Vec3 centroid(const Delaunay::Cell_handle& c, const std::vector<Vec3>& points) {
+  Vec3 s = Vec3::Zero();
+  for (int k = 0; k < 4; ++k) s += points[c->vertex(k)->info()];
+  return s / 4;
+}
+
+struct TriHash {
+  std::size_t operator()(const Tri& k) const {
+    std::uint64_t h = k[0];
+    h = h * 0x9E3779B97F4A7C15ull ^ k[1];
+    h = h * 0x9E3779B97F4A7C15ull ^ k[2];
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
+Tri sorted(Tri t) {
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+}
+
+// The refined boundary and its edge -> triangles map; splits edges at their midpoints.
+class Boundary {
+ public:
+  Boundary(std::vector<Tri> tris, std::size_t num_points) : tris_(std::move(tris)) {
+    for (std::uint32_t t = 0; t < tris_.size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = tris_[t][static_cast<std::size_t>(k)], b = tris_[t][static_cast<std::size_t>((k + 1) % 3)];
+        if (a >= num_points || b >= num_points || a == b)
+          throw Error(ErrorKind::kInvalidInput, "tetrahedralize: bad boundary triangle " + std::to_string(t));
+        add(edge_key(a, b), t);
+      }
+    for (const auto& [e, ts] : edges_)
+      if (ts[1] == kNone) throw Error(ErrorKind::kInvalidInput, "tetrahedralize: the boundary is not closed");
+  }
+  const std::vector<Tri>& triangles() const { return tris_; }
+  // The triangle across edge (a, b) from triangle t.
+  std::uint32_t other(std::uint32_t a, std::uint32_t b, std::uint32_t t) const {
+    const auto& ts = edges_.at(edge_key(a, b));
+    return ts[0] == t ? ts[1] : ts[0];
+  }
+  // Flips edge k of triangle t = (a, b, c) with its neighbour (b, a, d): (a, d, c), (d, b, c).
+  void flip(std::uint32_t t, int k) {
+    const Tri tri = tris_[t];
+    const std::uint32_t a = tri[static_cast<std::size_t>(k)], b = tri[static_cast<std::size_t>((k + 1) % 3)],
+                        c = tri[static_cast<std::size_t>((k + 2) % 3)];
+    const std::uint32_t t2 = other(a, b, t), d = opposite(t2, a, b);
+    edges_.erase(edge_key(a, b));
+    tris_[t] = {a, d, c};
+    tris_[t2] = {d, b, c};
+    replace(edge_key(a, d), t2, t);
+    replace(edge_key(b, c), t, t2);
+    add(edge_key(c, d), t);
+    add(edge_key(c, d), t2);
+  }
+  // The vertex of triangle t that is neither a nor b.
+  std::uint32_t opposite(std::uint32_t t, std::uint32_t a, std::uint32_t b) const {
+    for (const std::uint32_t v : tris_[t])
+      if (v != a && v != b) return v;
+    return kNone;
+  }
+  bool has_edge(std::uint64_t e) const { return edges_.count(e) != 0; }
+  // Splits edge (u, v) with the new vertex m.
+  void split(std::uint32_t u, std::uint32_t v, std::uint32_t m) {
+    const auto it = edges_.find(edge_key(u, v));
+    const std::array<std::uint32_t, 2> ts = it->second;
+    edges_.erase(it);
+    for (const std::uint32_t t : ts) {
+      const Tri tri = tris_[t];
+      int i = 0;
+      while (!((tri[static_cast<std::size_t>(i)] == u && tri[static_cast<std::size_t>((i + 1) % 3)] == v) ||
+               (tri[static_cast<std::size_t>(i)] == v && tri[static_cast<std::size_t>((i + 1) % 3)] == u)))
+        ++i;
+      const std::uint32_t a = tri[static_cast<std::size_t>(i)], b = tri[static_cast<std::size_t>((i + 1) % 3)],
+                          c = tri[static_cast<std::size_t>((i + 2) % 3)];
+      const auto nt = static_cast<std::uint32_t>(tris_.size());
+      tris_[t] = {a, m, c};
+      tris_.push_back({m, b, c});
+      replace(edge_key(b, c), t, nt);
+      add(edge_key(a, m), t);
+      add(edge_key(m, b), nt);
+      add(edge_key(m, c), t);
+      add(edge_key(m, c), nt);
+    }
+  }
+
+ private:
+  void add(std::uint64_t e, std::uint32_t t) {
+    auto [it, fresh] = edges_.try_emplace(e, std::array<std::uint32_t, 2>{kNone, kNone});
+    auto& ts = it->second;
+    if (ts[0] == kNone) {
+      ts[0] = t;
+    } else if (ts[1] == kNone) {
+      ts[1] = t;
+    } else {
+      throw Error(ErrorKind::kInvalidInput, "tetrahedralize: the boundary is not manifold");
+    }
+  }
+  void replace(std::uint64_t e, std::uint32_t from, std::uint32_t to) {
+    auto& ts = edges_.at(e);
+    for (auto& t : ts)
+      if (t == from) t = to;
+  }
+  std::vector<Tri> tris_;
+  std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> edges_;
+};
+
+// Step 0: each triangle holding boundary points becomes the 2D Delaunay triangulation of its
+// corners and points (their convex hull is the triangle), oriented as the triangle.
+void insert_boundary_points(const std::vector<Vec3>& points, std::vector<Tri>& tris,
+                            const std::vector<BoundaryPoint>& extra) {
+  if (extra.empty()) return;
+  std::vector<BoundaryPoint> by_triangle = extra;
+  for (const BoundaryPoint& b : by_triangle)
+    if (b.point >= points.size() || b.triangle >= tris.size())
+      throw Error(ErrorKind::kInvalidInput, "tetrahedralize: boundary point out of range");
+  std::stable_sort(by_triangle.begin(), by_triangle.end(),
+                   [](const BoundaryPoint& x, const BoundaryPoint& y) { return x.triangle < y.triangle; });
+  const std::size_t original = tris.size();
+  for (std::size_t i = 0; i < by_triangle.size();) {
+    std::size_t j = i;
+    while (j < by_triangle.size() && by_triangle[j].triangle == by_triangle[i].triangle) ++j;
+    const Tri corners = tris[by_triangle[i].triangle];
+    const Vec3& o = points[corners[0]];
+    const Vec3 u = (points[corners[1]] - o).normalized();
+    const Vec3 n = (points[corners[1]] - o).cross(points[corners[2]] - o);
+    const Vec3 v = n.normalized().cross(u);
+    std::vector<std::pair<Kernel::Point_2, std::uint32_t>> in;
+    const auto add = [&](std::uint32_t id) {
+      const Vec3 d = points[id] - o;
+      in.emplace_back(Kernel::Point_2(d.dot(u), d.dot(v)), id);
+    };
+    for (const std::uint32_t c : corners) add(c);
+    for (std::size_t k = i; k < j; ++k) add(by_triangle[k].point);
+    const Delaunay2 dt(in.begin(), in.end());
+    if (dt.number_of_vertices() != in.size())
+      throw Error(ErrorKind::kInternal, "tetrahedralize: two boundary points coincide");
+    bool first = true;
+    for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
+      const Tri t{f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};  // counter-clockwise in (u, v)
+      if (first) {
+        tris[by_triangle[i].triangle] = t;
+        first = false;
+      } else {
+        tris.push_back(t);
+      }
+    }
+    i = j;
+  }
+  // The new triangles in a canonical order (the 2D triangulation's face order is its own).
+  std::sort(tris.begin() + static_cast<std::ptrdiff_t>(original), tris.end());
+}
 
 }  // namespace
 
+std::size_t split_long_edges(std::vector<Vec3>& points, std::vector<Tri>& triangles, double max_length) {
+  if (!(max_length > 0)) throw Error(ErrorKind::kInvalidInput, "split_long_edges: max_length must be positive");
+  Boundary boundary(std::move(triangles), points.size());
+  std::size_t added = 0;
+  std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> longer;
+  for (;;) {
+    longer.clear();
+    for (const Tri& t : boundary.triangles())
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
+        const double l = (points[a] - points[b]).norm();
+        if (a < b && l > max_length) longer.emplace_back(-l, a, b);
+      }
+    if (longer.empty()) break;
+    std::sort(longer.begin(), longer.end());
+    for (const auto& [l, a, b] : longer) {
+      if (!boundary.has_edge(edge_key(a, b))) continue;
+      const auto m = static_cast<std::uint32_t>(points.size());
+      points.push_back((points[a] + points[b]) / 2);
+      boundary.split(a, b, m);
+      ++added;
+    }
+  }
+  triangles = boundary.triangles();
+  return added;
+}
+
 std::vector<std::array<std::uint32_t, 4>> delaunay_tetrahedra(const std::vector<Vec3>& points,
                                                               const std::function<bool(const Vec3&)>& keep) {
-  if (points.size() < 4) throw Error(ErrorKind::kInvalidInput, "tetrahedralize: fewer than 4 points");
-  std::vector<std::pair<Kernel::Point_3, std::uint32_t>> input;
-  input.reserve(points.size());
-  for (std::uint32_t i = 0; i < points.size(); ++i) {
-    const Vec3& p = points[i];
-    if (!p.allFinite()) throw Error(ErrorKind::kInvalidInput, "tetrahedralize: non-finite coordinate");
-    input.emplace_back(Kernel::Point_3(p.x(), p.y(), p.z()), i);
-  }
-  const Delaunay dt(input.begin(), input.end());
-  std::vector<std::array<std::uint32_t, 4>> tets;
+  check_finite(points);
+  const Delaunay dt = build(points);
+  std::vector<Tet> tets;
   tets.reserve(dt.number_of_finite_cells());
-  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
-    std::array<std::uint32_t, 4> t{};
-    Vec3 centroid = Vec3::Zero();
-    for (int k = 0; k < 4; ++k) {
-      t[static_cast<std::size_t>(k)] = c->vertex(k)->info();
-      centroid += points[t[static_cast<std::size_t>(k)]];
-    }
-    if (!keep(centroid / 4)) continue;
-    // Canonical form: smallest index first, orientation kept (CGAL cells are positive).
-    const Vec3 &a = points[t[0]], &b = points[t[1]], &cc = points[t[2]], &d = points[t[3]];
-    if ((b - a).cross(cc - a).dot(d - a) < 0) std::swap(t[2], t[3]);
-    const auto mn = std::min_element(t.begin(), t.end()) - t.begin();
-    // Even permutations that bring the minimum to the front.
-    static constexpr int kRot[4][4] = {{0, 1, 2, 3}, {1, 2, 0, 3}, {2, 0, 1, 3}, {3, 0, 2, 1}};
-    const std::array<std::uint32_t, 4> r = {t[static_cast<std::size_t>(kRot[mn][0])], t[static_cast<std::size_t>(kRot[mn][1])],
-                                            t[static_cast<std::size_t>(kRot[mn][2])], t[static_cast<std::size_t>(kRot[mn][3])]};
-    tets.push_back(r);
-  }
+  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
+    if (keep(centroid(c, points))) tets.push_back(canonical(c, points));
   std::sort(tets.begin(), tets.end());
   return tets;
+}
+
+BoundedTetrahedralization tetrahedralize_bounded(std::vector<Vec3> points, std::vector<Tri> boundary_in,
+                                                 const std::vector<BoundaryPoint>& boundary_points,
+                                                 const std::function<bool(const Vec3&)>& inside,
+                                                 const BoundedTetrahedralizationOptions& options) {
+  check_finite(points);
+  insert_boundary_points(points, boundary_in, boundary_points);
+  const std::size_t split_edges =
+      options.max_boundary_edge ? split_long_edges(points, boundary_in, *options.max_boundary_edge) : 0;
+  Boundary boundary(std::move(boundary_in), points.size());
+  Delaunay dt = build(points);
+  if (dt.number_of_vertices() != points.size())
+    throw Error(ErrorKind::kInternal, "tetrahedralize: two points coincide");
+  std::vector<Delaunay::Vertex_handle> handle(points.size());
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) handle[v->info()] = v;
+
+  BoundedTetrahedralization out;
+  out.split_edges = split_edges;
+  const auto is_face = [&](const Tri& t) {
+    Delaunay::Cell_handle c;
+    int i = 0, j = 0, k = 0;
+    return dt.is_facet(handle[t[0]], handle[t[1]], handle[t[2]], c, i, j, k);
+  };
+  // Edge k of triangle ti can be flipped when its neighbour is coplanar (the 4th point within
+  // 1e-6 of the longest edge from the plane: the two diagonals bound the same surface up to that)
+  // and the two triangles form a convex quad; returns the opposite vertex d, or kNone.
+  const auto flippable = [&](std::uint32_t ti, int k) {
+    const Tri t = boundary.triangles()[ti];
+    const std::uint32_t a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)],
+                        c = t[static_cast<std::size_t>((k + 2) % 3)];
+    const std::uint32_t d = boundary.opposite(boundary.other(a, b, ti), a, b);
+    if (d == kNone || boundary.has_edge(edge_key(c, d))) return kNone;
+    const Vec3 &pa = points[a], &pb = points[b], &pc = points[c], &pd = points[d];
+    const double l = std::max({(pa - pb).norm(), (pa - pc).norm(), (pa - pd).norm(), (pc - pd).norm()});
+    const Vec3 n = (pb - pa).cross(pc - pa);
+    if (!(std::abs(n.normalized().dot(pd - pa)) <= 1e-6 * l)) return kNone;
+    if (!((pd - pa).cross(pc - pa).dot(n) > 0) || !((pb - pd).cross(pc - pd).dot(n) > 0)) return kNone;
+    return d;
+  };
+  // Lawson flips on the coplanar parts of the boundary: a planar region's triangles can only be
+  // faces of the Delaunay triangulation if they are Delaunay in their plane.
+  const auto make_planar_delaunay = [&] {
+    for (int pass = 0; pass < 100; ++pass) {
+      std::size_t flipped = 0;
+      for (std::uint32_t ti = 0; ti < boundary.triangles().size(); ++ti)
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t d = flippable(ti, k);
+          if (d == kNone) continue;
+          const Tri& t = boundary.triangles()[ti];
+          const Vec3 &pa = points[t[0]], &pb = points[t[1]], &pc = points[t[2]];
+          const Vec3 u = pb - pa, v = pc - pa, n = u.cross(v);
+          const Vec3 center = pa + (v.squaredNorm() * n.cross(u) + u.squaredNorm() * v.cross(n)) / (2 * n.squaredNorm());
+          const double r2 = (pa - center).squaredNorm();
+          if (!((points[d] - center).squaredNorm() < r2 * (1 - 1e-9))) continue;
+          boundary.flip(ti, k);
+          ++out.flips;
+          ++flipped;
+          break;
+        }
+      if (flipped == 0) break;
+    }
+  };
+  // A missing triangle is flipped with a coplanar neighbour when the other diagonal's two
+  // triangles are faces (co-circular points, as on a regular grid's faces: either diagonal).
+  const auto try_flip = [&](std::uint32_t ti) {
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t d = flippable(ti, k);
+      if (d == kNone) continue;
+      const Tri t = boundary.triangles()[ti];
+      const std::uint32_t a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)],
+                          c = t[static_cast<std::size_t>((k + 2) % 3)];
+      if (!is_face({a, d, c}) || !is_face({d, b, c})) continue;
+      boundary.flip(ti, k);
+      ++out.flips;
+      return true;
+    }
+    return false;
+  };
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> to_split;
+  for (;;) {
+    make_planar_delaunay();
+    to_split.clear();
+    std::size_t missing = 0;
+    for (std::uint32_t ti = 0; ti < boundary.triangles().size(); ++ti) {
+      const Tri t = boundary.triangles()[ti];
+      if (is_face(t) || try_flip(ti)) continue;
+      // Its longest edge (ties: the first).
+      int best = 0;
+      double longest = -1;
+      for (int k = 0; k < 3; ++k) {
+        const double l = (points[t[static_cast<std::size_t>(k)]] - points[t[static_cast<std::size_t>((k + 1) % 3)]]).squaredNorm();
+        if (l > longest) {
+          longest = l;
+          best = k;
+        }
+      }
+      const std::uint32_t a = t[static_cast<std::size_t>(best)], b = t[static_cast<std::size_t>((best + 1) % 3)];
+      ++missing;
+      if (std::sqrt(longest) >= options.min_edge_length) to_split.emplace_back(std::min(a, b), std::max(a, b));
+    }
+    out.missing_triangles = missing;
+    if (to_split.empty() || out.rounds >= options.max_rounds ||
+        out.steiner_points + to_split.size() > options.max_steiner_points)
+      break;
+    ++out.rounds;
+    std::sort(to_split.begin(), to_split.end());
+    to_split.erase(std::unique(to_split.begin(), to_split.end()), to_split.end());
+    for (const auto& [u, v] : to_split) {
+      if (!boundary.has_edge(edge_key(u, v))) continue;
+      const auto m = static_cast<std::uint32_t>(points.size());
+      points.push_back((points[u] + points[v]) / 2);
+      const std::size_t before = dt.number_of_vertices();
+      const Delaunay::Vertex_handle vh = dt.insert(to_cgal(points.back()), handle[u]->cell());
+      if (dt.number_of_vertices() != before + 1)
+        throw Error(ErrorKind::kInternal, "tetrahedralize: a boundary midpoint coincides with a point");
+      vh->info() = m;
+      handle.push_back(vh);
+      boundary.split(u, v, m);
+      ++out.steiner_points;
+    }
+  }
+
+  // Flood fill from the infinite cells; a boundary triangle separates inside from outside.
+  std::unordered_set<Tri, TriHash> faces;
+  faces.reserve(boundary.triangles().size() * 2);
+  for (const Tri& t : boundary.triangles()) faces.insert(sorted(t));
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) c->info() = -1;
+  std::deque<Delaunay::Cell_handle> queue;
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c)
+    if (dt.is_infinite(c)) {
+      c->info() = 0;
+      queue.push_back(c);
+    }
+  while (!queue.empty()) {
+    const Delaunay::Cell_handle c = queue.front();
+    queue.pop_front();
+    for (int i = 0; i < 4; ++i) {
+      const Delaunay::Cell_handle n = c->neighbor(i);
+      bool on_boundary = false;
+      if (!dt.is_infinite(c, i)) {  // the facet opposite vertex i has three finite vertices
+        Tri key{};
+        for (int k = 1; k < 4; ++k) key[static_cast<std::size_t>(k - 1)] = c->vertex((i + k) & 3)->info();
+        on_boundary = faces.count(sorted(key)) != 0;
+      }
+      const int state = c->info() ^ (on_boundary ? 1 : 0);
+      if (n->info() < 0) {
+        n->info() = state;
+        queue.push_back(n);
+      } else if (n->info() != state) {
+        ++out.inconsistent_faces;
+      }
+    }
+  }
+  out.inconsistent_faces /= 2;  // each conflicting facet is seen from both sides
+  const bool conforming = out.missing_triangles == 0 && out.inconsistent_faces == 0;
+  out.tets.reserve(dt.number_of_finite_cells() / 2);
+  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
+    if (conforming ? c->info() == 1 : inside(centroid(c, points))) out.tets.push_back(canonical(c, points));
+  std::sort(out.tets.begin(), out.tets.end());
+  out.points = std::move(points);
+  out.boundary = boundary.triangles();
+  return out;
 }
 
 }  // namespace dcquad

@@ -1,23 +1,86 @@
 #pragma once
-// Delaunay tetrahedralisation of a point set (CGAL 5.5 Delaunay_triangulation_3, exact predicates,
-// inexact constructions), keeping the tetrahedra whose centroid satisfies `keep`. Degenerate
-// (co-spherical) inputs such as a regular grid are resolved by CGAL's symbolic perturbation, so
-// the triangulation does not depend on the insertion order: the result is deterministic.
-// The boundary is not enforced: tetrahedra are kept or dropped by their centroid only.
-// Output: #T x 4 point indices, positively oriented (det(v1-v0, v2-v0, v3-v0) > 0), sorted.
-// \throw Error(kInvalidInput) if fewer than 4 points or a coordinate is not finite.
+// Tetrahedralisations for the hex-dominant mesher (core/hex/hex_mesh.h), with CGAL 5.5's
+// Delaunay_triangulation_3 (exact predicates, inexact constructions). Degenerate (co-spherical)
+// inputs such as a regular grid are resolved by CGAL's symbolic perturbation, so the
+// triangulation does not depend on the insertion order: the results are deterministic.
+// Output tetrahedra: #T x 4 point indices, positively oriented (det(v1-v0, v2-v0, v3-v0) > 0 in
+// exact arithmetic), smallest index first, sorted.
 // Thread-safety: re-entrant. (Compiled in its own object library: only this TU sees CGAL.)
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "core/mesh/indexed_mesh.h"
 
 namespace dcquad {
 
+// Delaunay tetrahedra of `points` whose centroid satisfies `keep` (the boundary is not enforced).
+// \throw Error(kInvalidInput) if fewer than 4 points or a coordinate is not finite.
 std::vector<std::array<std::uint32_t, 4>> delaunay_tetrahedra(const std::vector<Vec3>& points,
                                                               const std::function<bool(const Vec3&)>& keep);
+
+// Splits, longest first, every edge of the closed triangle surface (points, triangles) longer than
+// max_length at its midpoint (its two triangles become four: the surface is unchanged), until no
+// edge is longer. The midpoints are appended to `points`. Returns how many were added.
+// \throw Error(kInvalidInput) if the surface is not closed and manifold or max_length <= 0.
+std::size_t split_long_edges(std::vector<Vec3>& points, std::vector<std::array<std::uint32_t, 3>>& triangles,
+                             double max_length);
+
+// Boundary-conforming tetrahedralisation of a closed surface and interior points (conforming
+// Delaunay by edge splitting, e.g. Si & Gaertner, "Meshing piecewise linear complexes by
+// constrained Delaunay tetrahedralizations", 2005, sec. 3, without the constrained part).
+//   0. the boundary points are inserted into their triangles (each such triangle is replaced by
+//      the 2D Delaunay triangulation of its corners and its points, in its plane); then edges
+//      longer than max_boundary_edge are split (split_long_edges);
+//   1. Delaunay of all points;
+//   2. boundary recovery: a missing boundary triangle is flipped with a coplanar neighbour when the
+//      other diagonal's triangles are faces (volume unchanged); otherwise its longest
+//      edge split at the midpoint (the two triangles of the edge become four; the midpoint lies on
+//      the surface, so the enclosed volume is unchanged), the midpoints are inserted, and this
+//      repeats until every boundary triangle is a face or max_rounds is reached;
+//   3. classification: the cells are flood-filled from the infinite cells; crossing a boundary
+//      triangle flips outside/inside. When every triangle was recovered, the kept tetrahedra fill
+//      exactly the enclosed volume and have the boundary triangles as faces; otherwise (reported
+//      as missing_triangles) each tetrahedron is classified by its centroid with `inside`.
+// A point to insert into the boundary: it lies on boundary triangle `triangle` (in its plane,
+// strictly inside it).
+struct BoundaryPoint {
+  std::uint32_t point = 0;
+  std::uint32_t triangle = 0;
+};
+
+struct BoundedTetrahedralizationOptions {
+  std::optional<double> max_boundary_edge;  // after step 0, longer boundary edges are split (split_long_edges)
+  std::size_t max_rounds = 64;             // recovery rounds before giving up
+  double min_edge_length = 0;              // edges shorter than this are not split (near-degenerate cascades)
+  std::size_t max_steiner_points = 2'000'000;  // midpoints inserted at most, over all rounds
+};
+
+struct BoundedTetrahedralization {
+  std::vector<Vec3> points;  // the input points (same indices), then the midpoints inserted
+  std::vector<std::array<std::uint32_t, 3>> boundary;  // the refined boundary, outward
+  std::vector<std::array<std::uint32_t, 4>> tets;      // the inside tetrahedra
+  std::size_t split_edges = 0;       // midpoints added by max_boundary_edge
+  std::size_t flips = 0;             // coplanar boundary edges flipped to match the triangulation
+  std::size_t steiner_points = 0;    // midpoints inserted
+  std::size_t rounds = 0;            // recovery rounds run
+  std::size_t missing_triangles = 0;  // boundary triangles still not faces at the end (0 = conforming)
+  std::size_t inconsistent_faces = 0;  // flood-fill conflicts (0 when conforming)
+};
+
+// \pre `points[0..)` are finite and distinct; `boundary` indexes them and is a closed, manifold,
+//      outward-oriented triangle surface; every point not in it nor in `boundary_points` is
+//      strictly inside it.
+// \throw Error(kInvalidInput) if fewer than 4 points, a coordinate is not finite or an index is out
+// of range; Error(kInternal) if two points coincide.
+BoundedTetrahedralization tetrahedralize_bounded(std::vector<Vec3> points,
+                                                 std::vector<std::array<std::uint32_t, 3>> boundary,
+                                                 const std::vector<BoundaryPoint>& boundary_points,
+                                                 const std::function<bool(const Vec3&)>& inside,
+                                                 const BoundedTetrahedralizationOptions& options = {});
 
 }  // namespace dcquad
