@@ -22,7 +22,7 @@ add_library(dcquad::server_lib ALIAS dcquad_server_lib)
 target_include_directories(dcquad_server_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dcquad_server_lib
   PUBLIC dcquad::proto dcquad::pipeline gRPC::grpc++
-  PRIVATE gRPC::grpc++_reflection OpenSSL::Crypto TBB::tbb spdlog::spdlog nlohmann_json::nlohmann_json dcquad_warnings)
+  PRIVATE dcquad_previous_run_wire gRPC::grpc++_reflection OpenSSL::Crypto TBB::tbb spdlog::spdlog nlohmann_json::nlohmann_json dcquad_warnings)
 
 add_executable(dcquad-server main.cpp)
 target_link_libraries(dcquad-server PRIVATE dcquad_server_lib dcquad::remote_client CLI11::CLI11 spdlog::spdlog dcquad_warnings)

@@ -170,27 +170,6 @@ PreviousRun to_core_previous_run(const v1::PreviousRun& in) {
   return out;
 }
 
-v1::PreviousRun to_wire_previous_run(const PreviousRun& in) {
-  v1::PreviousRun out;
-  out.set_edge_length(in.edge_length);
-  out.set_target_quads(in.target_quads);
-  out.set_diagonal(in.diagonal);
-  for (const PreviousSubmesh& s : in.submeshes) {
-    v1::PreviousRun::Submesh* p = out.add_submeshes();
-    p->set_hash(s.hash);
-    p->set_geometry_hash(s.geometry_hash);
-    if (s.result) p->set_result(*s.result);
-  }
-  for (const PreviousCurve& c : in.curves) {
-    v1::PreviousRun::Curve* p = out.add_curves();
-    p->set_identity(c.identity);
-    p->set_kappa(c.kappa);
-  }
-  if (in.hausdorff) out.set_hausdorff(*in.hausdorff);
-  if (in.mean_distance) out.set_mean_distance(*in.mean_distance);
-  return out;
-}
-
 v1::Stage stage_from_label(const std::string& label) {
   if (label == "load") return v1::STAGE_LOAD;
   if (label == "segment" || label == "fields") return v1::STAGE_SEGMENT;

@@ -33,8 +33,8 @@ IndexedMesh decode_mesh(const v1::MeshHeader& header, const std::string& payload
 // Incremental re-meshing (JobSpec.reuse_run). to_core_previous_run checks what a client may send:
 // every identity and digest 32 lower-case hex digits, edge_length > 0 and finite, diagonal >= 0,
 // kappa in [0, 2^24], distances finite and >= 0; \throw Error(kInvalidInput) naming the field.
+// The way there is previous_run_to_wire (client/remote/previous_run_wire.h).
 PreviousRun to_core_previous_run(const v1::PreviousRun& run);
-v1::PreviousRun to_wire_previous_run(const PreviousRun& run);
 
 // The wire stage of a progress label of RunContext::report ("segment", "quadrangulate", ...).
 v1::Stage stage_from_label(const std::string& label);

@@ -18,6 +18,7 @@
 #include <openssl/evp.h>
 #include <spdlog/spdlog.h>
 
+#include "client/remote/previous_run_wire.h"
 #include "core/mesh/io.h"
 #include "core/pipeline/remesh.h"
 #include "core/pipeline/remesh_report.h"
@@ -229,7 +230,7 @@ struct JobStore::Impl {
       return basis;
     }
     try {
-      basis.run = to_wire_previous_run(previous_run_from_json(nlohmann::json::parse(report)));
+      basis.run = previous_run_to_wire(previous_run_from_json(nlohmann::json::parse(report)));
       basis.lookup = ReuseLookup::kFound;
     } catch (const std::exception& e) {  // Error(kInvalidInput) or a JSON parse error
       basis.lookup = ReuseLookup::kNoIdentities;

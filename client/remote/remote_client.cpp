@@ -11,6 +11,7 @@
 #include <grpcpp/grpcpp.h>
 #include <openssl/evp.h>
 
+#include "client/remote/previous_run_wire.h"
 #include "proto/dcquad/v1/remesh.grpc.pb.h"
 
 namespace dcquad::remote {
@@ -63,27 +64,6 @@ MeshFormat core_format(v1::MeshFormat f) {
     case v1::MESH_FORMAT_MSH: return MeshFormat::kMsh;
     default: return MeshFormat::kObj;
   }
-}
-
-v1::PreviousRun wire_previous_run(const PreviousRun& in) {
-  v1::PreviousRun out;
-  out.set_edge_length(in.edge_length);
-  out.set_target_quads(in.target_quads);
-  out.set_diagonal(in.diagonal);
-  for (const PreviousSubmesh& s : in.submeshes) {
-    v1::PreviousRun::Submesh* p = out.add_submeshes();
-    p->set_hash(s.hash);
-    p->set_geometry_hash(s.geometry_hash);
-    if (s.result) p->set_result(*s.result);
-  }
-  for (const PreviousCurve& c : in.curves) {
-    v1::PreviousRun::Curve* p = out.add_curves();
-    p->set_identity(c.identity);
-    p->set_kappa(c.kappa);
-  }
-  if (in.hausdorff) out.set_hausdorff(*in.hausdorff);
-  if (in.mean_distance) out.set_mean_distance(*in.mean_distance);
-  return out;
 }
 
 std::string stage_name(v1::Stage s) {
@@ -178,7 +158,7 @@ std::string RemoteClient::submit(const JobRequest& request) {
   if (request.timeout_seconds) spec->set_timeout_seconds(*request.timeout_seconds);
   spec->set_name(request.name);
   spec->set_reuse_job_id(request.reuse_job_id);
-  if (request.reuse) *spec->mutable_reuse_run() = wire_previous_run(*request.reuse);
+  if (request.reuse) *spec->mutable_reuse_run() = previous_run_to_wire(*request.reuse);
   bool ok = writer->Write(message);
   const std::size_t chunk = std::max<std::size_t>(1, impl_->options.chunk_bytes);
   for (std::size_t off = 0; ok && off < request.payload.size(); off += chunk) {
