@@ -706,6 +706,17 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   }
   std::vector<SubmeshQuads> parts(n_sub);
   std::vector<std::string> errors(n_sub);
+  // A submesh's report: its id, size and class, whichever way its quads come.
+  const auto start_report = [&](std::size_t s) -> SubmeshReport& {
+    SubmeshReport& sr = report.submeshes[s];
+    sr.id = static_cast<int>(s);
+    sr.faces = partition.submeshes[s].faces.size();
+    if (shapes[s].kind != TemplateKind::kNone) {
+      sr.tmpl = template_kind_name(shapes[s].kind);
+      sr.cls = "matched";
+    }
+    return sr;
+  };
   // Reused submeshes: their cached quads, boundary points mapped to this run's global ids.
   for (std::size_t s = 0; s < n_sub; ++s) {
     if (!hits[s]) continue;
@@ -725,13 +736,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     q.quads = entry.quads;
     q.method = entry.method;
     q.placement = entry.placement;
-    SubmeshReport& sr = report.submeshes[s];
-    sr.id = static_cast<int>(s);
-    sr.faces = partition.submeshes[s].faces.size();
-    if (shapes[s].kind != TemplateKind::kNone) {
-      sr.tmpl = template_kind_name(shapes[s].kind);
-      sr.cls = "matched";
-    }
+    SubmeshReport& sr = start_report(s);
     sr.method = q.method;
     sr.placement = q.placement;
     sr.quads = q.quads.size();
@@ -753,13 +758,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
           continue;
         }
         const auto start = Clock::now();
-        SubmeshReport& sr = report.submeshes[s];
-        sr.id = static_cast<int>(s);
-        sr.faces = partition.submeshes[s].faces.size();
-        if (shapes[s].kind != TemplateKind::kNone) {
-          sr.tmpl = template_kind_name(shapes[s].kind);
-          sr.cls = "matched";
-        }
+        SubmeshReport& sr = start_report(s);
         if (!demoted_reason[s].empty()) sr.fallback = "template demoted by the stitching: " + demoted_reason[s];
         auto general_path = [&] {
           try {
