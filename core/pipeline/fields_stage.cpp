@@ -58,6 +58,16 @@ FieldStage compute_field_stage(const IndexedMesh& mesh, const Partition& partiti
     face_h[f] = (size.vertex_h[v[0]] + size.vertex_h[v[1]] + size.vertex_h[v[2]]) / 3;
   }
   out.curl = minimise_curl(mesh, *out.cross, face_h, options.curl);
+  for (const Curve& c : partition.curves)
+    for (std::size_t j = 0; j + 1 < c.vertices.size(); ++j)
+      out.curve_edge_faces.emplace(edge_key(c.vertices[j], c.vertices[j + 1]), std::array<std::int64_t, 2>{-1, -1});
+  for (std::size_t f = 0; f < nf; ++f) {
+    const std::uint32_t* v = mesh.face_begin(f);
+    for (int k = 0; k < 3; ++k) {
+      const auto it = out.curve_edge_faces.find(edge_key(v[k], v[(k + 1) % 3]));
+      if (it != out.curve_edge_faces.end()) it->second[it->second[0] < 0 ? 0 : 1] = static_cast<std::int64_t>(f);
+    }
+  }
   out.face_size.resize(nf);
   // The isotropic size the triangle-based stages use: sqrt(mu eta), area-weighted at the vertices.
   std::vector<double> weighted(mesh.num_vertices(), 0.0), weight(mesh.num_vertices(), 0.0);
@@ -86,23 +96,15 @@ std::vector<double> curve_sizes(const IndexedMesh& mesh, const FieldStage& field
     for (auto v : vs) sizes.push_back(fields.vertex_size[v]);
     return sizes;
   }
-  // The faces on either side of every curve edge.
-  std::unordered_map<std::uint64_t, std::array<std::int64_t, 2>> sides;
-  for (std::size_t j = 0; j + 1 < vs.size(); ++j) sides.emplace(edge_key(vs[j], vs[j + 1]), std::array<std::int64_t, 2>{-1, -1});
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-    const std::uint32_t* v = mesh.face_begin(f);
-    for (int k = 0; k < 3; ++k) {
-      const auto it = sides.find(edge_key(v[k], v[(k + 1) % 3]));
-      if (it == sides.end()) continue;
-      it->second[it->second[0] < 0 ? 0 : 1] = static_cast<std::int64_t>(f);
-    }
-  }
   std::vector<double> segment(vs.size() > 1 ? vs.size() - 1 : 0, 0.0);
   for (std::size_t j = 0; j + 1 < vs.size(); ++j) {
     const Vec3 t = mesh.points[vs[j + 1]] - mesh.points[vs[j]];
     double sum = 0;
     int n = 0;
-    for (std::int64_t f : sides.at(edge_key(vs[j], vs[j + 1])))
+    const auto sides = fields.curve_edge_faces.find(edge_key(vs[j], vs[j + 1]));
+    if (sides == fields.curve_edge_faces.end())
+      throw Error(ErrorKind::kInvalidInput, "fields: a curve edge that the fields stage did not see");
+    for (std::int64_t f : sides->second)
       if (f >= 0) {
         sum += directional_size(mesh, fields, static_cast<std::size_t>(f), t);
         ++n;

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/fields/anisotropic_size.h"
@@ -44,6 +45,8 @@ struct FieldStage {
   std::optional<CrossField> cross;             // per input face
   std::optional<AnisotropicSizeField> curl;    // per input face, in the size field's units
   std::vector<std::array<double, 2>> face_size;  // #F (mu, eta) in output units (anisotropic only)
+  // The faces on either side (-1: none) of every curve edge, by edge key (anisotropic only).
+  std::unordered_map<std::uint64_t, std::array<std::int64_t, 2>> curve_edge_faces;
 };
 
 // \pre `size` from compute_size_field on `mesh` (per-vertex h), `partition` built on the same
