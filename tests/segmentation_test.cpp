@@ -269,6 +269,23 @@ Analysis analyse(const TriMesh& mesh, const FeatureSegmentationOptions& options)
   return a;
 }
 
+// The open cylinders of `a` (the hole walls of a plate, in submesh order) and the repeated group
+// they form: nullptr unless there are exactly `holes` of them and the first represents the others.
+const RepeatGroup* hole_wall_group(const Analysis& a, int holes, std::vector<int>* walls) {
+  walls->clear();
+  for (std::size_t s = 0; s < a.partition.submeshes.size(); ++s)
+    if (a.classes.submeshes[s].kind == TemplateKind::kCylinder) walls->push_back(static_cast<int>(s));
+  EXPECT_EQ(walls->size(), static_cast<std::size_t>(holes));
+  if (walls->size() != static_cast<std::size_t>(holes)) return nullptr;
+  for (const auto& g : a.repeats.groups)
+    if (g.representative == walls->front()) {
+      EXPECT_EQ(g.instances.size(), static_cast<std::size_t>(holes - 1));
+      return g.instances.size() == static_cast<std::size_t>(holes - 1) ? &g : nullptr;
+    }
+  ADD_FAILURE() << "the first hole wall represents no repeated group";
+  return nullptr;
+}
+
 // Every face in exactly one submesh, the partition's lists agree with the labels.
 void expect_faces_partitioned(const TriMesh& mesh, const Partition& p) {
   std::vector<int> seen(mesh.n_faces(), 0);
@@ -428,14 +445,8 @@ TEST(Repeats, PlateHoleWallsAreOneRepeatedGroupOfN) {
   const Analysis a = analyse(mesh, options);
   // The hole walls: cylinders whose points all lie at distance 0.25 from a hole axis.
   std::vector<int> walls;
-  for (std::size_t s = 0; s < a.partition.submeshes.size(); ++s)
-    if (a.classes.submeshes[s].kind == TemplateKind::kCylinder) walls.push_back(static_cast<int>(s));
-  ASSERT_EQ(walls.size(), static_cast<std::size_t>(kHoles));
-  const RepeatGroup* group = nullptr;
-  for (const auto& g : a.repeats.groups)
-    if (g.representative == walls.front()) group = &g;
+  const RepeatGroup* group = hole_wall_group(a, kHoles, &walls);
   ASSERT_NE(group, nullptr);
-  ASSERT_EQ(group->instances.size(), static_cast<std::size_t>(kHoles - 1));
   for (std::size_t i = 0; i < group->instances.size(); ++i) {
     const auto& inst = group->instances[i];
     EXPECT_EQ(inst.submesh, walls[i + 1]);
@@ -715,14 +726,8 @@ TEST(SegmentMeshAnswers, PlateHoleWallsAreOneRepeatedGroupOfN) {
   const Analysis a = analyse_segment_mesh(mesh, options);
   EXPECT_EQ(a.segmentation.method, SegmentationMethod::kFeatures);
   std::vector<int> walls;
-  for (std::size_t s = 0; s < a.partition.submeshes.size(); ++s)
-    if (a.classes.submeshes[s].kind == TemplateKind::kCylinder) walls.push_back(static_cast<int>(s));
-  ASSERT_EQ(walls.size(), static_cast<std::size_t>(kHoles));
-  const RepeatGroup* group = nullptr;
-  for (const auto& g : a.repeats.groups)
-    if (g.representative == walls.front()) group = &g;
+  const RepeatGroup* group = hole_wall_group(a, kHoles, &walls);
   ASSERT_NE(group, nullptr);
-  ASSERT_EQ(group->instances.size(), static_cast<std::size_t>(kHoles - 1));
   for (std::size_t i = 0; i < group->instances.size(); ++i) EXPECT_EQ(group->instances[i].submesh, walls[i + 1]);
   expect_partition_sound(mesh, a.partition);
 }
