@@ -317,9 +317,9 @@ int run_cli(int argc, char** argv) {
     if (*remesh && density_path) options.size.density = read_density(*density_path);
 #ifdef DCQUAD_REMOTE
     if (*remesh && remesh->get_option("--server")->count() > 0 &&
-        (options.size.mode != dcquad::SizeFieldMode::kUniform || options.anisotropic)) {
-      std::cerr << "dcquad: --size-field and --anisotropic are not carried by the service's job spec yet; "
-                   "run them locally\n";
+        options.size.mode == dcquad::SizeFieldMode::kDensity) {
+      std::cerr << "dcquad: --size-field density needs a per-vertex density, which the service's job spec does "
+                   "not carry; run it locally\n";
       return 1;
     }
     if (*remesh && remesh->get_option("--server")->count() > 0 &&

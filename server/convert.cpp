@@ -44,6 +44,47 @@ RemeshOptions to_core_options(const v1::RemeshOptions& in, unsigned max_threads)
     out.smooth.iterations = static_cast<int>(in.smooth_iterations());
   }
   (void)output_format(in.output_format());  // validates
+  switch (in.placement()) {
+    case v1::PLACEMENT_UNSPECIFIED: break;
+    case v1::PLACEMENT_ISOTROPIC: out.quad.placement = Placement::kIsotropic; break;
+    case v1::PLACEMENT_LINF: out.quad.placement = Placement::kLinfFrontal; break;
+    default: throw invalid("options.placement is unknown (" + std::to_string(static_cast<int>(in.placement())) + ")");
+  }
+  if (in.has_linf_k()) {
+    if (!(in.linf_k() >= 0.3 && in.linf_k() <= 1.0)) throw invalid("options.linf_k must be in [0.3, 1]");
+    out.quad.linf_k = in.linf_k();
+  }
+  switch (in.templates()) {
+    case v1::TEMPLATE_MODE_UNSPECIFIED: break;
+    case v1::TEMPLATE_MODE_ON: out.templates = TemplateMode::kOn; break;
+    case v1::TEMPLATE_MODE_OFF: out.templates = TemplateMode::kOff; break;
+    default: throw invalid("options.templates is unknown (" + std::to_string(static_cast<int>(in.templates())) + ")");
+  }
+  switch (in.unmatched()) {
+    case v1::UNMATCHED_METHOD_UNSPECIFIED: break;
+    case v1::UNMATCHED_METHOD_BLOSSOM: out.quad.unmatched = UnmatchedMethod::kBlossom; break;
+    case v1::UNMATCHED_METHOD_WAVE: out.quad.unmatched = UnmatchedMethod::kWave; break;
+    default: throw invalid("options.unmatched is unknown (" + std::to_string(static_cast<int>(in.unmatched())) + ")");
+  }
+  switch (in.size_field()) {
+    case v1::SIZE_FIELD_MODE_UNSPECIFIED: break;
+    case v1::SIZE_FIELD_MODE_UNIFORM: out.size.mode = SizeFieldMode::kUniform; break;
+    case v1::SIZE_FIELD_MODE_CURVATURE: out.size.mode = SizeFieldMode::kCurvature; break;
+    case v1::SIZE_FIELD_MODE_DENSITY:
+      throw invalid("options.size_field DENSITY needs a per-vertex density, which a job spec does not carry; "
+                    "run it locally (dcquad remesh --size-field density --density FILE)");
+    default: throw invalid("options.size_field is unknown (" + std::to_string(static_cast<int>(in.size_field())) + ")");
+  }
+  if (in.has_points_per_circle()) {
+    if (!(in.points_per_circle() > 0 && std::isfinite(in.points_per_circle())))
+      throw invalid("options.points_per_circle must be a finite number > 0");
+    out.size.points_per_circle = in.points_per_circle();
+  }
+  if (in.has_size_ratio()) {
+    if (!(in.size_ratio() >= 1 && in.size_ratio() <= 100)) throw invalid("options.size_ratio must be in [1, 100]");
+    out.size.max_ratio = in.size_ratio();
+  }
+  out.anisotropic = in.anisotropic();
   return out;
 }
 

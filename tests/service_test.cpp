@@ -25,6 +25,7 @@
 #include "core/pipeline/remesh.h"
 #include "core/pipeline/reuse.h"
 #include "proto/dcquad/v1/remesh.grpc.pb.h"
+#include "server/convert.h"
 #include "server/server.h"
 #include "tests/test_util.h"
 
@@ -488,6 +489,84 @@ remote::JobRequest cube_job(int n = 6) {
   r.options.target_quads = 800;
   r.name = "cube";
   return r;
+}
+
+// Every option of `dcquad remesh` that decides the quads travels in the job spec: the server's
+// output with them equals the local remesh() with the same options (and differs from the defaults').
+TEST_F(ServiceTest, PlacementTemplatesAndSizeFieldOptionsReachTheJob) {
+  start();
+  RemeshOptions options;
+  options.target_quads = 2000;
+  options.quad.placement = Placement::kLinfFrontal;
+  options.quad.linf_k = 0.6;
+  options.templates = TemplateMode::kOff;
+  options.size.mode = SizeFieldMode::kCurvature;
+  options.size.points_per_circle = 12;
+  options.size.max_ratio = 3;
+  remote::JobRequest request = file_job("fandisk.off");
+  request.options = options;
+  request.output_format = MeshFormat::kObj;
+  const FinishedJob job = run_to_done(*client_, request);
+  ASSERT_FALSE(job.result.mesh.empty());
+  EXPECT_EQ(job.report["fields"]["size_mode"], "curvature");
+  for (const auto& s : job.report["submeshes"]) {
+    EXPECT_EQ(s["method"].get<std::string>().rfind("template", 0), std::string::npos) << "templates are off";
+    if (s["fallback"].is_null()) {
+      EXPECT_EQ(s["placement"], "linf") << "submesh " << s["id"];
+    }
+  }
+  RemeshOptions local = options;
+  local.threads = 1;
+  const RemeshResult expected = remesh(read_mesh(testing::mesh_path("fandisk.off")), local);
+  std::ostringstream out(std::ios::binary);
+  write_mesh(out, MeshFormat::kObj, expected.mesh);
+  EXPECT_TRUE(job.result.mesh == out.str()) << "server output differs from the local remesh() with the same options";
+  RemeshOptions defaults;
+  defaults.target_quads = options.target_quads;
+  defaults.threads = 1;
+  std::ostringstream plain(std::ios::binary);
+  write_mesh(plain, MeshFormat::kObj, remesh(read_mesh(testing::mesh_path("fandisk.off")), defaults).mesh);
+  EXPECT_FALSE(job.result.mesh == plain.str()) << "the options changed nothing: the test proves nothing";
+}
+
+TEST(JobSpecOptions, OutOfRangeUnknownOrUncarriableOptionsAreRefusedByName) {
+  const auto refusal = [](const v1::RemeshOptions& o) -> std::string {
+    try {
+      (void)server::to_core_options(o, 2);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kInvalidInput);
+      return e.what();
+    }
+    return "accepted";
+  };
+  v1::RemeshOptions o;
+  o.set_size_field(v1::SIZE_FIELD_MODE_DENSITY);
+  EXPECT_NE(refusal(o).find("size_field DENSITY"), std::string::npos) << refusal(o);
+  o.Clear();
+  o.set_linf_k(0.1);
+  EXPECT_NE(refusal(o).find("linf_k"), std::string::npos) << refusal(o);
+  o.Clear();
+  o.set_placement(static_cast<v1::Placement>(7));
+  EXPECT_NE(refusal(o).find("placement is unknown"), std::string::npos) << refusal(o);
+  o.Clear();
+  o.set_templates(static_cast<v1::TemplateMode>(9));
+  EXPECT_NE(refusal(o).find("templates is unknown"), std::string::npos) << refusal(o);
+  o.Clear();
+  o.set_size_ratio(0.5);
+  EXPECT_NE(refusal(o).find("size_ratio"), std::string::npos) << refusal(o);
+  o.Clear();
+  o.set_points_per_circle(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_NE(refusal(o).find("points_per_circle"), std::string::npos) << refusal(o);
+  // Unset fields keep the library's defaults.
+  o.Clear();
+  const RemeshOptions d = server::to_core_options(o, 2);
+  const RemeshOptions lib;
+  EXPECT_EQ(d.quad.placement, lib.quad.placement);
+  EXPECT_EQ(d.templates, lib.templates);
+  EXPECT_EQ(d.quad.unmatched, lib.quad.unmatched);
+  EXPECT_EQ(d.size.mode, lib.size.mode);
+  EXPECT_EQ(d.anisotropic, lib.anisotropic);
+  EXPECT_EQ(d.quad.linf_k, lib.quad.linf_k);
 }
 
 TEST_F(ServiceTest, ReuseJobIdOfTheSameInputReusesEverySubmeshAndGivesTheSameBytes) {

@@ -155,6 +155,18 @@ std::string RemoteClient::submit(const JobRequest& request) {
   o->set_feature_angle_deg(ro.feature_angle_deg);
   o->set_smooth_iterations(static_cast<std::uint32_t>(std::max(0, ro.smooth.iterations)));
   o->set_output_format(wire_format(request.output_format));
+  o->set_placement(ro.quad.placement == Placement::kLinfFrontal ? v1::PLACEMENT_LINF : v1::PLACEMENT_ISOTROPIC);
+  o->set_linf_k(ro.quad.linf_k);
+  o->set_templates(ro.templates == TemplateMode::kOn ? v1::TEMPLATE_MODE_ON : v1::TEMPLATE_MODE_OFF);
+  o->set_unmatched(ro.quad.unmatched == UnmatchedMethod::kWave ? v1::UNMATCHED_METHOD_WAVE : v1::UNMATCHED_METHOD_BLOSSOM);
+  switch (ro.size.mode) {
+    case SizeFieldMode::kUniform: o->set_size_field(v1::SIZE_FIELD_MODE_UNIFORM); break;
+    case SizeFieldMode::kCurvature: o->set_size_field(v1::SIZE_FIELD_MODE_CURVATURE); break;
+    case SizeFieldMode::kDensity: o->set_size_field(v1::SIZE_FIELD_MODE_DENSITY); break;  // the server refuses it
+  }
+  o->set_points_per_circle(ro.size.points_per_circle);
+  o->set_size_ratio(ro.size.max_ratio);
+  o->set_anisotropic(ro.anisotropic);
   if (request.timeout_seconds) spec->set_timeout_seconds(*request.timeout_seconds);
   spec->set_name(request.name);
   spec->set_reuse_job_id(request.reuse_job_id);
