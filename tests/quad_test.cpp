@@ -6,6 +6,8 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <string>
+#include <utility>
 
 #include "core/error.h"
 #include "core/geometry/quad_shape.h"
@@ -53,6 +55,111 @@ TEST(BlossomQuad, OddTriangleCountLeavesOneTriangle) {
   const auto r = blossom_quad(to_trimesh(soup));
   EXPECT_EQ(r.quads, 3u);
   EXPECT_EQ(r.triangles, 1u);
+}
+
+// The invariants of any recombination of `mesh` (whose edges it may have flipped): the polygons
+// tile its surface (same area projected on z, for meshes over the xy plane; no directed edge twice; its boundary edges each used once, in
+// its direction), quads are convex, the counts add up, and no interior vertex is left with fewer
+// than three polygons.
+void expect_valid_recombination(const TriMesh& mesh, const BlossomQuadResult& r) {
+  ASSERT_EQ(r.polygons.size(), r.quads + r.triangles);
+  EXPECT_EQ(2 * r.quads + r.triangles, mesh.n_faces());
+  EXPECT_EQ(r.triangles % 2, mesh.n_faces() % 2);
+  // Every mesh halfedge with a face is used by exactly one polygon, except the quads' diagonals,
+  // which no polygon uses: directed polygon edges are distinct and are mesh edges.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> used;
+  std::vector<int> polygons_at(mesh.n_vertices(), 0);
+  double area = 0;
+  for (const auto& p : r.polygons) {
+    ASSERT_TRUE(p.size() == 3 || p.size() == 4);
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const std::uint32_t a = p[k], b = p[(k + 1) % p.size()];
+      const int uses = ++used[std::make_pair(a, b)];
+      EXPECT_EQ(uses, 1) << "edge " << a << "-" << b << " used twice in the same direction";
+      ++polygons_at[a];
+    }
+    auto pt = [&](std::uint32_t v) { return to_eigen(mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)))); };
+    if (p.size() == 4) {
+      EXPECT_GT(quad_quality(pt(p[0]), pt(p[1]), pt(p[2]), pt(p[3])), 0.0) << "a non-convex quad";
+      area += 0.5 * (pt(p[2]) - pt(p[0])).cross(pt(p[3]) - pt(p[1])).z();
+    } else {
+      area += 0.5 * (pt(p[1]) - pt(p[0])).cross(pt(p[2]) - pt(p[0])).z();
+    }
+  }
+  double mesh_area = 0;
+  for (auto f : mesh.faces()) {
+    std::vector<Vec3> t;
+    for (auto v : mesh.fv_range(f)) t.push_back(to_eigen(mesh.point(v)));
+    mesh_area += 0.5 * (t[1] - t[0]).cross(t[2] - t[0]).z();
+  }
+  EXPECT_NEAR(area, mesh_area, 1e-9 * mesh_area);
+  for (auto h : mesh.halfedges()) {
+    if (!mesh.is_boundary(mesh.opposite_halfedge_handle(h))) continue;  // h has a face, its twin none
+    const auto key = std::make_pair(static_cast<std::uint32_t>(mesh.from_vertex_handle(h).idx()),
+                                    static_cast<std::uint32_t>(mesh.to_vertex_handle(h).idx()));
+    EXPECT_EQ(used.count(key), 1u) << "boundary edge not in any polygon";
+  }
+  for (auto v : mesh.vertices()) {
+    if (!mesh.is_boundary(v)) {
+      EXPECT_GE(polygons_at[v.idx()], 3) << "interior vertex " << v.idx();
+    }
+  }
+}
+
+// A jittered n x m grid, each square split along a random diagonal, then a tenth of the triangles
+// split through their centroid: the degree-3 vertices that the deviation refinement of a coarse
+// triangulation makes. Deterministic (a fixed linear congruential sequence per seed).
+TriMesh jittered_triangulation(std::uint32_t seed) {
+  std::uint64_t state = 0x9E3779B97F4A7C15ull * (seed + 1);
+  auto uniform = [&] {  // in [0, 1)
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  const IndexedMesh grid = testing::make_grid(5, 4, /*triangles=*/false);
+  IndexedMesh tri;
+  tri.points = grid.points;
+  for (auto& p : tri.points)
+    if (p.x() > 0 && p.x() < 5 && p.y() > 0 && p.y() < 4) p += Vec3(0.6 * uniform() - 0.3, 0.6 * uniform() - 0.3, 0);
+  std::vector<std::array<std::uint32_t, 3>> faces;
+  for (std::size_t f = 0; f < grid.num_faces(); ++f) {
+    const std::uint32_t* v = grid.face_begin(f);
+    if (uniform() < 0.5) {
+      faces.push_back({v[0], v[1], v[2]});
+      faces.push_back({v[0], v[2], v[3]});
+    } else {
+      faces.push_back({v[0], v[1], v[3]});
+      faces.push_back({v[1], v[2], v[3]});
+    }
+  }
+  for (const auto& t : faces) {
+    if (uniform() < 0.1) {
+      tri.points.push_back((tri.points[t[0]] + tri.points[t[1]] + tri.points[t[2]]) / 3.0);
+      const auto m = static_cast<std::uint32_t>(tri.points.size() - 1);
+      for (int k = 0; k < 3; ++k) tri.add_face({t[k], t[(k + 1) % 3], m});
+    } else {
+      tri.add_face({t[0], t[1], t[2]});
+    }
+  }
+  return to_trimesh(tri);
+}
+
+// Regression (issue 7, tri % on cheese and counter): a vertex of degree 3 makes every pair of its
+// triangles reflex there, and the matching alone left more than one triangle in ten on such
+// triangulations; the flips (away from degree 3, then the search around unpaired triangles)
+// bring that under one in fifteen, and every result is a valid recombination.
+TEST(BlossomQuad, TriangulationsWithInsertedVerticesRecombineAlmostCompletely) {
+  std::size_t faces = 0, triangles = 0, flips = 0;
+  for (std::uint32_t seed = 1; seed <= 40; ++seed) {
+    const TriMesh mesh = jittered_triangulation(seed);
+    const auto r = blossom_quad(mesh);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    expect_valid_recombination(mesh, r);
+    faces += mesh.n_faces();
+    triangles += r.triangles;
+    flips += r.flips;
+  }
+  EXPECT_GT(flips, 0u);
+  EXPECT_LE(triangles * 15, faces) << triangles << " triangles left of " << faces;
 }
 
 TEST(RefineToQuads, SplitsQuadsIntoFourAndTrianglesIntoThree) {

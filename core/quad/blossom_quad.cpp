@@ -1,15 +1,91 @@
 #include "core/quad/blossom_quad.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <lemon/list_graph.h>
 #include <lemon/matching.h>
 
 namespace dcquad {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Rounds of matching again without the pairs that starved a vertex (pair_triangles()).
+constexpr int kRematchRounds = 8;
+// The flip search's budget, in faces matched (sum over its trial matchings, per mesh).
+constexpr std::size_t kFlipSearchWork = 200000;
+constexpr double kMinFlipAngle = 10 * kPi / 180;  // flips that would make sharper triangles are refused
+
+using VH = OpenMesh::VertexHandle;
+using EH = OpenMesh::EdgeHandle;
+using HH = OpenMesh::HalfedgeHandle;
+
+Vec3 point(const TriMesh& mesh, VH v) { return to_eigen(mesh.point(v)); }
+
+// The smallest corner angle of triangle (a, b, c), in radians.
+double min_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 p[3] = {a, b, c};
+  double best = kPi;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 u = p[(k + 1) % 3] - p[k], w = p[(k + 2) % 3] - p[k];
+    best = std::min(best, std::atan2(u.cross(w).norm(), u.dot(w)));
+  }
+  return best;
+}
+
+// Edge flips before matching (the coarse triangulation is kept otherwise). An interior vertex
+// of degree 3 makes every pair of its triangles reflex there, so the three triangles can only
+// pair outwards, and a triangle whose other two vertices are on the boundary is then left alone:
+// the edge opposite the vertex in one of its triangles is flipped (the best-shaped convex flip),
+// which gives it degree 4. Returns the number of flips.
+std::size_t flip_degree3_vertices(TriMesh& mesh) {
+  std::size_t flips = 0;
+  for (int round = 0; round < 4; ++round) {
+    std::size_t this_round = 0;
+    for (auto c : mesh.vertices()) {
+      if (mesh.is_boundary(c) || mesh.valence(c) != 3) continue;
+      EH best;
+      double best_angle = kMinFlipAngle;
+      for (auto h : mesh.voh_range(c)) {
+        // Triangle (c, p, q) with h: c -> p; its edge (p, q) is flipped to (c, s).
+        const HH pq = mesh.next_halfedge_handle(h);
+        const EH e = mesh.edge_handle(pq);
+        if (mesh.is_boundary(e) || !mesh.is_flip_ok(e)) continue;
+        const VH p = mesh.to_vertex_handle(h), q = mesh.to_vertex_handle(pq);
+        const VH s = mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(pq)));
+        const Vec3 pc = point(mesh, c), pp = point(mesh, p), pqv = point(mesh, q), ps = point(mesh, s);
+        const Vec3 n_old = (pp - pc).cross(pqv - pc) + (pqv - ps).cross(pp - ps);
+        // New triangles (c, p, s) and (c, s, q), oriented as the old pair.
+        if ((pp - pc).cross(ps - pc).dot(n_old) <= 0 || (ps - pc).cross(pqv - pc).dot(n_old) <= 0) continue;
+        const double worst = std::min(min_angle(pc, pp, ps), min_angle(pc, ps, pqv));
+        if (worst > best_angle) {
+          best_angle = worst;
+          best = e;
+        }
+      }
+      if (!best.is_valid()) continue;
+      mesh.flip(best);
+      ++this_round;
+    }
+    flips += this_round;
+    if (this_round == 0) break;
+  }
+  return flips;
+}
+
+// The quad of the two triangles beside interior halfedge h (f = (u, w, x) with h: u -> w; the
+// mate contributes y opposite to h): (u, y, w, x).
+std::array<VH, 4> quad_of(const TriMesh& mesh, HH h) {
+  return {mesh.from_vertex_handle(h),
+          mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h))),
+          mesh.to_vertex_handle(h), mesh.to_vertex_handle(mesh.next_halfedge_handle(h))};
+}
+
+}  // namespace
 
 double quad_quality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  constexpr double kHalfPi = 1.57079632679489661923;
+  constexpr double kHalfPi = kPi / 2;
   const Vec3 p[4] = {a, b, c, d};
   const Vec3 normal = (c - a).cross(d - b);
   if (normal.squaredNorm() == 0) return 0;
@@ -25,91 +101,216 @@ double quad_quality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) 
   return std::max(0.0, 1.0 - worst / kHalfPi);
 }
 
-BlossomQuadResult blossom_quad(const TriMesh& mesh, const BlossomQuadOptions& options) {
-  lemon::ListGraph graph;
-  std::vector<lemon::ListGraph::Node> node(mesh.n_faces());
-  for (std::size_t f = 0; f < mesh.n_faces(); ++f) node[f] = graph.addNode();
-  lemon::ListGraph::EdgeMap<long long> weight(graph);
-  std::vector<double> quality_of_edge;  // by LEMON edge id
-  // Candidate pairs: every interior edge whose quad is convex.
-  for (auto e : mesh.edges()) {
-    if (mesh.is_boundary(e)) continue;
-    const auto h0 = mesh.halfedge_handle(e, 0), h1 = mesh.halfedge_handle(e, 1);
-    const Vec3 a = to_eigen(mesh.point(mesh.to_vertex_handle(h1)));  // from(h0)
-    const Vec3 b = to_eigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h1))));
-    const Vec3 c = to_eigen(mesh.point(mesh.to_vertex_handle(h0)));
-    const Vec3 d = to_eigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h0))));
-    const double eta = quad_quality(a, b, c, d);
-    if (eta <= 0 || eta < options.min_quality) continue;
-    const auto ge = graph.addEdge(node[mesh.face_handle(h0).idx()], node[mesh.face_handle(h1).idx()]);
-    weight[ge] = options.pair_weight + std::llround(options.quality_weight * eta);
-    if (static_cast<std::size_t>(graph.id(ge)) >= quality_of_edge.size()) quality_of_edge.resize(graph.id(ge) + 1);
-    quality_of_edge[graph.id(ge)] = eta;
-  }
-  lemon::MaxWeightedMatching<lemon::ListGraph, lemon::ListGraph::EdgeMap<long long>> matching(graph, weight);
-  matching.run();
 
-  // The matched pairs, as the mesh edges they remove.
-  std::vector<char> removed(mesh.n_edges(), 0);
-  std::vector<double> eta_of_edge(mesh.n_edges(), 0);
-  for (auto e : mesh.edges()) {
-    if (mesh.is_boundary(e)) continue;
-    const auto f0 = mesh.face_handle(mesh.halfedge_handle(e, 0)), f1 = mesh.face_handle(mesh.halfedge_handle(e, 1));
-    const auto mate = matching.mate(node[f0.idx()]);
-    if (mate == lemon::INVALID || graph.id(mate) != f1.idx()) continue;
-    removed[e.idx()] = 1;
-    const lemon::ListGraph::Edge matched = matching.matching(node[f0.idx()]);  // an arc: take its edge
-    eta_of_edge[e.idx()] = quality_of_edge[graph.id(matched)];
-  }
-  // An interior vertex left with two polygons would become a valence-2 vertex between two flat
-  // quads after refinement, and a boundary vertex on a straight stretch left with one polygon a
-  // 180-degree quad corner: split back the worst pair at such a vertex until none is left.
+namespace {
+
+// Per vertex, the polygons it needs after recombination: an interior vertex left with two
+// polygons would become a valence-2 vertex between two flat quads after refinement, and a
+// boundary vertex wider than min_corner_split_deg left with one polygon a flat quad corner.
+// The boundary angle is the sum of the corners there, whatever the triangulation.
+std::vector<int> required_polygons(const TriMesh& mesh, const BlossomQuadOptions& options) {
   std::vector<int> required(mesh.n_vertices(), 3);
   for (auto v : mesh.vertices()) {
     if (!mesh.is_boundary(v)) continue;
     double angle = 0;  // the submesh's interior angle at v
     for (auto h : mesh.voh_range(v)) {
       if (mesh.is_boundary(h)) continue;
-      const Vec3 p = to_eigen(mesh.point(v));
-      const Vec3 a = to_eigen(mesh.point(mesh.to_vertex_handle(h))) - p;
-      const Vec3 b = to_eigen(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)))) - p;
+      const Vec3 p = point(mesh, v);
+      const Vec3 a = point(mesh, mesh.to_vertex_handle(h)) - p;
+      const Vec3 b = point(mesh, mesh.to_vertex_handle(mesh.next_halfedge_handle(h))) - p;
       angle += std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
     }
-    required[v.idx()] = angle > options.min_corner_split_deg * 3.14159265358979323846 / 180.0 ? 2 : 1;
+    required[v.idx()] = angle > options.min_corner_split_deg * kPi / 180.0 ? 2 : 1;
   }
-  for (bool changed = true; changed;) {
-    changed = false;
+  return required;
+}
+
+// One recombination of a fixed triangulation.
+struct Pairing {
+  std::vector<char> removed;       // per mesh edge: the diagonal of a quad
+  std::vector<double> eta;         // per mesh edge: quality of its quad (candidates)
+  std::size_t triangles = 0;       // left unpaired
+  double quality = 0;              // sum of the quads' eta
+  std::size_t forbidden_pairs = 0;
+  std::size_t split_back = 0;
+};
+
+Pairing pair_triangles(const TriMesh& mesh, const std::vector<int>& required, const BlossomQuadOptions& options) {
+  Pairing out;
+  // Candidate pairs: every interior edge whose quad is convex, of quality at least min_quality,
+  // and that does not leave a boundary vertex of two triangles below its requirement.
+  out.eta.assign(mesh.n_edges(), 0);
+  std::vector<char> candidate(mesh.n_edges(), 0);
+  for (auto e : mesh.edges()) {
+    if (mesh.is_boundary(e)) continue;
+    const auto q = quad_of(mesh, mesh.halfedge_handle(e, 0));
+    const double eta = quad_quality(point(mesh, q[0]), point(mesh, q[1]), point(mesh, q[2]), point(mesh, q[3]));
+    if (eta <= 0 || eta < options.min_quality) continue;
+    bool starves = false;
+    for (const VH end : {q[0], q[2]})  // the ends of the removed edge
+      if (mesh.is_boundary(end) && mesh.valence(end) == 3 && required[end.idx()] >= 2) starves = true;
+    if (starves) continue;
+    out.eta[e.idx()] = eta;
+    candidate[e.idx()] = 1;
+  }
+  // Maximum-weight matching over the candidates (LEMON, exact).
+  out.removed.assign(mesh.n_edges(), 0);
+  auto match = [&] {
+    lemon::ListGraph graph;
+    std::vector<lemon::ListGraph::Node> node(mesh.n_faces());
+    for (std::size_t f = 0; f < mesh.n_faces(); ++f) node[f] = graph.addNode();
+    lemon::ListGraph::EdgeMap<long long> weight(graph);
+    std::vector<int> edge_of;  // mesh edge by LEMON edge id
+    for (auto e : mesh.edges()) {
+      if (!candidate[e.idx()]) continue;
+      const auto f0 = mesh.face_handle(mesh.halfedge_handle(e, 0)), f1 = mesh.face_handle(mesh.halfedge_handle(e, 1));
+      const auto ge = graph.addEdge(node[f0.idx()], node[f1.idx()]);
+      weight[ge] = static_cast<long long>(options.pair_weight) + std::llround(options.quality_weight * out.eta[e.idx()]);
+      if (static_cast<std::size_t>(graph.id(ge)) >= edge_of.size()) edge_of.resize(graph.id(ge) + 1);
+      edge_of[graph.id(ge)] = e.idx();
+    }
+    lemon::MaxWeightedMatching<lemon::ListGraph, lemon::ListGraph::EdgeMap<long long>> matching(graph, weight);
+    matching.run();
+    std::fill(out.removed.begin(), out.removed.end(), 0);
+    for (std::size_t f = 0; f < mesh.n_faces(); ++f) {
+      const lemon::ListGraph::Edge matched = matching.matching(node[f]);
+      if (matched != lemon::INVALID) out.removed[edge_of[graph.id(matched)]] = 1;
+    }
+  };
+  // Per vertex left with fewer polygons than it needs, its worst removed edge (vertex order).
+  auto starved = [&] {
+    std::vector<EH> bad;
     for (auto v : mesh.vertices()) {
       int polygons = 0;
-      OpenMesh::EdgeHandle worst;
+      EH worst;
       for (auto h : mesh.voh_range(v)) {
         if (!mesh.is_boundary(h)) ++polygons;  // one face per outgoing halfedge with a face
         const auto e = mesh.edge_handle(h);
-        if (removed[e.idx()]) {
+        if (out.removed[e.idx()]) {
           --polygons;
-          if (!worst.is_valid() || eta_of_edge[e.idx()] < eta_of_edge[worst.idx()]) worst = e;
+          if (!worst.is_valid() || out.eta[e.idx()] < out.eta[worst.idx()]) worst = e;
         }
       }
-      if (polygons >= required[v.idx()] || !worst.is_valid()) continue;
-      removed[worst.idx()] = 0;
-      changed = true;
+      if (polygons < required[v.idx()] && worst.is_valid()) bad.push_back(worst);
+    }
+    return bad;
+  };
+  // Such pairs stop being candidates and the matching runs again, for a bounded number of
+  // rounds; what is left then is split back, one pair at a time (one may satisfy the next vertex).
+  for (int round = 0;; ++round) {
+    match();
+    const std::vector<EH> bad = starved();
+    if (bad.empty() || round >= kRematchRounds) break;
+    for (const EH e : bad) candidate[e.idx()] = 0;
+    out.forbidden_pairs += bad.size();
+  }
+  for (std::vector<EH> bad = starved(); !bad.empty(); bad = starved()) {
+    out.removed[bad.front().idx()] = 0;
+    ++out.split_back;
+  }
+  std::size_t pairs = 0;
+  for (auto e : mesh.edges())
+    if (out.removed[e.idx()]) {
+      ++pairs;
+      out.quality += out.eta[e.idx()];
+    }
+  out.triangles = mesh.n_faces() - 2 * pairs;
+  return out;
+}
+
+// Is flipping interior edge e acceptable: both new triangles oriented as the old pair, none
+// sharper than kMinFlipAngle?
+bool good_flip(const TriMesh& mesh, EH e) {
+  if (mesh.is_boundary(e) || !mesh.is_flip_ok(e)) return false;
+  const auto q = quad_of(mesh, mesh.halfedge_handle(e, 0));  // (u, y, w, x), diagonal u-w
+  const Vec3 a = point(mesh, q[0]), b = point(mesh, q[1]), c = point(mesh, q[2]), d = point(mesh, q[3]);
+  const Vec3 n_old = (b - a).cross(c - a) + (c - a).cross(d - a);
+  // New diagonal y-x: triangles (y, w, x) and (x, u, y).
+  if ((c - b).cross(d - b).dot(n_old) <= 0 || (a - d).cross(b - d).dot(n_old) <= 0) return false;
+  return std::min(min_angle(b, c, d), min_angle(d, a, b)) > kMinFlipAngle;
+}
+
+// Local re-triangulation where the matching leaves triangles: the interior edges of the unpaired
+// triangles and of their neighbours are flipped, one and then two at a time, and the flips are
+// kept when the recombination of the flipped mesh leaves fewer triangles (the count only: the
+// matching's weights still choose the quads). Bounded by kFlipSearchWork faces matched per mesh.
+// Returns the flips kept.
+std::size_t flip_search(TriMesh& mesh, const std::vector<int>& required, const BlossomQuadOptions& options,
+                        Pairing& best) {
+  std::size_t kept = 0;
+  std::size_t budget = kFlipSearchWork;
+  const std::size_t cost = std::max<std::size_t>(mesh.n_faces(), 1);
+  const std::size_t parity = mesh.n_faces() % 2;  // an odd count keeps one triangle
+  for (bool improved = true; improved && best.triangles > parity && budget >= cost;) {
+    improved = false;
+    // The candidate edges, in edge order: around the unpaired triangles, two rings deep.
+    std::vector<char> paired(mesh.n_faces(), 0);
+    for (auto e : mesh.edges())
+      if (best.removed[e.idx()])
+        for (int k = 0; k < 2; ++k) paired[mesh.face_handle(mesh.halfedge_handle(e, k)).idx()] = 1;
+    std::vector<char> near(mesh.n_faces(), 0);
+    for (auto f : mesh.faces()) {
+      if (paired[f.idx()]) continue;
+      near[f.idx()] = 1;
+      for (auto g : mesh.ff_range(f)) near[g.idx()] = 1;
+    }
+    std::vector<EH> edges;
+    for (auto e : mesh.edges()) {
+      if (mesh.is_boundary(e)) continue;
+      if (near[mesh.face_handle(mesh.halfedge_handle(e, 0)).idx()] ||
+          near[mesh.face_handle(mesh.halfedge_handle(e, 1)).idx()])
+        edges.push_back(e);
+    }
+    // One flip, then (when no single flip helps) two, each kept only if the pairing improves.
+    for (int depth = 1; depth <= 2 && !improved; ++depth) {
+      for (std::size_t i = 0; i < edges.size() && !improved && budget >= cost; ++i) {
+        const EH e = edges[i];
+        if (!good_flip(mesh, e)) continue;
+        mesh.flip(e);
+        for (std::size_t j = depth == 1 ? i : i + 1; j < edges.size() && !improved && budget >= cost; ++j) {
+          const EH e2 = edges[j];
+          if (depth == 2 && !good_flip(mesh, e2)) continue;
+          if (depth == 2) mesh.flip(e2);
+          budget -= cost;
+          Pairing trial = pair_triangles(mesh, required, options);
+          if (trial.triangles < best.triangles) {
+            best = std::move(trial);
+            kept += static_cast<std::size_t>(depth);
+            improved = true;  // the unpaired set changed: gather the edges again
+          } else if (depth == 2) {
+            mesh.flip(e2);  // undo (a flip of the new diagonal restores the old triangles)
+          }
+          if (depth == 1) break;
+        }
+        if (!improved) mesh.flip(e);
+      }
     }
   }
+  return kept;
+}
 
+}  // namespace
+
+BlossomQuadResult blossom_quad(const TriMesh& input, const BlossomQuadOptions& options) {
   BlossomQuadResult result;
+  TriMesh mesh = input;  // flips change the connectivity only: vertex indices stay
+  result.flips = flip_degree3_vertices(mesh);
+  const std::vector<int> required = required_polygons(mesh, options);
+  Pairing pairing = pair_triangles(mesh, required, options);
+  result.flips += flip_search(mesh, required, options, pairing);
+  result.forbidden_pairs = pairing.forbidden_pairs;
+  result.split_back = pairing.split_back;
+
   std::vector<char> done(mesh.n_faces(), 0);
   double quality_sum = 0;
   for (auto f : mesh.faces()) {
     if (done[f.idx()]) continue;
     for (auto h : mesh.fh_range(f)) {
-      if (!removed[mesh.edge_handle(h).idx()]) continue;
-      // f = (u, w, x) with h: u -> w; the mate contributes y opposite to h. Quad (u, y, w, x).
-      const auto u = mesh.from_vertex_handle(h), w = mesh.to_vertex_handle(h);
-      const auto x = mesh.to_vertex_handle(mesh.next_halfedge_handle(h));
-      const auto y = mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h)));
-      result.polygons.push_back({static_cast<std::uint32_t>(u.idx()), static_cast<std::uint32_t>(y.idx()),
-                                 static_cast<std::uint32_t>(w.idx()), static_cast<std::uint32_t>(x.idx())});
-      quality_sum += eta_of_edge[mesh.edge_handle(h).idx()];
+      if (!pairing.removed[mesh.edge_handle(h).idx()]) continue;
+      const auto q = quad_of(mesh, h);
+      result.polygons.push_back({static_cast<std::uint32_t>(q[0].idx()), static_cast<std::uint32_t>(q[1].idx()),
+                                 static_cast<std::uint32_t>(q[2].idx()), static_cast<std::uint32_t>(q[3].idx())});
+      quality_sum += pairing.eta[mesh.edge_handle(h).idx()];
       done[f.idx()] = done[mesh.opposite_face_handle(h).idx()] = 1;
       ++result.quads;
       break;

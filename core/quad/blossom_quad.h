@@ -6,8 +6,18 @@
 // of the quad it makes: eta = max(0, 1 - (2/pi) max_k |pi/2 - alpha_k|), alpha_k its corner angles;
 // non-convex pairs, and pairs below min_quality, are not candidates. A pair that would leave an
 // interior vertex with only two polygons (a valence-2 vertex after refinement), or a boundary
-// vertex wider than min_corner_split_deg with only one, is split back. Unpaired triangles are returned as triangles.
-// Thread-safety: re-entrant; no global state.
+// vertex wider than min_corner_split_deg with only one, stops being a candidate and the matching
+// runs again (bounded rounds); what is still left then is split back. Unpaired triangles are
+// returned as triangles. Towards Remacle's perfect matching, the triangulation's connectivity is
+// changed before and after the matching (vertex positions never):
+//  - an interior vertex of degree 3 (the deviation refinement of a coarse mesh inserts them; all
+//    pairs of its triangles are reflex there) gets degree 4 by flipping an opposite edge;
+//  - where triangles stay unpaired, the interior edges around them (two rings) are flipped, one
+//    at a time and then two at a time, and a flip is kept only if the recombination of the
+//    flipped mesh leaves fewer triangles (bounded work per mesh).
+// A flip is refused if a new triangle is folded or has a corner under 10 degrees. An odd
+// triangle count keeps at least one triangle (see the full-quad split).
+// Thread-safety: re-entrant; no global state; deterministic (edge order).
 
 #include <cstdint>
 #include <vector>
@@ -24,12 +34,16 @@ struct BlossomQuadOptions {
 };
 
 struct BlossomQuadResult {
-  // Polygons over the input mesh's vertex indices, oriented as the input: quads, then the
-  // unpaired triangles, each in the order of their (lowest) face index.
+  // Polygons over the input mesh's vertex indices, oriented as the input, tiling the surface of
+  // the input's (possibly flipped) triangulation, same boundary edges: quads, then the unpaired
+  // triangles, each in face order of the flipped triangulation.
   std::vector<std::vector<std::uint32_t>> polygons;
   std::size_t quads = 0;
   std::size_t triangles = 0;
   double mean_quad_quality = 0;
+  std::size_t flips = 0;            // edges flipped (degree-3 vertices and the search) and kept
+  std::size_t forbidden_pairs = 0;  // pairs refused after they starved a vertex (matched again)
+  std::size_t split_back = 0;       // pairs split back after the last matching
 };
 
 // Quality eta in [0, 1] of the quad (a, b, c, d); 0 for a non-convex or degenerate quad.
