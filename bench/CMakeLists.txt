@@ -14,6 +14,9 @@ target_link_libraries(dcquad-make-large-input PRIVATE dcquad::core CLI11::CLI11 
 add_executable(dcquad-remesh-bench remesh_bench.cpp)
 target_link_libraries(dcquad-remesh-bench PRIVATE dcquad::pipeline CLI11::CLI11 nlohmann_json::nlohmann_json
   dcquad_warnings)
+# Both share the generator of refined inputs (bench/large_input.h); the bench's --scaling mode uses it.
+target_sources(dcquad-make-large-input PRIVATE large_input.cpp)
+target_sources(dcquad-remesh-bench PRIVATE large_input.cpp)
 
 # build/bin/dcquad-segment-bench MESH... [--method auto|features|sdf] — segmentation steps timed (issue 3).
 add_executable(dcquad-segment-bench segment_bench.cpp)

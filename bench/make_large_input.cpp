@@ -1,54 +1,39 @@
 // dcquad-make-large-input — deterministic Lucy-sized test inputs from the real scans of
-// ../shared/data/meshes: each triangle split 1:4 through its edge midpoints, `levels` times
-// (4^levels x the faces; the geometry stays that of the real model).
+// ../shared/data/meshes (bench/large_input.h): each triangle split 1:4 through its edge midpoints,
+// `levels` times (4^levels x the faces), or into splits x splits on its barycentric grid; the
+// geometry stays that of the real model.
 //   dcquad-make-large-input IN OUT --levels L     e.g. amo.off -> 1.44M vertices with L = 2
+//   dcquad-make-large-input IN OUT --splits K     e.g. amo.off -> 810K vertices with K = 3
 #include <cstdio>
+#include <optional>
 #include <string>
-#include <unordered_map>
 
 #include <CLI/CLI.hpp>
 
+#include "bench/large_input.h"
 #include "core/error.h"
 #include "core/mesh/io.h"
 #include "core/mesh/repair.h"
 
-namespace {
-
-dcquad::IndexedMesh subdivide(const dcquad::IndexedMesh& m) {
-  dcquad::IndexedMesh out;
-  out.points = m.points;
-  std::unordered_map<std::uint64_t, std::uint32_t> mid;
-  mid.reserve(m.num_faces() * 2);
-  auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
-    const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
-    const auto [it, inserted] = mid.emplace(key, static_cast<std::uint32_t>(out.points.size()));
-    if (inserted) out.points.push_back(0.5 * (m.points[a] + m.points[b]));
-    return it->second;
-  };
-  for (std::size_t f = 0; f < m.num_faces(); ++f) {
-    const std::uint32_t* v = m.face_begin(f);
-    const std::uint32_t ab = midpoint(v[0], v[1]), bc = midpoint(v[1], v[2]), ca = midpoint(v[2], v[0]);
-    out.add_face({v[0], ab, ca});
-    out.add_face({v[1], bc, ab});
-    out.add_face({v[2], ca, bc});
-    out.add_face({ab, bc, ca});
-  }
-  return out;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  CLI::App app{"deterministic large inputs: 1:4 midpoint subdivision of a real mesh"};
+  CLI::App app{"deterministic large inputs: uniform subdivision of a real mesh"};
   std::string in, out;
   int levels = 2;
+  std::optional<int> splits;
   app.add_option("input", in, "a real triangle mesh")->required();
   app.add_option("output", out, "where to write the refined mesh (.ply is fastest)")->required();
-  app.add_option("--levels", levels, "subdivision levels (faces x 4 each)")->check(CLI::Range(1, 6))->capture_default_str();
+  auto* levels_option = app.add_option("--levels", levels, "1:4 midpoint subdivision rounds (faces x 4 each)")
+                            ->check(CLI::Range(1, 6))
+                            ->capture_default_str();
+  app.add_option("--splits", splits, "parts per input edge instead (faces x K^2; K = 2^L is --levels L)")
+      ->check(CLI::Range(1, 64))
+      ->excludes(levels_option);
   CLI11_PARSE(app, argc, argv);
   try {
-    dcquad::IndexedMesh mesh = dcquad::repair_mesh(dcquad::read_mesh(in)).mesh;
-    for (int l = 0; l < levels; ++l) mesh = subdivide(mesh);
+    const dcquad::IndexedMesh input = dcquad::repair_mesh(dcquad::read_mesh(in)).mesh;
+    dcquad::RefineOptions options;
+    options.splits = splits.value_or(1 << levels);
+    const dcquad::IndexedMesh mesh = dcquad::refine_uniformly(input, options);
     dcquad::write_mesh(out, mesh);
     std::printf("%s: %zu vertices, %zu faces\n", out.c_str(), mesh.num_vertices(), mesh.num_faces());
     return 0;

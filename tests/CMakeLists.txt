@@ -34,6 +34,7 @@ dcquad_add_test(dcquad_template_test SOURCES template_test.cpp LIBS dcquad::core
 dcquad_add_test(dcquad_frontal_test SOURCES frontal_test.cpp LIBS dcquad::pipeline)
 dcquad_add_test(dcquad_hex_test SOURCES hex_test.cpp LIBS dcquad::core)  # issue 11: core/hex
 dcquad_add_test(dcquad_incremental_test SOURCES incremental_test.cpp LIBS dcquad::pipeline)  # issue 13
+dcquad_add_test(dcquad_scale_test SOURCES scale_test.cpp ${PROJECT_SOURCE_DIR}/bench/large_input.cpp LIBS dcquad::core)  # issue 9
 if(DCQUAD_BUILD_SERVICE)  # issue 13: reuse_job_id through the server's JobStore
   target_link_libraries(dcquad_incremental_test PRIVATE dcquad_server_lib)
   target_compile_definitions(dcquad_incremental_test PRIVATE DCQUAD_INCREMENTAL_SERVICE_TEST=1)

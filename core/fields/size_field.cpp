@@ -90,6 +90,19 @@ std::vector<double> max_curvature(const IndexedMesh& mesh, std::optional<double>
   return kbar;
 }
 
+// The vertex areas alone (a third of each incident triangle's area), accumulated exactly as
+// max_curvature() does: the uniform mode needs nothing else.
+std::vector<double> vertex_areas(const IndexedMesh& mesh) {
+  std::vector<double> vertex_area(mesh.num_vertices(), 0.0);
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const auto* v = mesh.face_begin(f);
+    const Vec3 &a = mesh.points[v[0]], &b = mesh.points[v[1]], &c = mesh.points[v[2]];
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    for (int k = 0; k < 3; ++k) vertex_area[v[k]] += area / 3;
+  }
+  return vertex_area;
+}
+
 }  // namespace
 
 std::size_t default_target_quads(std::size_t input_faces) {
@@ -109,8 +122,12 @@ SizeField compute_size_field(const IndexedMesh& mesh, const SizeFieldOptions& op
     if (mesh.face_degree(f) != 3) throw Error(ErrorKind::kInvalidInput, "size field: triangles only");
   if (!(options.points_per_circle > 0) || !(options.max_ratio >= 1))
     throw Error(ErrorKind::kInvalidInput, "size field: points_per_circle > 0 and max_ratio >= 1 expected");
+  // Curvature only where it sets the sizes: the uniform mode's cost is the area sum (O(faces)).
   std::vector<double> vertex_area;
-  const std::vector<double> kbar = max_curvature(mesh, options.feature_angle_deg, vertex_area);
+  const std::vector<double> kbar = options.mode == SizeFieldMode::kCurvature
+                                       ? max_curvature(mesh, options.feature_angle_deg, vertex_area)
+                                       : std::vector<double>{};
+  if (options.mode != SizeFieldMode::kCurvature) vertex_area = vertex_areas(mesh);
   double area = 0;
   for (double a : vertex_area) area += a;
   SizeField field = compute_uniform_size_field(area, mesh.num_faces(), options);

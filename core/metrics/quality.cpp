@@ -349,6 +349,9 @@ class SurfaceSampler {
     }
   }
   double area() const { return cumulative_.empty() ? 0.0 : cumulative_.back(); }
+  // The fan triangles, in the order TriangleBVH(mesh) numbers them (its build list).
+  const std::vector<std::array<std::uint32_t, 3>>& triangles() const { return triangles_; }
+  const IndexedMesh& mesh() const { return mesh_; }
 
   // \pre area() > 0.
   Vec3 sample(std::mt19937_64& rng) const {
@@ -385,11 +388,9 @@ std::uint64_t spread_bits(std::uint64_t x) {
   return x;
 }
 
-// Distance from every point to the tree, returned in input order. The queries run in Morton
-// order, each seeded with its predecessor's triangle: the answers do not depend on the order.
-std::vector<double> distances_to(const TriangleBVH& tree, const std::vector<Vec3>& points) {
-  std::vector<double> distances(points.size(), 0.0);
-  if (points.empty()) return distances;
+// The indices of the points in Morton order of their positions (ties by index).
+std::vector<std::uint32_t> morton_order(const std::vector<Vec3>& points) {
+  if (points.empty()) return {};
   Vec3 lo = points[0], hi = points[0];
   for (const Vec3& p : points) {
     lo = lo.cwiseMin(p);
@@ -406,8 +407,17 @@ std::vector<double> distances_to(const TriangleBVH& tree, const std::vector<Vec3
     order[i] = {key, static_cast<std::uint32_t>(i)};
   }
   std::sort(order.begin(), order.end());
+  std::vector<std::uint32_t> indices(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) indices[i] = order[i].second;
+  return indices;
+}
+
+// Distance from every point to the tree, returned in input order. The queries run in Morton
+// order, each seeded with its predecessor's triangle: the answers do not depend on the order.
+std::vector<double> distances_to(const TriangleBVH& tree, const std::vector<Vec3>& points) {
+  std::vector<double> distances(points.size(), 0.0);
   std::optional<std::uint32_t> hint;
-  for (const auto& [key, i] : order) {
+  for (const std::uint32_t i : morton_order(points)) {
     const ClosestPoint cp = tree.closest_point(points[i], hint);
     hint = cp.triangle;
     distances[i] = std::sqrt(cp.squared_distance);
@@ -415,18 +425,53 @@ std::vector<double> distances_to(const TriangleBVH& tree, const std::vector<Vec3
   return distances;
 }
 
+// max(floor, the largest distance from a point to the tree), `tree` being TriangleBVH(to.mesh()).
+// The points go in Morton order. A point whose distance to the previous answer's triangle is at
+// most the running maximum cannot raise it (the tree's answer is the minimum over its triangles
+// of that same closest_point_on_triangle distance), so its tree query is skipped: the result is
+// bit for bit that of querying every point. Only points within the surface's bounding-box
+// diagonal are skipped, so that no skipped query would be a "far" one (triangle_bvh.h).
+double max_distance_to(const TriangleBVH& tree, const SurfaceSampler& to, const std::vector<Vec3>& points,
+                       double floor) {
+  const auto& tris = to.triangles();
+  const auto& p = to.mesh().points;
+  double result = floor;
+  if (tris.empty()) return result;
+  Vec3 lo = p[tris[0][0]], hi = lo;
+  for (const auto& t : tris)
+    for (const std::uint32_t v : t) {
+      lo = lo.cwiseMin(p[v]);
+      hi = hi.cwiseMax(p[v]);
+    }
+  const double near_squared = (hi - lo).squaredNorm();
+  std::optional<std::uint32_t> hint;
+  for (const std::uint32_t i : morton_order(points)) {
+    if (hint) {
+      const auto& t = tris[*hint];
+      const double bound_squared = closest_point_on_triangle(points[i], p[t[0]], p[t[1]], p[t[2]]).squared_distance;
+      if (bound_squared <= near_squared && std::sqrt(bound_squared) <= result) continue;
+    }
+    const ClosestPoint cp = tree.closest_point(points[i], hint);
+    hint = cp.triangle;
+    result = std::max(result, std::sqrt(cp.squared_distance));
+  }
+  return result;
+}
+
 struct OneSided {
   double max = 0;   // over samples and vertices
   double mean = 0;  // over the area-weighted samples
 };
 
-OneSided one_sided_distance(const IndexedMesh& from, const SurfaceSampler& sampler,
-                            const TriangleBVH& to, std::size_t samples, std::mt19937_64& rng) {
+// From area-weighted samples of `from` and from its referenced vertices to `to`, whose tree is
+// `tree` (TriangleBVH(to.mesh())).
+OneSided one_sided_distance(const IndexedMesh& from, const SurfaceSampler& sampler, const TriangleBVH& tree,
+                            const SurfaceSampler& to, std::size_t samples, std::mt19937_64& rng) {
   std::vector<Vec3> points(samples);
   for (Vec3& p : points) p = sampler.sample(rng);
   OneSided result;
   double sum = 0;
-  for (const double d : distances_to(to, points)) {
+  for (const double d : distances_to(tree, points)) {
     sum += d;
     result.max = std::max(result.max, d);
   }
@@ -437,7 +482,7 @@ OneSided one_sided_distance(const IndexedMesh& from, const SurfaceSampler& sampl
   points.clear();
   for (std::size_t v = 0; v < from.num_vertices(); ++v)
     if (referenced[v]) points.push_back(from.points[v]);
-  for (const double d : distances_to(to, points)) result.max = std::max(result.max, d);
+  result.max = max_distance_to(tree, to, points, result.max);  // vertices enter only the maximum
   return result;
 }
 
@@ -456,9 +501,9 @@ void compute_distances(const IndexedMesh& mesh, const IndexedMesh& reference,
   const TriangleBVH mesh_tree(mesh), reference_tree(reference);
   std::mt19937_64 rng(options.seed);
   const OneSided forward =
-      one_sided_distance(mesh, mesh_sampler, reference_tree, options.hausdorff_samples, rng);
+      one_sided_distance(mesh, mesh_sampler, reference_tree, reference_sampler, options.hausdorff_samples, rng);
   const OneSided backward =
-      one_sided_distance(reference, reference_sampler, mesh_tree, options.hausdorff_samples, rng);
+      one_sided_distance(reference, reference_sampler, mesh_tree, mesh_sampler, options.hausdorff_samples, rng);
   report.hausdorff = std::max(forward.max, backward.max) / diagonal;
   report.mean_distance = 0.5 * (forward.mean + backward.mean) / diagonal;
 }
