@@ -1,5 +1,6 @@
 // build/bin/dcquad-incremental-bench [--threads T] [--target-quads N] [MESH...] — issue 13:
-// incremental re-meshing after a local edit ([--edit largest|median] [--out DIR]). Per CAD mesh (default: the CAD meshes of
+// incremental re-meshing after a local edit ([--edit largest|median] [--out DIR]
+// [--max-submesh-quads Q]: smaller submeshes, so that an edit re-meshes a smaller part). Per CAD mesh (default: the CAD meshes of
 // ../shared/data/meshes): a first full run fills a fresh result cache; the edit pushes a smooth
 // bump (radius 3h, height 0.3h) into the middle of the largest (or median-sized) submesh and splits one triangle
 // there (new geometry and connectivity); then the edited part is remeshed in full (no reuse) and
@@ -92,6 +93,7 @@ int main(int argc, char** argv) {
   unsigned threads = 2;
   int repeats = 3;
   std::optional<std::size_t> target_quads;
+  std::optional<double> max_submesh_quads;  // RemeshOptions::max_submesh_quads (a finer split: smaller submeshes)
   std::vector<std::string> meshes;
   std::optional<std::string> out_dir;
   bool edit_median = false;  // --edit median: bump the median-sized submesh instead of the largest  // writes NAME-edited.obj, NAME-full.obj, NAME-incremental.obj
@@ -106,6 +108,8 @@ int main(int argc, char** argv) {
       out_dir = argv[++i];
     else if (!std::strcmp(argv[i], "--target-quads") && i + 1 < argc)
       target_quads = std::stoul(argv[++i]);
+    else if (!std::strcmp(argv[i], "--max-submesh-quads") && i + 1 < argc)
+      max_submesh_quads = std::stod(argv[++i]);
     else
       meshes.push_back(argv[i]);
   }
@@ -130,30 +134,41 @@ int main(int argc, char** argv) {
       RemeshOptions options;
       options.threads = threads;
       options.target_quads = target_quads;
+      if (max_submesh_quads) options.max_submesh_quads = *max_submesh_quads;
       options.cache = std::make_shared<ResultCache>(ResultCacheOptions{cache_dir});
       const RemeshResult first = remesh(input, options);
       const PreviousRun previous =
           previous_run_from_json(nlohmann::json::parse(report_to_json(first.report).dump()));
-      // The edit, in the middle of the largest submesh.
+      // The edit, in the middle of the largest (or median-sized) submesh.
       const auto& subs = first.report.submeshes;
       std::vector<int> by_size(subs.size());
       for (std::size_t k = 0; k < subs.size(); ++k) by_size[k] = static_cast<int>(k);
       std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) { return subs[a].quads < subs[b].quads; });
-      const int largest = edit_median ? by_size[by_size.size() / 2] : by_size.back();
-      Vec3 centre = Vec3::Zero();
-      double n = 0;
-      for (std::size_t f = 0; f < first.mesh.num_faces(); ++f)
-        if (first.face_submesh[f] == largest) {
-          centre += first.mesh.points[first.mesh.face_begin(f)[0]];
-          n += 1;
-        }
-      centre /= n;
-      // The input vertex nearest that centroid (the centroid of a curved patch may lie off it).
-      Vec3 best = input.points.front();
-      for (const auto& p : input.points)
-        if ((p - centre).squaredNorm() < (best - centre).squaredNorm()) best = p;
+      // From the chosen submesh on (the largest downwards, the median upwards), the first whose
+      // bump moves a vertex (a narrow submesh along sharp edges may have none that can move).
       const double h = first.report.target_edge_length;
-      const IndexedMesh edited = bump(input, best, 3 * h, 0.3 * h);
+      IndexedMesh edited;
+      int edited_submesh = -1;
+      for (std::size_t rank = 0; rank < by_size.size() && edited_submesh < 0; ++rank) {
+        const std::size_t at = edit_median ? (by_size.size() / 2 + rank) % by_size.size() : by_size.size() - 1 - rank;
+        const int target = by_size[at];
+        Vec3 centre = Vec3::Zero();
+        double n = 0;
+        for (std::size_t f = 0; f < first.mesh.num_faces(); ++f)
+          if (first.face_submesh[f] == target) {
+            centre += first.mesh.points[first.mesh.face_begin(f)[0]];
+            n += 1;
+          }
+        if (n == 0) continue;
+        centre /= n;
+        // The input vertex nearest that centroid (the centroid of a curved patch may lie off it).
+        Vec3 best = input.points.front();
+        for (const auto& p : input.points)
+          if ((p - centre).squaredNorm() < (best - centre).squaredNorm()) best = p;
+        edited = bump(input, best, 3 * h, 0.3 * h);
+        if (edited.num_faces() != input.num_faces() || edited.points != input.points) edited_submesh = target;
+      }
+      if (edited_submesh < 0) throw Error(ErrorKind::kInternal, "no submesh can take the bump");
 
       std::vector<double> full_ms, incremental_ms;
       RemeshResult full, incremental;
@@ -193,7 +208,17 @@ int main(int argc, char** argv) {
         faces += sr.faces;
         if (!sr.reused) remeshed_faces += sr.faces;
       }
-      std::printf("%-22s re-meshed %.1f%% of the input faces\n", "", 100.0 * static_cast<double>(remeshed_faces) / static_cast<double>(faces));
+      std::printf(
+          "%-22s re-meshed %.1f%% of the input faces; segmentation %s (%zu of %zu previous submeshes untouched, "
+          "%zu faces changed)\n",
+          "", 100.0 * static_cast<double>(remeshed_faces) / static_cast<double>(faces), rep.reuse.segmentation.c_str(),
+          rep.reuse.kept_submeshes, first.report.submeshes.size(), rep.reuse.changed_faces);
+      const auto& ft = full.report.timings_ms;
+      std::printf(
+          "%-22s full run stages (ms): segment %.0f fields %.0f stitch %.0f quad %.0f merge %.0f smooth %.0f "
+          "quality %.0f; incremental: segment %.0f fields %.0f, stitch solve %.0f ms\n",
+          "", ft.segment, ft.fields, ft.stitch, ft.quadrangulate, ft.merge, ft.smooth, ft.quality, t.segment, t.fields,
+          rep.stitching.solve_ms);
       std::map<std::string, int> reasons;
       for (const auto& sr : rep.submeshes) ++reasons[sr.reuse_reason.substr(0, 40)];
       std::printf("%-22s reasons:", "");

@@ -141,9 +141,14 @@ int run_remesh(const std::string& in, const std::string& out, const dcquad::Reme
   std::cout << "time:    " << r.timings_ms.total << " ms (segment " << r.timings_ms.segment << ", stitch "
             << r.timings_ms.stitch << ", quadrangulate " << r.timings_ms.quadrangulate << ", merge "
             << r.timings_ms.merge << ", smooth " << r.timings_ms.smooth << ")\n";
-  if (r.reuse.requested)
+  if (r.reuse.requested) {
     std::cout << "reuse:   " << r.reuse.reused << " of " << r.submeshes.size() << " submeshes reused, "
-              << r.reuse.remeshed << " re-meshed (" << r.reuse.released << " released)\n";
+              << r.reuse.remeshed << " re-meshed (" << r.reuse.released << " released); segmentation "
+              << r.reuse.segmentation;
+    if (r.reuse.segmentation != "full")
+      std::cout << " (" << r.reuse.kept_submeshes << " submeshes kept, " << r.reuse.changed_faces << " faces changed)";
+    std::cout << '\n';
+  }
   std::cout << "output:  " << out << "\n";
   if (r.quality) std::cout << dcquad::quality_to_text(*r.quality);
   return 0;

@@ -7,6 +7,8 @@ add_library(dcquad_segmentation STATIC
 )
 add_library(dcquad::segmentation ALIAS dcquad_segmentation)
 target_link_libraries(dcquad_segmentation PUBLIC dcquad::core PRIVATE dcquad_warnings)
+# Incremental segmentation (issue 13): keeps a previous run's partition away from an edit.
+target_sources(dcquad_segmentation PRIVATE incremental_segmentation.cpp)
 
 # Organic (SDF) segmentation, huge-input proxy, balance and the dispatcher (issue 3, part B).
 # CGAL (header-only, Debian libcgal-dev) is included by sdf_segmentation.cpp only; METIS (libmetis-dev)

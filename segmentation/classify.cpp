@@ -1,6 +1,7 @@
 #include "segmentation/classify.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace dcquad {
@@ -152,6 +153,82 @@ ClassificationResult classify_submeshes(const TriMesh& mesh, const Partition& pa
     }
   }
   return result;
+}
+
+std::optional<RectangleRows> rectangle_rows(const SubmeshShape& shape, const std::vector<double>& curve_targets,
+                                            const RectangleRowsOptions& options) {
+  if (shape.kind != TemplateKind::kRectangle || shape.sides.size() != 4) return std::nullopt;
+  std::vector<std::uint32_t> seen;
+  for (const auto& side : shape.sides) {
+    if (side.empty()) return std::nullopt;
+    for (const auto& use : side) {
+      if (use.curve >= curve_targets.size() || !(curve_targets[use.curve] > 0) ||
+          !std::isfinite(curve_targets[use.curve]))
+        return std::nullopt;
+      seen.push_back(use.curve);
+    }
+  }
+  std::sort(seen.begin(), seen.end());
+  if (std::adjacent_find(seen.begin(), seen.end()) != seen.end()) return std::nullopt;
+
+  RectangleRows rows;
+  std::array<std::vector<MatchedCurve>, 4> by_use;
+  for (std::size_t first = 0; first < 2; ++first) {
+    // Side `first` from its start corner, the opposite side from its end corner.
+    std::vector<CurveUse> a = shape.sides[first];
+    std::vector<CurveUse> c(shape.sides[first + 2].rbegin(), shape.sides[first + 2].rend());
+    struct Node {
+      double at;   // relative position across the rectangle, (0, 1)
+      int side;    // 0: a, 1: c
+      std::size_t after;  // the node ends curve `after` of its chain
+    };
+    std::vector<Node> nodes;
+    double total_a = 0, total_c = 0;
+    for (const auto& u : a) total_a += curve_targets[u.curve];
+    for (const auto& u : c) total_c += curve_targets[u.curve];
+    const double ratio = a.size() > 1 || c.size() > 1 ? options.max_side_ratio : options.max_single_curve_ratio;
+    if (std::max(total_a, total_c) > ratio * std::min(total_a, total_c)) return std::nullopt;
+    double acc = 0;
+    for (std::size_t j = 0; j + 1 < a.size(); ++j) nodes.push_back({(acc += curve_targets[a[j].curve]) / total_a, 0, j});
+    acc = 0;
+    for (std::size_t j = 0; j + 1 < c.size(); ++j) nodes.push_back({(acc += curve_targets[c[j].curve]) / total_c, 1, j});
+    std::sort(nodes.begin(), nodes.end(), [](const Node& x, const Node& y) {
+      return x.at != y.at ? x.at < y.at : x.side != y.side ? x.side < y.side : x.after < y.after;
+    });
+    // Strip line of every node: consecutive nodes of different sides closer than one output edge share one.
+    const double edge = 1.0 / std::max(1.0, std::min(total_a, total_c));
+    std::vector<std::size_t> line_of_a(a.size(), 0), line_of_c(c.size(), 0);  // line ending curve j
+    std::size_t lines = 0;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      ++lines;
+      (nodes[i].side == 0 ? line_of_a : line_of_c)[nodes[i].after] = lines;
+      if (i + 1 < nodes.size() && nodes[i + 1].side != nodes[i].side && nodes[i + 1].at - nodes[i].at < edge) {
+        ++i;
+        (nodes[i].side == 0 ? line_of_a : line_of_c)[nodes[i].after] = lines;
+      }
+    }
+    const std::size_t strips = lines + 1;  // line k separates strips k - 1 and k
+    line_of_a.back() = line_of_c.back() = strips;
+    auto rows_of = [&](const std::vector<CurveUse>& chain, const std::vector<std::size_t>& end_line,
+                       std::vector<MatchedCurve>& out) {
+      std::size_t begin = 0;
+      for (std::size_t j = 0; j < chain.size(); ++j) {
+        MatchedCurve mc;
+        mc.curve = chain[j].curve;
+        for (std::size_t k = begin; k < end_line[j]; ++k)
+          mc.strips.push_back({static_cast<std::uint32_t>(rows.n_strips + k), 1});
+        begin = end_line[j];
+        out.push_back(std::move(mc));
+      }
+    };
+    rows_of(a, line_of_a, by_use[first]);
+    rows_of(c, line_of_c, by_use[first + 2]);
+    std::reverse(by_use[first + 2].begin(), by_use[first + 2].end());  // back to the side's own order
+    rows.n_strips += strips;
+  }
+  for (auto& side : by_use)
+    for (auto& mc : side) rows.curves.push_back(std::move(mc));
+  return rows;
 }
 
 }  // namespace dcquad

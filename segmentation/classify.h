@@ -19,8 +19,11 @@
 #include <cstdint>
 #include <vector>
 
+#include <optional>
+
 #include "core/mesh/mesh_types.h"
 #include "core/mesh/partition.h"
+#include "core/stitching/stitching.h"
 
 namespace dcquad {
 
@@ -54,5 +57,34 @@ struct ClassificationResult {
 // \pre partition was built from this mesh (build_partition). Never throws for a valid partition.
 ClassificationResult classify_submeshes(const TriMesh& mesh, const Partition& partition,
                                         const ClassifyOptions& options = {});
+
+// The stitching rows of a rectangle whose sides are chains of curves (eq. 5 over sums): opposite
+// sides get equal output edge counts, side 0 + ... = side 2 + ... . A pair of opposite sides is
+// crossed by quad strips between the chains' inner nodes: the nodes of both sides are placed by
+// their relative continuous counts (curve_targets, from the side's start corner for side 0/1 and
+// from its end corner for side 2/3, so that both run the same way across the rectangle), and a node
+// of one side less than one output edge from a node of the other shares its strip line. Curve j of a
+// side is then the sum of the strips between its two ends (multiplicity 1 each, sigma >= 1), so the
+// strips keep the nodes' order: the template's grid lines run from side to side. Single-curve
+// sides give the one-strip-per-direction rows of the one-quad template.
+struct RectangleRows {
+  std::size_t n_strips = 0;             // strips of both directions
+  std::vector<MatchedCurve> curves;     // one per boundary curve, loop order
+};
+
+struct RectangleRowsOptions {
+  // Opposite sides whose continuous counts differ by more than this ratio (>= 1) are not tied: the
+  // equal sums would pull the neighbours' curves far from their targets and shear the template's
+  // grid. max_side_ratio when one of the two sides is a chain of several curves, else
+  // max_single_curve_ratio (two single curves: the one-quad template of a trapezoid).
+  double max_side_ratio = 1.15;
+  double max_single_curve_ratio = 1.3;
+};
+
+// \pre shape.kind == kRectangle from classify_submeshes, curve_targets indexed by curve id (> 0).
+// std::nullopt when the shape is not a 4-sided rectangle, a curve is used twice on its boundary,
+// a target is not positive and finite, or opposite sides exceed max_side_ratio. Never throws.
+std::optional<RectangleRows> rectangle_rows(const SubmeshShape& shape, const std::vector<double>& curve_targets,
+                                            const RectangleRowsOptions& options = {});
 
 }  // namespace dcquad

@@ -236,6 +236,27 @@ std::vector<double> laplace_spectrum(const Shape& s, int k) {
   return out;
 }
 
+// Do the instance's triangles, moved by x, face the way the representative's nearest ones do?
+// (at most 32 triangles, evenly strided; area-weighted vote of the normals' dot products).
+bool same_orientation(Shape& rep, const Shape& inst, const Rigid& x) {
+  const TriangleBVH& target = bvh_of(rep);
+  const std::size_t n = inst.triangles.size() / 3;
+  const std::size_t stride = std::max<std::size_t>(1, n / 32);
+  double vote = 0;
+  for (std::size_t f = 0; f < n; f += stride) {
+    const Vec3& a = inst.points[inst.triangles[3 * f]];
+    const Vec3& b = inst.points[inst.triangles[3 * f + 1]];
+    const Vec3& c = inst.points[inst.triangles[3 * f + 2]];
+    const Vec3 normal = x.r * (b - a).cross(c - a);
+    const ClosestPoint cp = target.closest_point(x.r * ((a + b + c) / 3) + x.t);
+    const std::size_t t = 3 * static_cast<std::size_t>(cp.triangle);
+    const Vec3& p = rep.points[rep.triangles[t]];
+    const Vec3 rep_normal = (rep.points[rep.triangles[t + 1]] - p).cross(rep.points[rep.triangles[t + 2]] - p);
+    vote += normal.dot(rep_normal.normalized());
+  }
+  return vote > 0;
+}
+
 class RepeatFinder {
  public:
   RepeatFinder(const TriMesh& mesh, const Partition& p, const RepeatOptions& o, const RunContext& c)
@@ -298,9 +319,19 @@ class RepeatFinder {
       start.r = rep.frame * q * inst.frame.transpose();
       start.t = rep.centroid - start.r * inst.centroid;
       const Rigid r = icp(coarse, target, start, options_.coarse_iterations);
-      if (r.rms < best.rms) best = r;  // ties keep the earlier start
+      // Submeshes are oriented: a motion that lays the instance on the representative's back
+      // (a flat part turned over) is not a repeat of it.
+      if (r.rms < best.rms && same_orientation(rep, inst, r)) best = r;  // ties keep the earlier start
+    }
+    if (!std::isfinite(best.rms)) {
+      ++stats->rejected_alignment;
+      return std::nullopt;
     }
     best = icp(samples, target, best, options_.fine_iterations);
+    if (!same_orientation(rep, inst, best)) {
+      ++stats->rejected_alignment;
+      return std::nullopt;
+    }
     // Two-sided maximum distance, all vertices.
     double worst = 0;
     RepeatInstance out;
@@ -362,6 +393,67 @@ class RepeatFinder {
 RepeatResult find_repeats(const TriMesh& mesh, const Partition& partition, const RepeatOptions& options,
                           const RunContext& context) {
   return RepeatFinder(mesh, partition, options, context).run();
+}
+
+std::optional<std::vector<std::pair<std::uint32_t, std::uint32_t>>> corresponding_curves(
+    const TriMesh& mesh, const Partition& partition, int representative, const RepeatInstance& instance,
+    const CurveCorrespondenceOptions& options) {
+  const auto n = static_cast<int>(partition.submeshes.size());
+  if (representative < 0 || representative >= n || instance.submesh < 0 || instance.submesh >= n ||
+      !(options.distance > 0))
+    return std::nullopt;
+  auto curves_of = [&](int s) {
+    std::vector<std::uint32_t> out;
+    for (const auto& loop : partition.submeshes[static_cast<std::size_t>(s)].loops)
+      for (const auto& use : loop)
+        if (std::find(out.begin(), out.end(), use.curve) == out.end()) out.push_back(use.curve);
+    return out;
+  };
+  auto point = [&](std::uint32_t v) { return to_eigen(mesh.point(mesh.vertex_handle(static_cast<int>(v)))); };
+  // Largest distance from the points to the polyline of curve c.
+  auto distance_to = [&](const std::vector<Vec3>& points, std::uint32_t c) {
+    const auto& vs = partition.curves[c].vertices;
+    double worst = 0;
+    for (const auto& p : points) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i + 1 < vs.size(); ++i) {
+        const Vec3 a = point(vs[i]), ab = point(vs[i + 1]) - a;
+        const double len2 = ab.squaredNorm();
+        const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+        best = std::min(best, (a + t * ab - p).norm());
+      }
+      if (vs.size() == 1) best = (point(vs[0]) - p).norm();
+      worst = std::max(worst, best);
+    }
+    return worst;
+  };
+  const std::vector<std::uint32_t> rep_curves = curves_of(representative), inst_curves = curves_of(instance.submesh);
+  if (rep_curves.size() != inst_curves.size()) return std::nullopt;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+  std::vector<bool> taken(rep_curves.size(), false);
+  for (auto c : inst_curves) {
+    const auto& vs = partition.curves[c].vertices;
+    std::vector<Vec3> moved;
+    const std::size_t stride = std::max<std::size_t>(1, vs.size() / 16);
+    for (std::size_t i = 0; i < vs.size(); i += stride) moved.push_back(instance.rotation * point(vs[i]) + instance.translation);
+    moved.push_back(instance.rotation * point(vs.back()) + instance.translation);
+    std::optional<std::size_t> found;
+    double best = options.distance;
+    for (std::size_t j = 0; j < rep_curves.size(); ++j) {
+      const Curve& rc = partition.curves[rep_curves[j]];
+      const double la = rc.length, lb = partition.curves[c].length;
+      if (std::abs(la - lb) > options.length_tolerance * std::max(la, lb)) continue;
+      const double d = distance_to(moved, rep_curves[j]);
+      if (d <= best) {
+        best = d;
+        found = j;
+      }
+    }
+    if (!found || taken[*found]) return std::nullopt;
+    taken[*found] = true;
+    out.emplace_back(rep_curves[*found], c);
+  }
+  return out;
 }
 
 }  // namespace dcquad

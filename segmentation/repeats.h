@@ -28,6 +28,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -81,5 +83,20 @@ struct RepeatResult {
 // A spectrum that cannot be computed (a failed factorisation) rejects the pair; it never throws.
 RepeatResult find_repeats(const TriMesh& mesh, const Partition& partition, const RepeatOptions& options = {},
                           const RunContext& context = {});
+
+// The curve correspondence of a repeated pair (the stitching's repeated-pair rows, sec. 4.4): every
+// boundary curve of instance.submesh paired with the representative's curve it lands on under the
+// instance's alignment (x_rep = rotation x + translation): (representative curve, instance curve),
+// in the instance's loop order. A curve lands on a representative curve when its lengths agree
+// within length_tolerance (relative) and its vertices (at most 16, evenly strided) all lie within
+// distance (input units) of that curve's polyline.
+// std::nullopt unless the pairing is one to one over both submeshes' curves. Never throws.
+struct CurveCorrespondenceOptions {
+  double distance = 0;             // input units, > 0 (e.g. a few alignment errors)
+  double length_tolerance = 0.05;  // relative curve length difference
+};
+std::optional<std::vector<std::pair<std::uint32_t, std::uint32_t>>> corresponding_curves(
+    const TriMesh& mesh, const Partition& partition, int representative, const RepeatInstance& instance,
+    const CurveCorrespondenceOptions& options);
 
 }  // namespace dcquad

@@ -208,6 +208,7 @@ PreviousRun to_core_previous_run(const v1::PreviousRun& in) {
   };
   out.hausdorff = distance(in.has_hausdorff(), in.hausdorff(), "reuse_run.hausdorff");
   out.mean_distance = distance(in.has_mean_distance(), in.mean_distance(), "reuse_run.mean_distance");
+  if (in.has_partition()) out.partition = checked_identity(in.partition(), "reuse_run.partition");
   return out;
 }
 

@@ -205,9 +205,10 @@ TEST(TaskOnTheWire, EveryFandiskTaskAndResultRoundTripsExactlyAndTheMeshIsByteId
     return back;
   };
   const RemeshResult r = remesh(read_mesh(testing::mesh_path("fandisk.off")), options);
-  // Matched submeshes take the template path in the pipeline itself; the others are tasks.
+  // Matched submeshes take the template path in the pipeline itself, and repeated instances get
+  // their representative's quads by transfer; the others are tasks.
   std::size_t general = 0;
-  for (const auto& s : r.report.submeshes) general += s.method.rfind("template-", 0) != 0;
+  for (const auto& s : r.report.submeshes) general += s.method.rfind("template-", 0) != 0 && s.method != "transfer";
   EXPECT_EQ(tasks, general);
   EXPECT_GE(tasks, 2u);
   std::ostringstream out(std::ios::binary);

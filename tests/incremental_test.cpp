@@ -17,6 +17,8 @@
 #include "core/pipeline/result_cache.h"
 #include "core/pipeline/reuse.h"
 #include "core/pipeline/submesh_hash.h"
+#include "core/mesh/repair.h"
+#include "segmentation/incremental_segmentation.h"
 #include "core/stitching/stitching.h"
 #include "tests/test_util.h"
 
@@ -465,6 +467,326 @@ TEST_F(Incremental, OneEditedFeatureReMeshesOnlyItAndItsNeighbours) {
   EXPECT_EQ(third.result.mesh.points, second.result.mesh.points);
 }
 
+// ---- a stable segmentation (issue 13, goal 1) ---------------------------------------------------
+
+// Every submesh of a labelling as the sorted face keys of its faces (order-free identity of its extent).
+std::set<std::vector<std::uint64_t>> extents(const std::vector<std::uint64_t>& keys, const std::vector<int>& label) {
+  std::map<int, std::vector<std::uint64_t>> by_label;
+  for (std::size_t f = 0; f < keys.size(); ++f) by_label[label[f]].push_back(keys[f]);
+  std::set<std::vector<std::uint64_t>> out;
+  for (auto& [l, k] : by_label) {
+    std::sort(k.begin(), k.end());
+    out.insert(k);
+  }
+  return out;
+}
+
+// The invariants of segment_by_features's result: ids 0..n-1 all used, every submesh a disc within the caps.
+void expect_bounded_discs(const TriMesh& mesh, const SegmentationResult& seg, const FeatureSegmentationOptions& o) {
+  ASSERT_EQ(seg.face_label.size(), mesh.n_faces());
+  std::vector<std::vector<std::uint32_t>> faces(static_cast<std::size_t>(seg.submesh_count));
+  for (std::size_t f = 0; f < seg.face_label.size(); ++f) {
+    ASSERT_GE(seg.face_label[f], 0);
+    ASSERT_LT(seg.face_label[f], seg.submesh_count);
+    faces[static_cast<std::size_t>(seg.face_label[f])].push_back(static_cast<std::uint32_t>(f));
+  }
+  for (std::size_t s = 0; s < faces.size(); ++s) {
+    ASSERT_FALSE(faces[s].empty()) << "submesh id " << s << " unused";
+    EXPECT_TRUE(is_topological_disc(mesh, faces[s])) << "submesh " << s;
+    EXPECT_LE(faces[s].size(), o.max_submesh_faces) << "submesh " << s;
+  }
+}
+
+FeatureSegmentationOptions segmentation_caps(const TriMesh& mesh, double pieces) {
+  double area = 0;
+  for (auto f : mesh.faces()) area += mesh.calc_face_area(f);
+  FeatureSegmentationOptions o;
+  o.max_submesh_area = area / pieces;
+  o.min_region_area = area / (100 * pieces);
+  return o;
+}
+
+TEST(IncrementalSegmentation, TheSameMeshInAnyOrderGivesThePreviousPartition) {
+  const IndexedMesh input = testing::make_cube(10, true);
+  const TriMesh mesh = to_trimesh(input);
+  const FeatureSegmentationOptions o = segmentation_caps(mesh, 24);
+  const SegmentationResult full = segment_by_features(mesh, o);
+  ASSERT_GT(full.bisections, 0u) << "the caps should make the segmentation bisect";
+  const auto keys = face_position_keys(mesh, kTolerance);
+  const FacePartitionRecord record = make_partition_record(keys, full.face_label, "opts");
+  EXPECT_EQ(record.keys.size(), mesh.n_faces());
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    const TriMesh other = to_trimesh(seed == 0 ? input : shuffled(input, seed));
+    const auto other_keys = face_position_keys(other, kTolerance);
+    const IncrementalSegmentationResult inc = segment_incrementally(other, other_keys, record, o);
+    EXPECT_EQ(inc.matched_faces, other.n_faces()) << "seed " << seed;
+    EXPECT_EQ(inc.changed_faces, 0u);
+    EXPECT_EQ(inc.kept_submeshes, static_cast<std::size_t>(full.submesh_count));
+    EXPECT_EQ(inc.segmentation.submesh_count, full.submesh_count);
+    EXPECT_EQ(extents(other_keys, inc.segmentation.face_label), extents(keys, full.face_label)) << "seed " << seed;
+    expect_bounded_discs(other, inc.segmentation, o);
+    if (seed == 0) {
+      EXPECT_EQ(inc.segmentation.face_label, full.face_label);
+    }
+  }
+}
+
+// The median-sized submesh of a labelling, and the input vertex nearest its faces' centroid.
+Vec3 middle_of_median_submesh(const IndexedMesh& input, const std::vector<int>& label) {
+  std::map<int, std::vector<std::size_t>> faces;
+  for (std::size_t f = 0; f < label.size(); ++f) faces[label[f]].push_back(f);
+  std::vector<std::pair<std::size_t, int>> by_size;
+  for (const auto& [l, fs] : faces) by_size.emplace_back(fs.size(), l);
+  std::sort(by_size.begin(), by_size.end());
+  const int median = by_size[by_size.size() / 2].second;
+  Vec3 centre = Vec3::Zero();
+  for (auto f : faces[median]) centre += input.points[input.face_begin(f)[0]];
+  centre /= static_cast<double>(faces[median].size());
+  Vec3 best = input.points.front();
+  for (const auto& p : input.points)
+    if ((p - centre).squaredNorm() < (best - centre).squaredNorm()) best = p;
+  return best;
+}
+
+TEST(IncrementalSegmentation, AnEditKeepsEveryUntouchedSubmeshWhole) {
+  for (const std::string name : {"1002_tray_bottom.STL", "fandisk.off"}) {
+    if (!testing::mesh_exists(name)) continue;
+    const IndexedMesh input = repair_mesh(read_mesh(testing::mesh_path(name))).mesh;
+    const TriMesh mesh = to_trimesh(input);
+    const FeatureSegmentationOptions o = segmentation_caps(mesh, 40);
+    const SegmentationResult full = segment_by_features(mesh, o);
+    const auto keys = face_position_keys(mesh, kTolerance);
+    const FacePartitionRecord record = make_partition_record(keys, full.face_label, "opts");
+    double area = 0;
+    for (auto f : mesh.faces()) area += mesh.calc_face_area(f);
+    const double h = std::sqrt(area / 3000);
+    const IndexedMesh edited_input =
+        repair_mesh(bump(input, middle_of_median_submesh(input, full.face_label), 3 * h, 0.3 * h)).mesh;
+    const TriMesh edited = to_trimesh(edited_input);
+    const auto edited_keys = face_position_keys(edited, kTolerance);
+    const IncrementalSegmentationResult inc = segment_incrementally(edited, edited_keys, record, o);
+    ASSERT_GT(inc.changed_faces, 0u) << name;
+    EXPECT_EQ(inc.matched_faces + inc.changed_faces, edited.n_faces());
+    expect_bounded_discs(edited, inc.segmentation, o);
+    // Every previous submesh none of whose faces changed is a submesh of the new partition.
+    const std::set<std::uint64_t> edited_key_set(edited_keys.begin(), edited_keys.end());
+    const auto before = extents(keys, full.face_label), after = extents(edited_keys, inc.segmentation.face_label);
+    std::size_t untouched = 0;
+    for (const auto& extent : before) {
+      if (!std::all_of(extent.begin(), extent.end(), [&](std::uint64_t k) { return edited_key_set.count(k) > 0; }))
+        continue;
+      ++untouched;
+      EXPECT_TRUE(after.count(extent)) << name << ": an untouched submesh of " << extent.size()
+                                       << " faces was re-segmented";
+    }
+    EXPECT_EQ(untouched, inc.kept_submeshes) << name;
+    EXPECT_GT(untouched, before.size() / 2) << name << ": the edit should be local";
+    // Deterministic.
+    EXPECT_EQ(segment_incrementally(edited, edited_keys, record, o).segmentation.face_label,
+              inc.segmentation.face_label);
+  }
+}
+
+TEST(IncrementalSegmentation, NewFeaturesWalledOffBySharpEdgesBecomeNewSubmeshes) {
+  // A flat grid with a raised square (a new box-shaped boss): the boss's walls and top are
+  // reached from the flat part only across sharp edges.
+  const IndexedMesh flat = testing::make_grid(12, 12, true);
+  const TriMesh flat_mesh = to_trimesh(flat);
+  FeatureSegmentationOptions o;
+  const SegmentationResult full = segment_by_features(flat_mesh, o);
+  ASSERT_EQ(full.submesh_count, 1);
+  const FacePartitionRecord record =
+      make_partition_record(face_position_keys(flat_mesh, kTolerance), full.face_label, "opts");
+  IndexedMesh raised = flat;
+  const Vec3 lo = flat.points.front();
+  Vec3 hi = lo;
+  for (const auto& p : flat.points) hi = hi.cwiseMax(p);
+  const double step = (hi.x() - lo.x()) / 12;
+  for (auto& p : raised.points) {
+    const double u = (p.x() - lo.x()) / step, v = (p.y() - lo.y()) / step;
+    if (u > 3.5 && u < 8.5 && v > 3.5 && v < 8.5) p.z() += step;  // vertices 4..8: a 4x4-cell plateau
+  }
+  const TriMesh mesh = to_trimesh(raised);
+  const auto keys = face_position_keys(mesh, kTolerance);
+  const IncrementalSegmentationResult inc = segment_incrementally(mesh, keys, record, o);
+  EXPECT_GT(inc.changed_faces, 0u);
+  EXPECT_EQ(inc.changed_submeshes, 1u);
+  EXPECT_GE(inc.new_regions, 1u);
+  EXPECT_GT(inc.segmentation.submesh_count, 1) << "the plateau is walled off by sharp edges";
+  expect_bounded_discs(mesh, inc.segmentation, o);
+  // No submesh crosses a sharp edge between a face of the plateau's top and the flat part.
+  for (auto e : mesh.edges()) {
+    if (mesh.is_boundary(e)) continue;
+    const auto f0 = mesh.face_handle(mesh.halfedge_handle(e, 0)), f1 = mesh.face_handle(mesh.halfedge_handle(e, 1));
+    if (OpenMesh::dot(mesh.calc_face_normal(f0), mesh.calc_face_normal(f1)) < std::cos(60 * 3.14159265358979 / 180)) {
+      EXPECT_NE(inc.segmentation.face_label[f0.idx()], inc.segmentation.face_label[f1.idx()]);
+    }
+  }
+}
+
+TEST(ResultCache, APartitionRecordRoundTripsAndADamagedOneIsAMiss) {
+  const auto dir = testing::make_temp_dir("dcquad", "cache-partition");
+  ResultCache cache({dir});
+  const FacePartitionRecord record = make_partition_record({5, 3, 9, 3, 7}, {0, 1, 1, 2, 0}, "opts");
+  EXPECT_EQ(record.keys, (std::vector<std::uint64_t>{5, 7, 9}));  // key 3 is shared: left out
+  EXPECT_EQ(record.labels, (std::vector<std::int32_t>{0, 0, 1}));
+  const auto key = cache.put_partition(record);
+  ASSERT_TRUE(key);
+  EXPECT_EQ(*key, partition_record_digest(record));
+  const auto back = cache.get_partition(*key);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->keys, record.keys);
+  EXPECT_EQ(back->labels, record.labels);
+  EXPECT_EQ(back->options, record.options);
+  EXPECT_FALSE(cache.get_partition(std::string(32, '0')));
+  EXPECT_THROW(cache.get_partition("not a key"), Error);
+  // One flipped byte: a miss, counted as damaged.
+  const auto path = dir / (*key + ".partition");
+  std::string bytes = testing::read_bytes(path);
+  bytes[bytes.size() / 2] ^= 1;
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  const std::size_t damaged = cache.stats().damaged;
+  EXPECT_FALSE(cache.get_partition(*key));
+  EXPECT_EQ(cache.stats().damaged, damaged + 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_F(Incremental, AFullRunIsTheSameWithOrWithoutACache) {
+  const IndexedMesh input = testing::make_cube(8, true);
+  RemeshOptions no_cache = options_;
+  no_cache.cache.reset();
+  const RunOutput with = run(input, options_, std::nullopt), without = run(input, no_cache, std::nullopt);
+  EXPECT_EQ(with.result.mesh.points, without.result.mesh.points);
+  EXPECT_EQ(with.result.mesh.face_vertices, without.result.mesh.face_vertices);
+  EXPECT_EQ(with.result.report.reuse.segmentation, "full");
+  ASSERT_TRUE(with.result.report.reuse.partition);
+  EXPECT_EQ(with.previous.partition, with.result.report.reuse.partition);
+  EXPECT_FALSE(without.result.report.reuse.partition);
+}
+
+TEST_F(Incremental, ThePreviousPartitionIsUsedOnlyWithTheSameSegmentationOptionsAndIntact) {
+  const IndexedMesh input = testing::make_cube(8, true);
+  const RunOutput first = run(input, options_, std::nullopt);
+  ASSERT_TRUE(first.previous.partition);
+  const RunOutput same = run(input, options_, first.previous);
+  EXPECT_EQ(same.result.report.reuse.segmentation, "incremental");
+  EXPECT_EQ(same.result.report.reuse.changed_faces, 0u);
+  EXPECT_EQ(same.result.report.reuse.kept_submeshes, first.result.report.submeshes.size());
+  // A segmentation option changed: the previous partition does not apply.
+  RemeshOptions changed = options_;
+  changed.min_region_quads = 2 * options_.min_region_quads;
+  EXPECT_EQ(run(input, changed, first.previous).result.report.reuse.segmentation, "full");
+  // The partition record damaged, or not named by the report: a full segmentation, still valid.
+  PreviousRun unnamed = first.previous;
+  unnamed.partition.reset();
+  EXPECT_EQ(run(input, options_, unnamed).result.report.reuse.segmentation, "full");
+  std::ofstream(dir_ / (*first.previous.partition + ".partition"), std::ios::binary | std::ios::trunc) << "garbage";
+  const RunOutput damaged = run(input, options_, first.previous);
+  EXPECT_EQ(damaged.result.report.reuse.segmentation, "full");
+  EXPECT_EQ(damaged.result.report.reuse.reused, damaged.result.report.submeshes.size());
+  expect_valid(damaged.result);
+}
+
+TEST_F(Incremental, TheTrayEditKeepsTheSegmentationAndReMeshesOnlyNearTheEdit) {
+  // Regression (issue 13): the median edit of 1002_tray_bottom changed the whole segmentation
+  // (region merging and bisection are not local), so almost nothing was reused.
+  if (!testing::mesh_exists("1002_tray_bottom.STL")) GTEST_SKIP() << "1002_tray_bottom.STL is missing";
+  const IndexedMesh input = read_mesh(testing::mesh_path("1002_tray_bottom.STL"));
+  const RunOutput first = run(input, options_, std::nullopt);
+  expect_valid(first.result);
+  // The bump in the middle of the median-sized submesh (by output quads), as the benchmark does.
+  const auto& subs0 = first.result.report.submeshes;
+  std::vector<int> by_size(subs0.size());
+  for (std::size_t k = 0; k < subs0.size(); ++k) by_size[k] = static_cast<int>(k);
+  std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) { return subs0[a].quads < subs0[b].quads; });
+  const int median = by_size[by_size.size() / 2];
+  Vec3 centre = Vec3::Zero();
+  double n = 0;
+  for (std::size_t f = 0; f < first.result.mesh.num_faces(); ++f)
+    if (first.result.face_submesh[f] == median) {
+      centre += first.result.mesh.points[first.result.mesh.face_begin(f)[0]];
+      n += 1;
+    }
+  centre /= n;
+  Vec3 best = input.points.front();
+  for (const auto& p : input.points)
+    if ((p - centre).squaredNorm() < (best - centre).squaredNorm()) best = p;
+  const double h = first.result.report.target_edge_length;
+  const IndexedMesh edited = bump(input, best, 3 * h, 0.3 * h);
+  const RunOutput second = run(edited, options_, first.previous);
+  expect_valid(second.result);
+  const auto& rep = second.result.report;
+  EXPECT_EQ(rep.reuse.segmentation, "incremental");
+  EXPECT_GT(rep.reuse.changed_faces, 0u);
+  // Every submesh is either reused (identical quads) or a changed one or next to one.
+  std::map<std::string, int> first_by_hash;
+  for (const auto& s : subs0) first_by_hash[s.hash] = s.id;
+  std::set<int> changed;
+  for (const auto& s : rep.submeshes)
+    if (!first_by_hash.count(s.hash)) changed.insert(s.id);
+  std::set<int> allowed = changed;
+  for (const auto& c : rep.curves)
+    if (changed.count(c.submeshes[0]) || changed.count(c.submeshes[1]))
+      for (int side : c.submeshes)
+        if (side >= 0) allowed.insert(side);
+  for (const auto& s : rep.submeshes) {
+    if (!s.reused) {
+      EXPECT_TRUE(allowed.count(s.id)) << "submesh " << s.id << " re-meshed: " << s.reuse_reason;
+      continue;
+    }
+    EXPECT_EQ(quads_of(second.result, s.id), quads_of(first.result, first_by_hash.at(s.hash))) << "submesh " << s.id;
+  }
+  // The untouched submeshes keep their extents, so at most the changed ones and a ring around
+  // them are re-meshed: far fewer than all.
+  EXPECT_GE(rep.reuse.reused + allowed.size(), rep.submeshes.size());
+  EXPECT_GE(4 * rep.reuse.kept_submeshes, 3 * subs0.size()) << "most previous submeshes should be untouched";
+  EXPECT_LE(4 * rep.reuse.remeshed, rep.submeshes.size()) << "a local edit should re-mesh a small part";
+  // The same incremental run again (from the same previous run, after the first one rewrote the
+  // re-meshed entries) reuses the same submeshes and gives the same output.
+  const RunOutput again = run(edited, options_, first.previous);
+  EXPECT_EQ(again.result.report.reuse.reused, rep.reuse.reused);
+  EXPECT_EQ(again.result.mesh.points, second.result.mesh.points);
+  EXPECT_EQ(again.result.mesh.face_vertices, second.result.mesh.face_vertices);
+}
+
+TEST_F(Incremental, RepeatedInstancesAreReusedConsistentlyAcrossIncrementalRuns) {
+  // A part with repeated submeshes (flange: its bolt holes; their instances take the
+  // representative's quads), edited in its median submesh: every incremental run from the same
+  // previous run reuses the same set and finds no foreign cache entry.
+  if (!testing::mesh_exists("flange.stl")) GTEST_SKIP() << "flange.stl is missing";
+  const IndexedMesh input = read_mesh(testing::mesh_path("flange.stl"));
+  options_.target_quads.reset();  // the default target, as the benchmark runs it
+  const RunOutput first = run(input, options_, std::nullopt);
+  std::size_t instances = 0;
+  for (const auto& s : first.result.report.submeshes) instances += s.representative && *s.representative != s.id;
+  if (instances == 0) GTEST_SKIP() << "no repeated instances found";
+  const auto& subs0 = first.result.report.submeshes;
+  std::vector<int> by_size(subs0.size());
+  for (std::size_t k = 0; k < subs0.size(); ++k) by_size[k] = static_cast<int>(k);
+  std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) { return subs0[a].quads < subs0[b].quads; });
+  const int median = by_size[by_size.size() / 2];
+  Vec3 centre = Vec3::Zero();
+  double n = 0;
+  for (std::size_t f = 0; f < first.result.mesh.num_faces(); ++f)
+    if (first.result.face_submesh[f] == median) {
+      centre += first.result.mesh.points[first.result.mesh.face_begin(f)[0]];
+      n += 1;
+    }
+  centre /= n;
+  Vec3 best = input.points.front();
+  for (const auto& p : input.points)
+    if ((p - centre).squaredNorm() < (best - centre).squaredNorm()) best = p;
+  const double h = first.result.report.target_edge_length;
+  const IndexedMesh edited = bump(input, best, 3 * h, 0.3 * h);
+  const RunOutput a = run(edited, options_, first.previous);
+  const RunOutput b = run(edited, options_, first.previous);
+  expect_valid(a.result);
+  EXPECT_EQ(b.result.report.reuse.reused, a.result.report.reuse.reused);
+  for (std::size_t s = 0; s < b.result.report.submeshes.size(); ++s)
+    EXPECT_NE(b.result.report.submeshes[s].reuse_reason, "cache entry is not the previous run's") << "submesh " << s;
+  EXPECT_EQ(b.result.mesh.points, a.result.mesh.points);
+}
+
 TEST(Reuse, ReportsWithoutHashesAreRefused) {
   EXPECT_THROW(previous_run_from_json(nlohmann::json::parse(R"({"target": {"quads": 1}})")), Error);
   EXPECT_THROW(previous_run_from_json(nlohmann::json::array()), Error);
@@ -493,7 +815,8 @@ std::string run_job(server::JobStore& store, const v1::JobSpec& spec, const std:
   const std::string id = store.submit(std::move(*slot), spec, payload, mesh);
   std::uint64_t seq = 0;
   for (int round = 0; round < 100; ++round) {
-    const auto batch = store.wait_events(id, seq, std::chrono::milliseconds(testing::scaled_time(std::chrono::seconds(5))));
+    const auto batch =
+        store.wait_events(id, seq, std::chrono::milliseconds(testing::scaled_time(std::chrono::seconds(5))));
     if (!batch) break;
     seq = batch->last_seq;
     if (batch->terminal) break;

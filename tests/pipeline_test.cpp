@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
+#include <map>
 #include <mutex>
 #include <cstdio>
 #include <cstdlib>
@@ -71,6 +73,9 @@ TEST_P(RealMesh, RemeshesToAWatertightConformingAllQuadMesh) {
       EXPECT_EQ(s.cls, "matched");
       ASSERT_TRUE(s.tmpl.has_value());
       EXPECT_EQ(s.method, "template-" + *s.tmpl);
+    } else if (s.method == "transfer") {  // a repeated instance: its representative's quads
+      ASSERT_TRUE(s.representative.has_value());
+      EXPECT_NE(*s.representative, s.id);
     } else {
       EXPECT_EQ(s.method, "blossom");
     }
@@ -360,6 +365,196 @@ TEST(Cli, MetricsJsonUsesTheReportNames) {
   EXPECT_EQ(j["triangles"], 6966);
   EXPECT_EQ(j["boundary_edges"], 0);
   EXPECT_TRUE(j["hausdorff"].is_null());
+}
+
+// ---- Repeated submeshes (issue 5): meshed once, transferred ------------------------------------
+
+// n unit cubes side by side (2 apart), each face a k x k grid of triangulated squares.
+IndexedMesh make_cubes(int n, int k) {
+  IndexedMesh m;
+  std::map<std::array<int, 4>, std::uint32_t> index;  // (cube, 3 lattice coordinates)
+  auto vertex = [&](int cube, std::array<int, 3> q) {
+    const std::array<int, 4> key{cube, q[0], q[1], q[2]};
+    const auto it = index.find(key);
+    if (it != index.end()) return it->second;
+    const auto id = static_cast<std::uint32_t>(m.points.size());
+    m.points.emplace_back(3.0 * cube + static_cast<double>(q[0]) / k, static_cast<double>(q[1]) / k,
+                          static_cast<double>(q[2]) / k);
+    index.emplace(key, id);
+    return id;
+  };
+  for (int cube = 0; cube < n; ++cube)
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side = 0; side < 2; ++side)
+        for (int i = 0; i < k; ++i)
+          for (int j = 0; j < k; ++j) {
+            auto at = [&](int a, int b) {
+              std::array<int, 3> q{};
+              q[axis] = side * k;
+              q[(axis + 1) % 3] = a;
+              q[(axis + 2) % 3] = b;
+              return vertex(cube, q);
+            };
+            const std::uint32_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+            if (side == 1) {
+              m.add_face({a, b, c});
+              m.add_face({a, c, d});
+            } else {
+              m.add_face({a, c, b});
+              m.add_face({a, d, c});
+            }
+          }
+  return m;
+}
+
+// The quads of submesh s in the output, each vertex renamed by its first appearance: two parts
+// with the same connectivity (quad for quad, in order) give the same list.
+std::vector<std::array<std::uint32_t, 4>> part_connectivity(const RemeshResult& r, int s) {
+  std::map<std::uint32_t, std::uint32_t> name;
+  std::vector<std::array<std::uint32_t, 4>> out;
+  for (std::size_t f = 0; f < r.mesh.num_faces(); ++f) {
+    if (r.face_submesh[f] != s) continue;
+    std::array<std::uint32_t, 4> q{};
+    for (std::uint32_t k = 0; k < 4 && k < r.mesh.face_degree(f); ++k)
+      q[k] = name.emplace(r.mesh.face_begin(f)[k], static_cast<std::uint32_t>(name.size())).first->second;
+    out.push_back(q);
+  }
+  return out;
+}
+
+TEST(RepeatedSubmeshes, CongruentPartsAreMeshedOnceAndTransferred) {
+  const IndexedMesh input = make_cubes(3, 4);
+  RemeshOptions options;
+  options.threads = 2;
+  options.target_quads = 600;
+  const RemeshResult r = remesh(input, options);
+  ASSERT_TRUE(r.report.quality.has_value());
+  EXPECT_EQ(r.report.quality->quad_fraction, 1.0);
+  EXPECT_EQ(r.report.quality->boundary_edges, 0u);
+  EXPECT_EQ(r.report.quality->non_manifold_edges, 0u);
+  ASSERT_EQ(r.face_submesh.size(), r.mesh.num_faces());
+  std::size_t transferred = 0;
+  for (const auto& sr : r.report.submeshes) {
+    ASSERT_TRUE(sr.representative.has_value()) << "submesh " << sr.id << ": 18 congruent squares, one group";
+    if (*sr.representative == sr.id) continue;
+    EXPECT_EQ(sr.cls, sr.tmpl ? "matched" : "repeated");  // a matched class wins (classify.h)
+    if (sr.method != "transfer") {
+      EXPECT_TRUE(sr.fallback.has_value()) << "submesh " << sr.id << " not transferred, and no reason given";
+      continue;
+    }
+    ++transferred;
+    EXPECT_EQ(part_connectivity(r, sr.id), part_connectivity(r, *sr.representative)) << "submesh " << sr.id;
+  }
+  // The squares' curves are all congruent: every instance should take its representative's quads.
+  EXPECT_EQ(transferred + 1, r.report.submeshes.size());
+  // Every curve stitched edge to edge (the repeated rows kept the counts of both sides).
+  for (const auto& c : r.report.curves) EXPECT_EQ(c.output_edges, c.kappa) << "curve " << c.id;
+}
+
+// A plate [0,n]x[0,1]x[0,1] with n round holes of radius 0.25 (16 segments), `layers` rows of
+// triangles on the hole walls.
+IndexedMesh make_plate(int n, int layers) {
+  constexpr double kPi = 3.14159265358979323846;
+  IndexedMesh m;
+  std::map<std::array<int, 3>, std::uint32_t> welded;
+  auto square_point = [&](int cell, int k, int layer) {
+    int ix = 0, iy = 0;
+    if (k < 4) {
+      ix = k;
+    } else if (k < 8) {
+      ix = 4;
+      iy = k - 4;
+    } else if (k < 12) {
+      ix = 4 - (k - 8);
+      iy = 4;
+    } else {
+      iy = 4 - (k - 12);
+    }
+    const std::array<int, 3> key{4 * cell + ix, iy, layer};
+    const auto it = welded.find(key);
+    if (it != welded.end()) return it->second;
+    const auto id = static_cast<std::uint32_t>(m.points.size());
+    m.points.emplace_back(key[0] / 4.0, key[1] / 4.0, layer == 0 ? 0.0 : 1.0);
+    welded.emplace(key, id);
+    return id;
+  };
+  for (int c = 0; c < n; ++c) {
+    const auto circle0 = static_cast<std::uint32_t>(m.points.size());
+    for (int r = 0; r <= layers; ++r)
+      for (int k = 0; k < 16; ++k) {
+        const double a = -0.75 * kPi + 2 * kPi * k / 16;
+        m.points.emplace_back(c + 0.5 + 0.25 * std::cos(a), 0.5 + 0.25 * std::sin(a), static_cast<double>(r) / layers);
+      }
+    auto circle = [&](int k, int r) { return circle0 + static_cast<std::uint32_t>(r * 16 + (k % 16)); };
+    for (int k = 0; k < 16; ++k) {
+      const int k1 = (k + 1) % 16;
+      for (int top = 0; top < 2; ++top) {
+        const std::uint32_t s0 = square_point(c, k, top), s1 = square_point(c, k1, top);
+        const std::uint32_t c0 = circle(k, top ? layers : 0), c1 = circle(k1, top ? layers : 0);
+        if (top) {
+          m.add_face({s0, s1, c1});
+          m.add_face({s0, c1, c0});
+        } else {
+          m.add_face({s0, c1, s1});
+          m.add_face({s0, c0, c1});
+        }
+      }
+      for (int r = layers; r > 0; --r) {
+        m.add_face({circle(k, r), circle(k1, r), circle(k1, r - 1)});
+        m.add_face({circle(k, r), circle(k1, r - 1), circle(k, r - 1)});
+      }
+      const bool outer = k < 4 || (k >= 8 && k < 12) || (k >= 4 && k < 8 && c == n - 1) || (k >= 12 && c == 0);
+      if (outer) {
+        const std::uint32_t t0 = square_point(c, k, 1), t1 = square_point(c, k1, 1);
+        const std::uint32_t b0 = square_point(c, k, 0), b1 = square_point(c, k1, 0);
+        m.add_face({t1, t0, b0});
+        m.add_face({t1, b0, b1});
+      }
+    }
+  }
+  return m;
+}
+
+// The hole walls of the plate: submeshes whose output quads all lie on a hole's cylinder. Each is
+// in a repeated group; an instance is the representative's quads (identical connectivity) or says
+// why not. Known limit: the segmentation cuts the plate's faces differently next to each hole, so
+// wall halves whose curves do not pair one to one are meshed on their own (and say so).
+TEST(RepeatedSubmeshes, PlateHoleWallsAreGroupedAndTransferredWhenTheirCurvesPair) {
+  constexpr int kHoles = 4;
+  const IndexedMesh input = make_plate(kHoles, 3);
+  RemeshOptions options;
+  options.threads = 2;
+  const RemeshResult r = remesh(input, options);
+  ASSERT_EQ(r.face_submesh.size(), r.mesh.num_faces());
+  std::map<int, bool> on_wall;  // submesh -> every output vertex on a hole's cylinder
+  for (std::size_t f = 0; f < r.mesh.num_faces(); ++f) {
+    bool wall = true;
+    for (std::uint32_t k = 0; k < r.mesh.face_degree(f); ++k) {
+      const Vec3& p = r.mesh.points[r.mesh.face_begin(f)[k]];
+      const double cx = std::floor(p.x()) + 0.5;
+      wall = wall && std::abs(std::hypot(p.x() - cx, p.y() - 0.5) - 0.25) < 0.02;
+    }
+    auto [it, inserted] = on_wall.emplace(r.face_submesh[f], wall);
+    if (!inserted) it->second = it->second && wall;
+  }
+  std::vector<int> walls;
+  for (const auto& [s, wall] : on_wall)
+    if (wall) walls.push_back(s);
+  ASSERT_GE(walls.size(), static_cast<std::size_t>(kHoles));
+  std::size_t transferred = 0;
+  for (int s : walls) {
+    const SubmeshReport& sr = r.report.submeshes[static_cast<std::size_t>(s)];
+    ASSERT_TRUE(sr.representative.has_value()) << "hole wall " << s << " is in no repeated group";
+    if (*sr.representative == s) continue;
+    if (sr.method == "transfer") {
+      ++transferred;
+      EXPECT_EQ(part_connectivity(r, s), part_connectivity(r, *sr.representative)) << "submesh " << s;
+    } else {
+      ASSERT_TRUE(sr.fallback.has_value()) << "hole wall " << s << " not transferred, and no reason given";
+    }
+  }
+  for (const auto& c : r.report.curves) EXPECT_EQ(c.output_edges, c.kappa) << "curve " << c.id;
+  RecordProperty("transferred_walls", static_cast<int>(transferred));
 }
 
 }  // namespace

@@ -760,5 +760,92 @@ TEST(SegmentMeshAnswers, FandiskRegionsAreBoundedExactlyByFeatureCurves) {
   expect_partition_sound(mesh, a.partition);
 }
 
+// ---- rectangle_rows: the stitching rows of rectangles whose sides are chains of curves --------
+
+SubmeshShape rectangle_shape(const std::vector<std::vector<std::uint32_t>>& sides) {
+  SubmeshShape shape;
+  shape.kind = TemplateKind::kRectangle;
+  for (const auto& side : sides) {
+    shape.sides.emplace_back();
+    for (auto c : side) shape.sides.back().push_back({c, false});
+  }
+  return shape;
+}
+
+// kappa per curve for strip values sigma: sum of the strips its row names.
+std::map<std::uint32_t, int> kappa_of(const RectangleRows& rows, const std::vector<int>& sigma) {
+  std::map<std::uint32_t, int> kappa;
+  for (const auto& mc : rows.curves)
+    for (const auto& u : mc.strips) kappa[mc.curve] += u.multiplicity * sigma.at(u.strip);
+  return kappa;
+}
+
+TEST(RectangleRows, SingleCurveSidesGiveOneStripPerDirection) {
+  const auto rows = rectangle_rows(rectangle_shape({{0}, {1}, {2}, {3}}), {10, 6, 12, 7});
+  ASSERT_TRUE(rows);
+  EXPECT_EQ(rows->n_strips, 2u);
+  ASSERT_EQ(rows->curves.size(), 4u);
+  for (const auto& mc : rows->curves) EXPECT_EQ(mc.strips.size(), 1u);
+  EXPECT_EQ(rows->curves[0].strips[0].strip, rows->curves[2].strips[0].strip);
+  EXPECT_EQ(rows->curves[1].strips[0].strip, rows->curves[3].strips[0].strip);
+  EXPECT_NE(rows->curves[0].strips[0].strip, rows->curves[1].strips[0].strip);
+}
+
+TEST(RectangleRows, ChainsTieTheSumsOfOppositeSidesAndKeepTheNodesOrder) {
+  // Side 0: curves 0, 1 (node at 0.6 across); side 2 walked back from corner 3: curves 5, 4, 3
+  // (nodes at 0.4 and 0.8). Sides 1 and 3 single curves.
+  const std::vector<double> targets{6, 4, 8, 2, 4, 4, 8};
+  const auto rows = rectangle_rows(rectangle_shape({{0, 1}, {2}, {3, 4, 5}, {6}}), targets);
+  ASSERT_TRUE(rows);
+  EXPECT_EQ(rows->n_strips, 5u);  // 4 strips across sides 0/2 (3 node lines), 1 across sides 1/3
+  // Whatever positive strip values, opposite sides' sums agree and every curve is positive.
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<int> sigma(rows->n_strips);
+    for (std::size_t k = 0; k < sigma.size(); ++k) sigma[k] = 1 + static_cast<int>((7 * trial + 3 * k * k + k) % 9);
+    const auto kappa = kappa_of(*rows, sigma);
+    ASSERT_EQ(kappa.size(), 7u);
+    for (const auto& [c, k] : kappa) EXPECT_GE(k, 1) << "curve " << c;
+    EXPECT_EQ(kappa.at(0) + kappa.at(1), kappa.at(3) + kappa.at(4) + kappa.at(5));
+    EXPECT_EQ(kappa.at(2), kappa.at(6));
+  }
+  // The order of the nodes across the rectangle: 5 (0 - 0.4) < 0 (0 - 0.6) < 5 + 4 (0 - 0.8).
+  std::vector<int> ones(rows->n_strips, 1);
+  const auto kappa = kappa_of(*rows, ones);
+  EXPECT_LT(kappa.at(5), kappa.at(0));
+  EXPECT_LT(kappa.at(0), kappa.at(5) + kappa.at(4));
+}
+
+TEST(RectangleRows, NodesLessThanAnEdgeApartShareAStripLine) {
+  // Side 0 node at 0.5, side 2 (walked back: curves 3, 2) node at 0.48: one line, so curve 0
+  // equals curve 3 and curve 1 equals curve 2.
+  const auto rows = rectangle_rows(rectangle_shape({{0, 1}, {4}, {2, 3}, {5}}), {5, 5, 5.2, 4.8, 6, 6});
+  ASSERT_TRUE(rows);
+  EXPECT_EQ(rows->n_strips, 3u);
+  for (int trial = 0; trial < 10; ++trial) {
+    const std::vector<int> sigma{1 + trial, 2 + 2 * trial % 5, 3};
+    const auto kappa = kappa_of(*rows, sigma);
+    EXPECT_EQ(kappa.at(0), kappa.at(3));
+    EXPECT_EQ(kappa.at(1), kappa.at(2));
+  }
+}
+
+TEST(RectangleRows, RefusesWhatItCannotTie) {
+  // A chain opposite a side twice as long (in continuous counts): not tied.
+  EXPECT_FALSE(rectangle_rows(rectangle_shape({{0, 1}, {2}, {3}, {4}}), {5, 5, 6, 20, 6}));
+  // Two single curves have their own, looser bound (the one-quad template of a trapezoid).
+  EXPECT_TRUE(rectangle_rows(rectangle_shape({{0}, {1}, {2}, {3}}), {5, 6, 6, 6}));
+  EXPECT_FALSE(rectangle_rows(rectangle_shape({{0}, {1}, {2}, {3}}), {5, 6, 10, 6}));
+  RectangleRowsOptions loose;
+  loose.max_single_curve_ratio = 2.5;
+  EXPECT_TRUE(rectangle_rows(rectangle_shape({{0}, {1}, {2}, {3}}), {5, 6, 10, 6}, loose));
+  // A curve on two sides, a non-positive target, a shape that is not a rectangle.
+  EXPECT_FALSE(rectangle_rows(rectangle_shape({{0}, {1}, {0}, {2}}), {5, 5, 5}));
+  EXPECT_FALSE(rectangle_rows(rectangle_shape({{0}, {1}, {2}, {3}}), {5, 0, 5, 5}));
+  SubmeshShape disc = rectangle_shape({{0, 1, 2, 3}});
+  disc.kind = TemplateKind::kDisc;
+  EXPECT_FALSE(rectangle_rows(disc, {5, 5, 5, 5}));
+  EXPECT_FALSE(rectangle_rows(rectangle_shape({{0}, {1}, {2}}), {5, 5, 5}));
+}
+
 }  // namespace
 }  // namespace dcquad

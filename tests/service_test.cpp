@@ -643,6 +643,8 @@ TEST_F(ServiceTest, ReuseAfterAnEditReMeshesOnlyTheChangedSubmeshes) {
     EXPECT_EQ(s["reused"].get<bool>(), s["reuse_reason"] == "hash match") << s.dump();
   }
   EXPECT_EQ(changed, 1u) << reuse.dump();
+  // The previous job's face partition (kept in the server's result cache) seeded the segmentation.
+  EXPECT_EQ(reuse["segmentation"], "incremental") << reuse.dump();
   const nlohmann::json& q = second.report["quality"];
   EXPECT_EQ(q["quads"], q["faces"]);
   EXPECT_EQ(q["boundary_edges"].get<std::size_t>(), 0u);

@@ -421,6 +421,35 @@ TEST(TemplateQuad, ValidityCheckRefusesBadSpecs) {
   EXPECT_THROW(quadrangulate_template(s.task, three), Error);
 }
 
+// The angle-RSD gate (TemplateOptions::max_angle_rsd): a right-angled grid passes a tight bound;
+// a template whose corners sit in the middle of the square's sides is skewed and refused by it,
+// even when the scaled-Jacobian bound is switched off.
+TEST(TemplateQuad, AngleRsdGateRefusesSkewedTemplates) {
+  const IndexedMesh m = make_patch(8, 8, false);
+  SharedIds ids;
+  const auto s = sample(m, rectangle_curves(m, {Vec3(0, 0, 0), Vec3(8, 0, 0), Vec3(8, 8, 0), Vec3(0, 8, 0)}, 2, 2), ids, 1.0);
+  TemplateOptions tight;
+  tight.max_angle_rsd = 0.05;
+  EXPECT_NO_THROW(quadrangulate_template(s.task, rectangle_spec(s), tight));
+  TemplateSpec sheared = rectangle_spec(s);
+  sheared.corners[0] = {1, 2, 5, 6};
+  TemplateOptions no_jacobian;
+  no_jacobian.min_scaled_jacobian = -1;
+  no_jacobian.max_angle_rsd = std::nullopt;
+  EXPECT_NO_THROW(quadrangulate_template(s.task, sheared, no_jacobian));
+  no_jacobian.max_angle_rsd = 0.1;
+  try {
+    quadrangulate_template(s.task, sheared, no_jacobian);
+    ADD_FAILURE() << "skewed template accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kSolver);
+    EXPECT_NE(std::string(e.what()).find("RSD"), std::string::npos) << e.what();
+  }
+  TemplateOptions bad;
+  bad.max_angle_rsd = 0;
+  EXPECT_THROW(quadrangulate_template(s.task, rectangle_spec(s), bad), Error);
+}
+
 TEST(Transfer, RotatedCopyGetsIdenticalConnectivity) {
   const IndexedMesh m = make_patch(12, 6, true);  // a quarter cylinder
   SharedIds ids;

@@ -20,6 +20,7 @@ v1::PreviousRun previous_run_to_wire(const PreviousRun& in) {
   }
   if (in.hausdorff) out.set_hausdorff(*in.hausdorff);
   if (in.mean_distance) out.set_mean_distance(*in.mean_distance);
+  if (in.partition) out.set_partition(*in.partition);
   return out;
 }
 

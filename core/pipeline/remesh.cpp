@@ -26,8 +26,10 @@
 #include "core/stitching/curve_sampling.h"
 #include "core/stitching/stitching.h"
 #include "core/quad/template_quad.h"
+#include "core/quad/transfer.h"
 #include "segmentation/classify.h"
 #include "segmentation/feature_segmentation.h"
+#include "segmentation/repeats.h"
 
 namespace dcquad {
 namespace {
@@ -407,7 +409,36 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   seg_options.max_submesh_faces = options.max_submesh_faces;
   seg_options.max_submesh_area = options.max_submesh_quads * h * h;
   check_cancelled(context);
-  SegmentationResult segmentation = segment_by_features(mesh, seg_options, context);
+  // Incremental runs (issue 13) keep the previous run's face partition away from the edit when it
+  // was made with the same segmentation options and most faces are still there; every run with a
+  // cache stores its own partition for the next one.
+  const double key_tolerance = 1e-6 * diagonal;
+  const std::string seg_digest = hash_segmentation_options(seg_options, options.corner_angle_deg, key_tolerance);
+  std::vector<std::uint64_t> face_keys;
+  if (options.cache) face_keys = face_position_keys(mesh, key_tolerance);
+  std::optional<FacePartitionRecord> previous_partition;
+  if (options.reuse && options.reuse->partition && options.cache) {
+    try {
+      previous_partition = options.cache->get_partition(*options.reuse->partition);
+    } catch (const Error&) {  // a malformed key in the previous report: no partition
+    }
+    if (previous_partition && previous_partition->options != seg_digest) previous_partition.reset();
+  }
+  std::optional<SegmentationResult> kept;
+  if (previous_partition) {
+    IncrementalSegmentationResult incremental =
+        segment_incrementally(mesh, face_keys, *previous_partition, seg_options, context);
+    if (2 * incremental.matched_faces >= mesh.n_faces()) {
+      report.reuse.segmentation = "incremental";
+      report.reuse.kept_submeshes = incremental.kept_submeshes;
+      report.reuse.changed_faces = incremental.changed_faces;
+      kept = std::move(incremental.segmentation);
+    }
+  }
+  SegmentationResult segmentation = kept ? std::move(*kept) : segment_by_features(mesh, seg_options, context);
+  if (options.cache)
+    report.reuse.partition =
+        options.cache->put_partition(make_partition_record(face_keys, segmentation.face_label, seg_digest));
   PartitionOptions part_options;
   part_options.feature_angle_deg = options.feature_angle_deg;
   part_options.corner_angle_deg = options.corner_angle_deg;
@@ -470,25 +501,63 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     const int cap = std::max(1, static_cast<int>(c.vertices.size()));
     stitch_input.min_segments.push_back(min_segments_within(curve_polyline(mesh, c), options.max_deviation * diagonal, cap));
   }
-  // Classification (sec. 3.1): a rectangle whose 4 sides are single curves is matched to the
-  // one-quad template, so its opposite curves get equal counts (eq. 5); a disc needs only an even
-  // loop of at least 4 edges, which every-curve-even stitching already gives.
+  // Classification (sec. 3.1): a rectangle (4 sides, each a chain of curves) is matched to the
+  // one-quad template, so the sums of its opposite sides' counts are equal (eq. 5, rows from
+  // rectangle_rows(): quad strips between the chains' nodes); a disc needs only an even loop of at
+  // least 4 edges, which every-curve-even stitching already gives.
   std::vector<SubmeshShape> shapes(partition.submeshes.size());
   if (options.templates == TemplateMode::kOn) {
     ClassifyOptions classify_options;
     classify_options.corner_angle_deg = options.corner_angle_deg;
     shapes = classify_submeshes(mesh, partition, classify_options).submeshes;
   }
-  auto rectangle_curves = [&](std::size_t s) -> std::optional<std::array<std::uint32_t, 4>> {
-    const SubmeshShape& shape = shapes[s];
-    if (shape.kind != TemplateKind::kRectangle || shape.sides.size() != 4) return std::nullopt;
-    std::array<std::uint32_t, 4> c{};
-    for (std::size_t k = 0; k < 4; ++k) {
-      if (shape.sides[k].size() != 1) return std::nullopt;
-      c[k] = shape.sides[k][0].curve;
-    }
-    return c;
+  std::vector<std::optional<RectangleRows>> rectangle_rows_of(partition.submeshes.size());
+  for (std::size_t s = 0; s < partition.submeshes.size(); ++s)
+    rectangle_rows_of[s] = rectangle_rows(shapes[s], stitch_input.curve_targets);
+  auto rectangle_curves = [&](std::size_t s) -> const std::optional<RectangleRows>& { return rectangle_rows_of[s]; };
+  // Repeated submeshes (sec. 3.1, 4.4, 5): congruent submeshes (find_repeats) whose curves pair up
+  // one to one under their alignment; each instance gets its representative's counts (the
+  // stitching's repeated-pair rows) and, after the parallel loop, its representative's quads.
+  struct RepeatPlan {
+    std::size_t representative = 0;
+    RigidTransform to_instance;                                    // representative -> instance
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> curves;  // (representative's, instance's)
   };
+  std::vector<std::optional<RepeatPlan>> repeat_plan(partition.submeshes.size());
+  std::vector<std::optional<int>> repeat_group(partition.submeshes.size());  // its group's representative
+  if (options.templates == TemplateMode::kOn) {
+    // Cheaper than segment's: fewer candidates and ICP rounds per pair, and no spectral check (the
+    // transfer checks every instance anyway: boundary points on its samples, valid quads).
+    RepeatOptions repeat_options;
+    repeat_options.corners.corner_angle_deg = options.corner_angle_deg;
+    repeat_options.max_candidates = 2;
+    repeat_options.coarse_iterations = 3;
+    repeat_options.fine_iterations = 15;
+    repeat_options.spectrum_size = 0;
+    const RepeatResult repeats = find_repeats(mesh, partition, repeat_options, context);
+    for (const auto& g : repeats.groups) {
+      repeat_group[static_cast<std::size_t>(g.representative)] = g.representative;
+      Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+      for (auto f : partition.submeshes[static_cast<std::size_t>(g.representative)].faces)
+        for (auto v : mesh.fv_range(OpenMesh::FaceHandle(static_cast<int>(f)))) {
+          lo = lo.cwiseMin(to_eigen(mesh.point(v)));
+          hi = hi.cwiseMax(to_eigen(mesh.point(v)));
+        }
+      for (const auto& inst : g.instances) {
+        repeat_group[static_cast<std::size_t>(inst.submesh)] = g.representative;
+        CurveCorrespondenceOptions correspondence;
+        correspondence.distance = std::max(3 * inst.error, repeat_options.max_alignment_error) * (hi - lo).norm();
+        auto curves = corresponding_curves(mesh, partition, g.representative, inst, correspondence);
+        if (!curves) continue;
+        RepeatPlan plan;
+        plan.representative = static_cast<std::size_t>(g.representative);
+        plan.to_instance.rotation = inst.rotation.transpose();
+        plan.to_instance.translation = -(inst.rotation.transpose() * inst.translation);
+        plan.curves = std::move(*curves);
+        repeat_plan[static_cast<std::size_t>(inst.submesh)] = std::move(plan);
+      }
+    }
+  }
   for (std::size_t s = 0; s < partition.submeshes.size(); ++s) {
     StitchingSubmesh sub;
     for (const auto& loop : partition.submeshes[s].loops) {
@@ -496,13 +565,17 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       for (const auto& use : loop) l.curves.push_back(use.curve);
       sub.loops.push_back(std::move(l));
     }
-    if (const auto c = rectangle_curves(s)) {
+    if (const auto& rows = rectangle_curves(s)) {
       sub.kind = SubmeshClass::kMatched;
-      sub.n_strips = 2;
-      sub.matched_curves = {{(*c)[0], {{0, 1}}}, {(*c)[1], {{1, 1}}}, {(*c)[2], {{0, 1}}}, {(*c)[3], {{1, 1}}}};
+      sub.n_strips = rows->n_strips;
+      sub.matched_curves = rows->curves;
     }
     stitch_input.submeshes.push_back(std::move(sub));
   }
+  for (std::size_t s = 0; s < partition.submeshes.size(); ++s)
+    if (repeat_plan[s])
+      stitch_input.repeated.push_back({static_cast<std::uint32_t>(repeat_plan[s]->representative),
+                                       static_cast<std::uint32_t>(s), repeat_plan[s]->curves});
   // Identities (issue 13): every curve by its quantised polyline, every submesh by its geometry
   // and the options that decide its quads.
   const std::size_t n_sub = partition.submeshes.size();
@@ -673,14 +746,34 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   // Quadrangulate every submesh in the worker pool.
   t0 = Clock::now();
   context.report("quadrangulate", 0);
+  // Submeshes largest first (ties by id): the workers take them in this order from one shared
+  // counter, so the last ones to start are the smallest and the workers finish together. Every
+  // result is stored by submesh id, so nothing depends on the order or the thread count.
+  std::vector<std::size_t> by_size(n_sub);
+  for (std::size_t s = 0; s < n_sub; ++s) by_size[s] = s;
+  std::stable_sort(by_size.begin(), by_size.end(), [&](std::size_t a, std::size_t b) {
+    return partition.submeshes[a].faces.size() > partition.submeshes[b].faces.size();
+  });
+  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(threads, n_sub));
   std::vector<SubmeshTask> tasks(n_sub);
   {
-    std::vector<std::int64_t> local_of(mesh.n_vertices(), -1);
-    for (std::size_t s = 0; s < n_sub; ++s) {
-      if (hits[s]) continue;  // reused: no task
-      tasks[s] = make_task(mesh, partition, net, fields, static_cast<int>(s), h_half, local_of);
-      tasks[s].max_deviation = options.max_deviation * diagonal;
-    }
+    std::atomic<std::size_t> next{0};
+    arena.execute([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, workers, 1),
+          [&](const tbb::blocked_range<std::size_t>& range) {
+            for (std::size_t w = range.begin(); w != range.end(); ++w) {
+              std::vector<std::int64_t> local_of(mesh.n_vertices(), -1);  // the worker's scratch
+              for (std::size_t i = next++; i < n_sub; i = next++) {
+                const std::size_t s = by_size[i];
+                if (hits[s]) continue;  // reused: no task
+                tasks[s] = make_task(mesh, partition, net, fields, static_cast<int>(s), h_half, local_of);
+                tasks[s].max_deviation = options.max_deviation * diagonal;
+              }
+            }
+          },
+          tbb::simple_partitioner());
+    });
   }
   // The template of each matched submesh: its corners as sample indices of its loop (a side
   // starts where its first curve starts; every curve contributes kappa / 2 samples).
@@ -704,6 +797,10 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       if (corners.size() == 4) specs[s] = TemplateSpec{QuadTemplate::kRectangle, {corners}};
     }
   }
+  // Repeated instances take their representative's quads after the parallel loop (neither reused).
+  std::vector<char> transferred(n_sub, 0);
+  for (std::size_t s = 0; s < n_sub; ++s)
+    transferred[s] = repeat_plan[s] && !hits[s] && !hits[repeat_plan[s]->representative];
   std::vector<SubmeshQuads> parts(n_sub);
   std::vector<std::string> errors(n_sub);
   // A submesh's report: its id, size and class, whichever way its quads come.
@@ -749,10 +846,15 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   const auto run_task = [&options](const SubmeshTask& task, const SubmeshQuadOptions& quad) {
     return options.submesh_executor ? options.submesh_executor(task, quad) : quadrangulate_submesh(task, quad);
   };
+  std::atomic<std::size_t> next_submesh{0};  // into by_size, shared by the workers
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_sub, 1), [&](const tbb::blocked_range<std::size_t>& range) {
-      for (std::size_t s = range.begin(); s != range.end(); ++s) {
+    // One body per worker (simple_partitioner splits to single indices), each taking the next
+    // submesh in by_size order until none is left.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, workers, 1), [&](const tbb::blocked_range<std::size_t>&) {
+      for (std::size_t i = next_submesh++; i < n_sub; i = next_submesh++) {
+        const std::size_t s = by_size[i];
         if (context.cancelled()) return;
+        if (transferred[s]) continue;  // after the loop, from its representative
         if (hits[s]) {
           context.report("quadrangulate", static_cast<double>(++done) / static_cast<double>(n_sub));
           continue;
@@ -802,8 +904,68 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
         sr.ms = ms_since(start);
         context.report("quadrangulate", static_cast<double>(++done) / static_cast<double>(n_sub));
       }
+    }, tbb::simple_partitioner());
+  });
+  // Repeated instances (sec. 5): the representative's quads moved onto each instance, boundary
+  // points snapped to its own samples (transfer_quads checks the counts and the quads); when that
+  // fails, the instance is re-meshed on its own (template, else the general path) and says why.
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, n_sub, [&](std::size_t s) {
+      if (!transferred[s] || context.cancelled()) return;
+      const auto start = Clock::now();
+      const std::size_t rep = repeat_plan[s]->representative;
+      SubmeshReport& sr = start_report(s);
+      sr.cls = submesh_class_name(submesh_class(shapes[s].kind, true));  // matched stays matched
+      sr.representative = static_cast<int>(rep);
+      try {
+        if (!errors[rep].empty()) throw Error(ErrorKind::kInternal, "the representative failed");
+        parts[s] = transfer_quads(parts[rep], repeat_plan[s]->to_instance, tasks[s]);
+      } catch (const Error& e) {
+        sr.fallback = std::string("transfer from submesh ") + std::to_string(rep) + " refused, re-meshed: " + e.what();
+        bool meshed = false;
+        if (specs[s]) {
+          try {
+            parts[s] = quadrangulate_template(tasks[s], *specs[s]);
+            check_template_result(parts[s], tasks[s]);
+            meshed = true;
+          } catch (const Error& t) {
+            *sr.fallback += std::string("; template refused: ") + t.what();
+          }
+        }
+        for (int round = 0; round < 2 && !meshed; ++round) {
+          SubmeshQuadOptions quad = options.quad;
+          quad.remesh_iterations *= round + 1;
+          try {
+            parts[s] = run_task(tasks[s], quad);
+            meshed = true;
+          } catch (const Error& g) {
+            if (round == 0)
+              *sr.fallback += std::string("; blossom retried with more remeshing rounds: ") + g.what();
+            else
+              errors[s] = g.what();
+          }
+        }
+      }
+      sr.method = parts[s].method;
+      sr.placement = parts[s].placement;
+      sr.quads = parts[s].quads.size();
+      sr.coarse_triangles = parts[s].coarse_triangles;
+      sr.matched_pairs = parts[s].matched_pairs;
+      sr.unmatched_triangles = parts[s].unmatched_triangles;
+      sr.ms = ms_since(start);
+      context.report("quadrangulate", static_cast<double>(++done) / static_cast<double>(n_sub));
     });
   });
+  for (std::size_t s = 0; s < n_sub; ++s) {
+    if (!repeat_group[s]) continue;
+    SubmeshReport& sr = report.submeshes[s];
+    sr.representative = *repeat_group[s];
+    if (sr.cls == "misc") sr.cls = "repeated";
+    if (transferred[s] || hits[s] || *repeat_group[s] == static_cast<int>(s)) continue;
+    const std::string why = !repeat_plan[s] ? "its curves do not pair one to one with the representative's"
+                                            : "the representative was reused from the previous run";
+    sr.fallback = (sr.fallback ? *sr.fallback + "; " : std::string()) + "not transferred, meshed on its own: " + why;
+  }
   check_cancelled(context);
   for (std::size_t s = 0; s < n_sub; ++s)
     if (!errors[s].empty())

@@ -22,6 +22,7 @@ struct SubmeshReport {
   std::string method = "blossom";       // template | wave | blossom | transfer
   std::string placement = "isotropic";  // blossom's coarse points: linf (frontal) | isotropic
   std::optional<std::string> fallback;  // why the first method was abandoned
+  std::optional<int> representative;    // in a repeated group: its representative (itself for the representative)
   std::size_t quads = 0;
   double ms = 0;
   // Details of the blossom path.
@@ -52,6 +53,12 @@ struct ReuseReport {
   std::size_t remeshed = 0;   // submeshes quadrangulated
   std::size_t released = 0;   // reusable submeshes re-meshed because the fixed counts were infeasible
   std::size_t cached = 0;     // results written to the cache by this run
+  // The segmentation of this run: "full", or "incremental" (the previous run's partition kept
+  // away from the edit, segmentation/incremental_segmentation.h) with its figures.
+  std::string segmentation = "full";
+  std::size_t kept_submeshes = 0;   // incremental: previous submeshes none of whose faces changed
+  std::size_t changed_faces = 0;    // incremental: input faces not in the previous partition
+  std::optional<std::string> partition;  // key of this run's face partition in the result cache
 };
 
 struct StitchingReport {

@@ -40,6 +40,7 @@ nlohmann::json report_to_json(const RemeshReport& r) {
                     {"method", s.method},
                     {"placement", s.placement},
                     {"fallback", optional_json(s.fallback)},
+                    {"representative", optional_json(s.representative)},
                     {"quads", s.quads},
                     {"ms", s.ms},
                     {"coarse_triangles", s.coarse_triangles},
@@ -74,6 +75,12 @@ nlohmann::json report_to_json(const RemeshReport& r) {
   j["quality_distances"] = r.quality_distances;
   j["reuse"] = {{"requested", r.reuse.requested}, {"reused", r.reuse.reused}, {"remeshed", r.reuse.remeshed},
                 {"released", r.reuse.released}, {"cached", r.reuse.cached}};
+  j["reuse"]["segmentation"] = r.reuse.segmentation;
+  if (r.reuse.segmentation != "full") {
+    j["reuse"]["kept_submeshes"] = r.reuse.kept_submeshes;
+    j["reuse"]["changed_faces"] = r.reuse.changed_faces;
+  }
+  if (r.reuse.partition) j["reuse"]["partition"] = *r.reuse.partition;
   j["quality"] = r.quality ? quality_to_json(*r.quality) : nlohmann::json(nullptr);
   return j;
 }

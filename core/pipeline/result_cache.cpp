@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <system_error>
 #include <thread>
 
@@ -20,6 +21,8 @@ namespace fs = std::filesystem;
 constexpr char kMagic[8] = {'D', 'C', 'Q', 'C', 'A', 'C', 'H', '1'};
 constexpr const char* kSuffix = ".entry";
 constexpr std::size_t kDigestChars = 32;
+constexpr char kPartitionMagic[8] = {'D', 'C', 'Q', 'P', 'A', 'R', 'T', '1'};
+constexpr const char* kPartitionSuffix = ".partition";
 
 bool valid_key(const std::string& key) {
   return key.size() == 32 &&
@@ -183,7 +186,114 @@ std::optional<CacheEntry> decode_payload(const std::string& payload, const std::
   return e;
 }
 
+std::string encode_partition(const FacePartitionRecord& record) {
+  if (record.keys.size() != record.labels.size())
+    throw Error(ErrorKind::kInvalidInput, "result cache: a partition record needs one label per key");
+  Writer w;
+  w.str(record.options);
+  w.u64(record.keys.size());
+  for (std::size_t i = 0; i < record.keys.size(); ++i) {
+    w.u64(record.keys[i]);
+    w.u64(static_cast<std::uint64_t>(static_cast<std::int64_t>(record.labels[i])));
+  }
+  return std::move(w.bytes());
+}
+
+std::string partition_digest_of(const std::string& payload) {
+  Hasher h;
+  h.add(std::string("partition-v1"));
+  h.add(payload);
+  return h.hex();
+}
+
+std::optional<FacePartitionRecord> decode_partition(const std::string& payload) {
+  Reader r(payload.data(), payload.size());
+  FacePartitionRecord record;
+  record.options = r.str();
+  const std::size_t n = r.count(16);
+  record.keys.resize(n);
+  record.labels.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    record.keys[i] = r.u64();
+    const auto label = static_cast<std::int64_t>(r.u64());
+    if (label < 0 || label > std::numeric_limits<std::int32_t>::max() ||
+        (i > 0 && record.keys[i] <= record.keys[i - 1]))
+      return std::nullopt;
+    record.labels[i] = static_cast<std::int32_t>(label);
+  }
+  if (r.failed() || !r.at_end()) return std::nullopt;
+  return record;
+}
+
 }  // namespace
+
+std::string partition_record_digest(const FacePartitionRecord& record) {
+  return partition_digest_of(encode_partition(record));
+}
+
+std::optional<std::string> ResultCache::put_partition(const FacePartitionRecord& record) {
+  const std::string payload = encode_partition(record);
+  const std::string key = partition_digest_of(payload);
+  const fs::path path = options_.directory / (key + kPartitionSuffix);
+  Writer header;
+  header.u64(payload.size());
+  const fs::path temp =
+      options_.directory / (key + ".tmp." + std::to_string(::getpid()) + "." +
+                            std::to_string(std::hash<std::thread::id>()(std::this_thread::get_id())) + "." +
+                            std::to_string(temp_counter_++));
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out.write(kPartitionMagic, sizeof kPartitionMagic);
+    out.write(header.bytes().data(), static_cast<std::streamsize>(header.bytes().size()));
+    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+    out.write(key.data(), static_cast<std::streamsize>(key.size()));
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(temp, ec);
+      return std::nullopt;
+    }
+  }
+  std::error_code ec;
+  fs::rename(temp, path, ec);
+  if (ec) {
+    fs::remove(temp, ec);
+    return std::nullopt;
+  }
+  ++writes_;
+  return key;
+}
+
+std::optional<FacePartitionRecord> ResultCache::get_partition(const std::string& key) {
+  if (!valid_key(key)) throw Error(ErrorKind::kInvalidInput, "result cache: bad key '" + key + "'");
+  const fs::path path = options_.directory / (key + kPartitionSuffix);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    ++misses_;
+    return std::nullopt;
+  }
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto damaged = [&]() -> std::optional<FacePartitionRecord> {
+    ++damaged_;
+    ++misses_;
+    return std::nullopt;
+  };
+  if (bytes.size() < sizeof kPartitionMagic + 8 + kDigestChars ||
+      std::memcmp(bytes.data(), kPartitionMagic, sizeof kPartitionMagic) != 0)
+    return damaged();
+  Reader header(bytes.data() + sizeof kPartitionMagic, 8);
+  const std::uint64_t payload_size = header.u64();
+  if (payload_size != bytes.size() - sizeof kPartitionMagic - 8 - kDigestChars) return damaged();
+  const std::string payload = bytes.substr(sizeof kPartitionMagic + 8, static_cast<std::size_t>(payload_size));
+  // The stored digest is the key: a record renamed to another key, or altered, is refused.
+  if (bytes.substr(bytes.size() - kDigestChars) != key || partition_digest_of(payload) != key) return damaged();
+  std::optional<FacePartitionRecord> record = decode_partition(payload);
+  if (!record) return damaged();
+  std::error_code ec;
+  fs::last_write_time(path, fs::file_time_type::clock::now(), ec);  // least recently used order
+  ++hits_;
+  return record;
+}
 
 std::string cache_entry_digest(const std::string& key, const CacheEntry& entry) {
   check_entry(entry);
@@ -284,7 +394,10 @@ void ResultCache::trim() {
       if (!e && time < fs::file_time_type::clock::now() - std::chrono::hours(1)) fs::remove(it->path(), e);
       continue;
     }
-    if (name.size() < 6 || name.compare(name.size() - 6, 6, kSuffix) != 0) continue;
+    const auto ends_with = [&name](const std::string& suffix) {
+      return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    if (!ends_with(kSuffix) && !ends_with(kPartitionSuffix)) continue;
     std::error_code e1, e2;
     const auto size = fs::file_size(it->path(), e1);
     const auto time = fs::last_write_time(it->path(), e2);

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/mesh/indexed_mesh.h"
+#include "segmentation/incremental_segmentation.h"
 
 namespace dcquad {
 
@@ -76,6 +77,15 @@ class ResultCache {
   // \throw Error(kInvalidInput) for a bad key or an entry whose refs/quads do not index its points/curves.
   std::optional<std::string> put(const std::string& key, const CacheEntry& entry);
 
+  // A run's face partition (segmentation/incremental_segmentation.h), for the next incremental
+  // run's segmentation: stored in its own file (`<key>.partition`, checksummed and renamed into
+  // place as entries are, trimmed with them). The key is the record's digest
+  // (partition_record_digest), so get_partition returns the very record that was put, or nullopt
+  // when it is missing, damaged or another one. put_partition returns the key, or nullopt if the
+  // file system refused. \throw Error(kInvalidInput) for a bad key, or a record whose sizes differ.
+  std::optional<std::string> put_partition(const FacePartitionRecord& record);
+  std::optional<FacePartitionRecord> get_partition(const std::string& key);
+
   // Removes least recently used entries until the total is at most max_bytes, and temporary
   // files older than an hour (writers that died before renaming).
   void trim();
@@ -91,5 +101,8 @@ class ResultCache {
 
 // The digest put() would return for this entry under this key (tests, and the report).
 std::string cache_entry_digest(const std::string& key, const CacheEntry& entry);
+
+// The key put_partition() stores this record under (32 hex digits).
+std::string partition_record_digest(const FacePartitionRecord& record);
 
 }  // namespace dcquad

@@ -30,6 +30,9 @@ PreviousRun previous_run_from_json(const nlohmann::json& report) {
       if (!c.contains("identity")) bad("has no curve identities");
       run.curves.push_back({c.at("identity").get<std::string>(), c.at("kappa").get<int>()});
     }
+    if (report.contains("reuse") && report.at("reuse").is_object() && report.at("reuse").contains("partition") &&
+        report.at("reuse").at("partition").is_string())
+      run.partition = report.at("reuse").at("partition").get<std::string>();
     if (report.contains("quality") && report.at("quality").is_object()) {
       const auto& q = report.at("quality");
       if (q.contains("hausdorff") && q.at("hausdorff").is_number()) run.hausdorff = q.at("hausdorff").get<double>();

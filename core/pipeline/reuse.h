@@ -33,6 +33,9 @@ struct PreviousRun {
   std::vector<PreviousCurve> curves;
   // Its quality distances (x its input's bounding-box diagonal), if it computed them.
   std::optional<double> hausdorff, mean_distance;
+  // The key of its face partition in the result cache (report reuse.partition), if it stored one:
+  // the new run's segmentation keeps it away from the edit (segmentation/incremental_segmentation.h).
+  std::optional<std::string> partition;
 };
 
 // \throw Error(kInvalidInput) if `report` is not a job report with submesh hashes (e.g. one

@@ -134,7 +134,9 @@ CurveIdentity hash_curve(const std::vector<Vec3>& polyline, double tolerance) {
 
 std::string hash_submesh_options(const SubmeshResultOptions& o) {
   Hasher h;
-  h.add(std::string("submesh-options-v2"));  // v2: smoothing untangles (cached quads differ)
+  // v2: smoothing untangles; v3: Blossom-Quad flips and re-matches, templates on chained sides,
+  // repeated transfer (cached quads of older builds differ, so they must not be served).
+  h.add(std::string("submesh-options-v3"));
   h.add(static_cast<std::uint64_t>(o.quad.remesh_iterations));
   h.add(static_cast<std::uint64_t>(o.quad.blossom.pair_weight));
   h.add(static_cast<std::uint64_t>(o.quad.blossom.quality_weight));
@@ -158,6 +160,27 @@ std::string hash_submesh_options(const SubmeshResultOptions& o) {
   h.add(static_cast<std::uint64_t>(o.smooth.untangle_rounds));
   h.add(o.smooth.max_curve_sag);
   h.add(o.fields);
+  return h.hex();
+}
+
+std::string hash_segmentation_options(const FeatureSegmentationOptions& o, double corner_angle_deg,
+                                      double key_tolerance) {
+  Hasher h;
+  h.add(std::string("segmentation-options-v1"));
+  h.add(o.feature_angle_deg);
+  h.add(o.min_region_area);
+  h.add(static_cast<std::uint64_t>(o.max_submesh_faces));
+  h.add(static_cast<std::uint64_t>(o.max_submesh_area.has_value()));
+  h.add(o.max_submesh_area.value_or(0.0));
+  h.add(o.max_gap_edges);
+  h.add(static_cast<std::uint64_t>(o.keep_cylinders));
+  h.add(static_cast<std::uint64_t>(o.merge_groups.size()));
+  for (const auto& group : o.merge_groups) {
+    h.add(static_cast<std::uint64_t>(group.size()));
+    for (int id : group) h.add(static_cast<std::uint64_t>(static_cast<std::int64_t>(id)));
+  }
+  h.add(corner_angle_deg);
+  h.add(key_tolerance);
   return h.hex();
 }
 

@@ -16,6 +16,7 @@
 #include "core/merge/smooth.h"
 #include "core/mesh/indexed_mesh.h"
 #include "core/quad/quadrangulate_submesh.h"
+#include "segmentation/feature_segmentation.h"
 
 namespace dcquad {
 
@@ -61,6 +62,12 @@ struct SubmeshResultOptions {
 };
 // Every field enters the hash by value. A new option that changes results must be added here.
 std::string hash_submesh_options(const SubmeshResultOptions& options);
+
+// The options that decide a segmentation (every field of `features`, the corner angle of the
+// curves, and the tolerance of the face keys): a previous run's face partition is used by an
+// incremental run only when this digest is the same (segmentation/incremental_segmentation.h).
+std::string hash_segmentation_options(const FeatureSegmentationOptions& features, double corner_angle_deg,
+                                      double key_tolerance);
 
 // Two identities in one (order matters).
 std::string combine_hashes(const std::string& a, const std::string& b);

@@ -1071,6 +1071,24 @@ SubmeshQuads lift_and_check(Mapped& mapped, QuadTemplate kind, const TemplateOpt
       fail(ErrorKind::kSolver, std::string(kind_name(kind)) + " template: quad " + std::to_string(q) +
                                    " faces against the surface");
   }
+  if (options.max_angle_rsd) {
+    double sum = 0, sum2 = 0;
+    std::size_t n = 0;
+    for (const auto& f : result.quads)
+      for (int k = 0; k < 4; ++k) {
+        const Vec3 u = result.points[f[(k + 3) % 4]] - result.points[f[k]];
+        const Vec3 v = result.points[f[(k + 1) % 4]] - result.points[f[k]];
+        const double a = std::atan2(u.cross(v).norm(), u.dot(v));
+        sum += a;
+        sum2 += a * a;
+        ++n;
+      }
+    const double mean = n > 0 ? sum / static_cast<double>(n) : 0;
+    const double rsd = mean > 0 ? std::sqrt(std::max(0.0, sum2 / static_cast<double>(n) - mean * mean)) / mean : 0;
+    if (rsd > *options.max_angle_rsd)
+      fail(ErrorKind::kSolver, std::string(kind_name(kind)) + " template: corner-angle RSD " + std::to_string(rsd) +
+                                   " above " + std::to_string(*options.max_angle_rsd) + " (too skewed)");
+  }
   result.method = std::string("template-") + kind_name(kind);
   return result;
 }
@@ -1128,6 +1146,7 @@ SubmeshQuads quadrangulate_template(const SubmeshTask& task, const TemplateSpec&
     fail(ErrorKind::kInvalidInput, "a free strip needs at least 1 edge");
   check_task(task, spec.kind == QuadTemplate::kOpenCylinder ? 2 : 1);
 
+  if (options.max_angle_rsd && !(*options.max_angle_rsd > 0)) fail(ErrorKind::kInvalidInput, "max_angle_rsd must be > 0");
   Mapped mapped = spec.kind == QuadTemplate::kOpenCylinder ? layout_cylinder(task, spec, options)
                                                              : layout_rectangle_or_disc(task, spec, options);
   return lift_and_check(mapped, spec.kind, options);

@@ -80,6 +80,11 @@ struct TemplateOptions {
   TemplateMapWeights map_weights = TemplateMapWeights::kSymmetricMeanValue;
   // Validity: every output quad must have a scaled Jacobian above this, in [-1, 1).
   double min_scaled_jacobian = 0.05;
+  // Quality: the template is refused when the relative standard deviation of its quads' corner
+  // angles (std / mean, the quality report's angle_rsd) exceeds this, > 0: a patch too skewed for
+  // its template (corners far from right angles, sides of very different lengths) is meshed better
+  // by the general path. Unset: no such check.
+  std::optional<double> max_angle_rsd = 0.25;
   // Disc: half-width of the ring as a fraction of the domain's side, in (0, 0.5).
   double disc_ring_fraction = 0.25;
   // Free strips (output edges across them, >= 1). Unset: the lifted length across the strip
@@ -94,7 +99,8 @@ struct TemplateOptions {
 //        order, counts that template_strips() refuses, two corners inside one input edge);
 //        Error(kTopology) if the surface is not a disc (rectangle, disc) or an annulus (cylinder);
 //        Error(kSolver) if the validity check fails: a quad at or below min_scaled_jacobian, a
-//        quad facing against the surface, or a point that cannot be lifted. The caller falls
+//        quad facing against the surface, a point that cannot be lifted, or the corner angles'
+//        RSD above max_angle_rsd. The caller falls
 //        back to the general path and reports it.
 SubmeshQuads quadrangulate_template(const SubmeshTask& task, const TemplateSpec& spec,
                                     const TemplateOptions& options = {});

@@ -1,5 +1,6 @@
 #include "core/quad/transfer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -56,6 +57,7 @@ SubmeshQuads transfer_quads(const SubmeshQuads& representative, const RigidTrans
   if (!r.allFinite() || !transform.translation.allFinite() ||
       (r.transpose() * r - Eigen::Matrix3d::Identity()).norm() > 1e-6 || r.determinant() <= 0)
     fail(ErrorKind::kInvalidInput, "the transform is not a proper rigid motion");
+  if (!(options.max_jacobian_loss >= 0)) fail(ErrorKind::kInvalidInput, "max_jacobian_loss below 0");
   if (!(options.snap_tolerance > 0 && options.snap_tolerance <= 1))
     fail(ErrorKind::kInvalidInput, "snap_tolerance outside (0, 1]");
   if (representative.global_id.size() != representative.points.size())
@@ -130,7 +132,11 @@ SubmeshQuads transfer_quads(const SubmeshQuads& representative, const RigidTrans
     const auto& f = result.quads[q];
     const Vec3 &a = result.points[f[0]], &b = result.points[f[1]], &c = result.points[f[2]], &d = result.points[f[3]];
     const double sj = quad_scaled_jacobian(a, b, c, d);
-    if (!(sj > options.min_scaled_jacobian))
+    const auto& o = representative.quads[q];
+    const double original = quad_scaled_jacobian(representative.points[o[0]], representative.points[o[1]],
+                                                 representative.points[o[2]], representative.points[o[3]]);
+    const double bound = std::min(options.min_scaled_jacobian, original - options.max_jacobian_loss);
+    if (!(sj > bound))
       fail(ErrorKind::kSolver, "quad " + std::to_string(q) + " has scaled Jacobian " + std::to_string(sj));
     const ClosestPoint at = surface.closest_point(0.25 * (a + b + c + d));
     const std::uint32_t face = surface.triangle_to_face(at.triangle);

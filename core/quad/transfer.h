@@ -24,8 +24,11 @@ struct TransferOptions {
   // A transformed boundary point must lie within this fraction of the instance's mean output
   // boundary edge of the sample or midpoint it is snapped to, in (0, 1].
   double snap_tolerance = 0.25;
-  // Validity: every transferred quad must have a scaled Jacobian above this, in [-1, 1).
+  // Validity: every transferred quad must have a scaled Jacobian above this, in [-1, 1), or, when
+  // the representative's own quad is already at or below it, above that quad's value less
+  // max_jacobian_loss (>= 0): the transfer may not make a quad much worse than its original.
   double min_scaled_jacobian = 0.05;
+  double max_jacobian_loss = 0.02;
 };
 
 // The representative's quads on the instance: same quads (vertex for vertex), method "transfer".
@@ -35,7 +38,7 @@ struct TransferOptions {
 //        output edge count differs from the instance's (the message names the loop: the caller
 //        re-meshes that instance and reports it), or a boundary point does not land on its
 //        sample; Error(kSolver) if a transferred quad fails the validity check (folded, facing
-//        against the surface, or at or below min_scaled_jacobian).
+//        against the surface, or at or below its bound: see TransferOptions).
 SubmeshQuads transfer_quads(const SubmeshQuads& representative, const RigidTransform& transform,
                             const SubmeshTask& instance, const TransferOptions& options = {});
 
