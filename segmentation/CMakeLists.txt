@@ -20,3 +20,4 @@ target_sources(dcquad_segmentation PRIVATE label_ops.cpp sdf_segmentation.cpp)
 target_sources(dcquad_segmentation PRIVATE proxy.cpp balance.cpp segment.cpp)
 target_include_directories(dcquad_segmentation SYSTEM PRIVATE ${DCQUAD_METIS_INCLUDE_DIR})
 target_link_libraries(dcquad_segmentation PRIVATE CGAL::CGAL OpenMeshTools ${DCQUAD_METIS_LIBRARY})
+target_link_libraries(dcquad_segmentation PRIVATE TBB::tbb)  # find_repeats: pairs confirmed in parallel

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <optional>
 
 #include <Eigen/Eigenvalues>
@@ -12,6 +13,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#include <tbb/parallel_for.h>
 
 #include "core/error.h"
 #include "core/geometry/triangle_bvh.h"
@@ -33,6 +35,9 @@ struct Shape {
   Eigen::Vector3d lambda = Eigen::Vector3d::Zero();
   std::optional<std::vector<double>> spectrum;
   std::unique_ptr<TriangleBVH> bvh;
+  // The lazy members are built once even when pairs are confirmed concurrently.
+  std::unique_ptr<std::once_flag> spectrum_once = std::make_unique<std::once_flag>();
+  std::unique_ptr<std::once_flag> bvh_once = std::make_unique<std::once_flag>();
 };
 
 Shape make_shape(const TriMesh& mesh, const Partition& p, const SubmeshInfo& info, const SubmeshShape& shape) {
@@ -129,7 +134,7 @@ bool signatures_match(const Shape& a, const Shape& b, const RepeatOptions& o) {
 }
 
 const TriangleBVH& bvh_of(Shape& s) {
-  if (!s.bvh) s.bvh = std::make_unique<TriangleBVH>(s.points, s.triangles);
+  std::call_once(*s.bvh_once, [&] { s.bvh = std::make_unique<TriangleBVH>(s.points, s.triangles); });
   return *s.bvh;
 }
 
@@ -153,20 +158,28 @@ struct Rigid {
   double rms = std::numeric_limits<double>::infinity();
 };
 
-// ICP of `samples` (instance points) onto the target surface.
-Rigid icp(const std::vector<Vec3>& samples, const TriangleBVH& target, Rigid x, int iterations) {
+// ICP of `samples` (instance points) onto the target surface. `hints` (one per sample, or empty to
+// start) carries each sample's last closest triangle between passes and calls: it only speeds the
+// queries up (TriangleBVH's hinted query gives the unhinted result).
+// With converged > 0 it stops after a pass that lowered the RMS by less than that fraction.
+Rigid icp(const std::vector<Vec3>& samples, const TriangleBVH& target, Rigid x, int iterations,
+          std::vector<std::optional<std::uint32_t>>* hints, double converged = 0) {
   const long n = static_cast<long>(samples.size());
+  hints->resize(samples.size());
   Eigen::Matrix3Xd src(3, n), dst(3, n);
   for (long i = 0; i < n; ++i) src.col(i) = samples[static_cast<std::size_t>(i)];
   for (int it = 0; it <= iterations; ++it) {
     double sum = 0;
     for (long i = 0; i < n; ++i) {
-      const ClosestPoint cp = target.closest_point(x.r * src.col(i) + x.t);
+      auto& hint = (*hints)[static_cast<std::size_t>(i)];
+      const ClosestPoint cp = target.closest_point(x.r * src.col(i) + x.t, hint);
+      hint = cp.triangle;
       dst.col(i) = cp.point;
       sum += cp.squared_distance;
     }
+    const double previous = x.rms;
     x.rms = std::sqrt(sum / static_cast<double>(n));
-    if (it == iterations) break;
+    if (it == iterations || (converged > 0 && it > 0 && x.rms >= (1 - converged) * previous)) break;
     const Eigen::Matrix4d m = Eigen::umeyama(src, dst, false);
     x.r = m.topLeftCorner<3, 3>();
     x.t = m.topRightCorner<3, 1>();
@@ -243,12 +256,14 @@ bool same_orientation(Shape& rep, const Shape& inst, const Rigid& x) {
   const std::size_t n = inst.triangles.size() / 3;
   const std::size_t stride = std::max<std::size_t>(1, n / 32);
   double vote = 0;
+  std::optional<std::uint32_t> hint;  // the previous centroid's triangle (speed only)
   for (std::size_t f = 0; f < n; f += stride) {
     const Vec3& a = inst.points[inst.triangles[3 * f]];
     const Vec3& b = inst.points[inst.triangles[3 * f + 1]];
     const Vec3& c = inst.points[inst.triangles[3 * f + 2]];
     const Vec3 normal = x.r * (b - a).cross(c - a);
-    const ClosestPoint cp = target.closest_point(x.r * ((a + b + c) / 3) + x.t);
+    const ClosestPoint cp = target.closest_point(x.r * ((a + b + c) / 3) + x.t, hint);
+    hint = cp.triangle;
     const std::size_t t = 3 * static_cast<std::size_t>(cp.triangle);
     const Vec3& p = rep.points[rep.triangles[t]];
     const Vec3 rep_normal = (rep.points[rep.triangles[t + 1]] - p).cross(rep.points[rep.triangles[t + 2]] - p);
@@ -269,28 +284,32 @@ class RepeatFinder {
     const ClassificationResult classes = classify_submeshes(mesh_, partition_, options_.corners);
     for (std::size_t s = 0; s < n; ++s)
       shapes_.push_back(make_shape(mesh_, partition_, partition_.submeshes[s], classes.submeshes[s]));
+    // Blocks of submeshes: first each submesh of the block against the groups found before the
+    // block, concurrently (a pair's result depends on the two shapes only), then serially in id
+    // order, joining groups and trying the block's own new groups where the candidates are not
+    // used up: the same groups as visiting the submeshes one by one, for any thread count.
     std::vector<RepeatGroup> groups;
-    for (std::size_t s = 0; s < n; ++s) {
+    constexpr std::size_t kBlock = 64;
+    for (std::size_t begin = 0; begin < n; begin += kBlock) {
       context_.throw_if_cancelled();
-      std::size_t tried = 0;
-      bool joined = false;
-      for (auto& g : groups) {
-        if (tried >= options_.max_candidates) break;
-        Shape& rep = shapes_[static_cast<std::size_t>(g.representative)];
-        if (!signatures_match(rep, shapes_[s], options_)) continue;
-        ++result.signature_matches;
-        ++tried;
-        ++result.alignments;
-        auto instance = confirm(rep, shapes_[s], &result);
-        if (!instance) continue;
-        instance->submesh = static_cast<int>(s);
-        g.instances.push_back(std::move(*instance));
-        joined = true;
-        break;
-      }
-      if (!joined) {
-        groups.emplace_back();
-        groups.back().representative = static_cast<int>(s);
+      const std::size_t end = std::min(n, begin + kBlock), known = groups.size();
+      std::vector<Attempt> attempts(end - begin);
+      tbb::parallel_for(begin, end, [&](std::size_t s) { attempts[s - begin] = attempt(groups, 0, known, s, Attempt{}); });
+      for (std::size_t s = begin; s < end; ++s) {
+        context_.throw_if_cancelled();
+        Attempt a = std::move(attempts[s - begin]);
+        if (!a.instance) a = attempt(groups, known, groups.size(), s, std::move(a));
+        result.signature_matches += a.stats.signature_matches;
+        result.alignments += a.stats.alignments;
+        result.rejected_alignment += a.stats.rejected_alignment;
+        result.rejected_spectrum += a.stats.rejected_spectrum;
+        if (a.instance) {
+          a.instance->submesh = static_cast<int>(s);
+          groups[a.group].instances.push_back(std::move(*a.instance));
+        } else {
+          groups.emplace_back();
+          groups.back().representative = static_cast<int>(s);
+        }
       }
     }
     result.representative.assign(n, -1);
@@ -304,6 +323,30 @@ class RepeatFinder {
   }
 
  private:
+  // Submesh s against groups [first, last), continuing `so_far` (its candidates tried, counts).
+  struct Attempt {
+    std::size_t tried = 0;
+    std::size_t group = 0;                   // the group joined, when instance is set
+    std::optional<RepeatInstance> instance;
+    RepeatResult stats;                      // only the counts
+  };
+  Attempt attempt(const std::vector<RepeatGroup>& groups, std::size_t first, std::size_t last, std::size_t s,
+                  Attempt so_far) {
+    for (std::size_t g = first; g < last && so_far.tried < options_.max_candidates; ++g) {
+      Shape& rep = shapes_[static_cast<std::size_t>(groups[g].representative)];
+      if (!signatures_match(rep, shapes_[s], options_)) continue;
+      ++so_far.stats.signature_matches;
+      ++so_far.tried;
+      ++so_far.stats.alignments;
+      so_far.instance = confirm(rep, shapes_[s], &so_far.stats);
+      if (so_far.instance) {
+        so_far.group = g;
+        break;
+      }
+    }
+    return so_far;
+  }
+
   std::optional<RepeatInstance> confirm(Shape& rep, Shape& inst, RepeatResult* stats) {
     const TriangleBVH& target = bvh_of(rep);
     std::vector<Vec3> samples;
@@ -314,33 +357,58 @@ class RepeatFinder {
     const std::size_t coarse_stride = std::max<std::size_t>(1, samples.size() / std::max<std::size_t>(32, samples.size() / 4));
     for (std::size_t i = 0; i < samples.size(); i += coarse_stride) coarse.push_back(samples[i]);
     Rigid best;
+    std::vector<std::optional<std::uint32_t>> coarse_hints, hints;  // closest triangles (speed only)
+    std::vector<Rigid> starts;
     for (const auto& q : rotations_) {
       Rigid start;
       start.r = rep.frame * q * inst.frame.transpose();
       start.t = rep.centroid - start.r * inst.centroid;
-      const Rigid r = icp(coarse, target, start, options_.coarse_iterations);
+      starts.push_back(start);
+    }
+    // With an early exit, the starts are refined in the order of their RMS before any ICP step
+    // (ties by index) and the search stops at the first oriented one clearly below the bound.
+    std::vector<std::size_t> order(starts.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    const double exit_rms = options_.start_exit_rms * options_.max_alignment_error * rep.diagonal;
+    if (exit_rms > 0) {
+      std::vector<double> initial(starts.size());
+      for (std::size_t k = 0; k < starts.size(); ++k) initial[k] = icp(coarse, target, starts[k], 0, &coarse_hints).rms;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return initial[a] < initial[b]; });
+      if (options_.refined_starts > 0 && order.size() > options_.refined_starts) order.resize(options_.refined_starts);
+    }
+    for (const std::size_t k : order) {
+      const Rigid r = icp(coarse, target, starts[k], options_.coarse_iterations, &coarse_hints, options_.converged_rms_ratio);
       // Submeshes are oriented: a motion that lays the instance on the representative's back
       // (a flat part turned over) is not a repeat of it.
       if (r.rms < best.rms && same_orientation(rep, inst, r)) best = r;  // ties keep the earlier start
+      if (exit_rms > 0 && best.rms <= exit_rms) break;
     }
     if (!std::isfinite(best.rms)) {
       ++stats->rejected_alignment;
       return std::nullopt;
     }
-    best = icp(samples, target, best, options_.fine_iterations);
+    best = icp(samples, target, best, options_.fine_iterations, &hints, options_.converged_rms_ratio);
     if (!same_orientation(rep, inst, best)) {
       ++stats->rejected_alignment;
       return std::nullopt;
     }
-    // Two-sided maximum distance, all vertices.
+    // Two-sided maximum distance, all vertices (or error_samples of them). The maximum does not
+    // depend on the visiting order, so the strided vertices go first and the pass stops as soon
+    // as the error is over the bound (the pair is rejected whatever the other vertices give).
+    auto over = [&](double worst) { return rep.diagonal > 0 && worst / rep.diagonal > options_.max_alignment_error; };
+    auto reject = [&]() {
+      ++stats->rejected_alignment;
+      return std::nullopt;
+    };
     double worst = 0;
     RepeatInstance out;
     out.rotation = best.r;
     out.translation = best.t;
-    out.vertices = inst.vertices;
-    out.matched.reserve(inst.points.size());
-    for (const auto& q : inst.points) {
-      const ClosestPoint cp = target.closest_point(best.r * q + best.t);
+    out.matched.assign(inst.points.size(), 0);
+    std::optional<std::uint32_t> hint;
+    auto forward = [&](std::size_t i) {
+      const ClosestPoint cp = target.closest_point(best.r * inst.points[i] + best.t, hint);
+      hint = cp.triangle;
       worst = std::max(worst, std::sqrt(cp.squared_distance));
       std::uint32_t nearest = rep.triangles[3 * cp.triangle];
       double nd = std::numeric_limits<double>::infinity();
@@ -352,20 +420,58 @@ class RepeatFinder {
           nearest = v;
         }
       }
-      out.matched.push_back(rep.vertices[nearest]);
+      out.matched[i] = rep.vertices[nearest];
+    };
+    // With error_samples, every `every`-th vertex besides the ICP samples (every == 1: all).
+    auto every_of = [&](std::size_t n) {
+      return options_.error_samples == 0 || n <= options_.error_samples ? std::size_t{1} : n / options_.error_samples;
+    };
+    const std::size_t n_inst = inst.points.size(), inst_every = every_of(n_inst);
+    for (std::size_t i = 0; i < n_inst; i += stride) forward(i);
+    if (over(worst)) return reject();
+    for (std::size_t i = 0; i < n_inst; ++i) {
+      if (i % stride == 0 || i % inst_every != 0) continue;
+      forward(i);
+      if ((i & 63) == 0 && over(worst)) return reject();
     }
+    if (over(worst)) return reject();
     const TriangleBVH& back = bvh_of(inst);
     const Eigen::Matrix3d rt = best.r.transpose();
-    for (const auto& q : rep.points)
-      worst = std::max(worst, std::sqrt(back.closest_point(rt * (q - best.t)).squared_distance));
+    hint.reset();
+    const std::size_t n_rep = rep.points.size();
+    const std::size_t rep_stride = std::max<std::size_t>(1, n_rep / std::max<std::size_t>(1, options_.max_samples));
+    const std::size_t rep_every = every_of(n_rep);
+    auto backward = [&](std::size_t i) {
+      const ClosestPoint cp = back.closest_point(rt * (rep.points[i] - best.t), hint);
+      hint = cp.triangle;
+      worst = std::max(worst, std::sqrt(cp.squared_distance));
+    };
+    for (std::size_t i = 0; i < n_rep; i += rep_stride) backward(i);
+    if (over(worst)) return reject();
+    for (std::size_t i = 0; i < n_rep; ++i) {
+      if (i % rep_stride == 0 || i % rep_every != 0) continue;
+      backward(i);
+      if ((i & 63) == 0 && over(worst)) return reject();
+    }
+    if (inst_every == 1) {
+      out.vertices = inst.vertices;
+    } else {  // the measured vertices only
+      std::vector<std::uint32_t> matched;
+      for (std::size_t i = 0; i < n_inst; ++i)
+        if (i % stride == 0 || i % inst_every == 0) {
+          out.vertices.push_back(inst.vertices[i]);
+          matched.push_back(out.matched[i]);
+        }
+      out.matched = std::move(matched);
+    }
     out.error = rep.diagonal > 0 ? worst / rep.diagonal : 0;
     if (out.error > options_.max_alignment_error) {
       ++stats->rejected_alignment;
       return std::nullopt;
     }
     if (options_.spectrum_size > 0) {
-      if (!rep.spectrum) rep.spectrum = laplace_spectrum(rep, options_.spectrum_size);
-      if (!inst.spectrum) inst.spectrum = laplace_spectrum(inst, options_.spectrum_size);
+      std::call_once(*rep.spectrum_once, [&] { rep.spectrum = laplace_spectrum(rep, options_.spectrum_size); });
+      std::call_once(*inst.spectrum_once, [&] { inst.spectrum = laplace_spectrum(inst, options_.spectrum_size); });
       const auto& a = *rep.spectrum;
       const auto& b = *inst.spectrum;
       for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {

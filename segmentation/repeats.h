@@ -12,9 +12,11 @@
 // 2. Alignment: the instance is moved onto the representative by PCA frames under each of the 24
 //    proper axis permutations/sign flips, each start refined by coarse_iterations of ICP on a
 //    quarter of the samples (closest points on the representative's triangles, Eigen::umeyama
-//    without scaling); the start with the lowest RMS is refined by fine_iterations on all samples.
-//    The error is the two-sided maximum vertex-to-surface distance over the representative's
-//    bounding-box diagonal; accepted when <= max_alignment_error. Mirror images are not repeats.
+//    without scaling); the start with the lowest RMS (or, with start_exit_rms, the first clearly
+//    good one) is refined by fine_iterations on all samples.
+//    The error is the two-sided maximum vertex-to-surface distance (all vertices, or error_samples
+//    of them) over the representative's bounding-box diagonal; accepted when <=
+//    max_alignment_error. Mirror images are not repeats.
 // 3. Spectral check: the spectrum_size lowest non-zero eigenvalues of the cotangent
 //    Laplace-Beltrami operator (lumped mass, Neumann boundary) agree within spectrum_tolerance
 //    (relative), computed by shifted subspace iteration (SimplicialLDLT, 40 sweeps, Rayleigh-Ritz)
@@ -24,7 +26,9 @@
 // found so far (lowest id first, at most max_candidates that pass the signatures) and joins the
 // first that it matches, else starts its own. The representative of a group is its lowest id.
 // Groups of one are dropped. The result does not depend on anything but the inputs.
-// Thread-safety: re-entrant; no global state.
+// Thread-safety: re-entrant; no global state. The pairs of a block of 64 submeshes are confirmed
+// concurrently (tbb::parallel_for, in the caller's task_arena), then joined serially in id order:
+// the result is the same for any thread count.
 
 #include <cstddef>
 #include <cstdint>
@@ -48,7 +52,19 @@ struct RepeatOptions {
   double max_alignment_error = 0.01;   // two-sided max distance after ICP, x representative diagonal
   int coarse_iterations = 6;           // ICP iterations per start (24 starts)
   int fine_iterations = 30;            // ICP iterations for the best start
+  // Early exit of the 24 starts, >= 0 (0: all 24 are refined and the lowest RMS wins): the starts
+  // are refined in the order of their unrefined RMS (ties by index) and the first oriented one
+  // whose coarse RMS is <= start_exit_rms x max_alignment_error x representative diagonal wins.
+  double start_exit_rms = 0;
+  std::size_t refined_starts = 0;  // with start_exit_rms > 0: at most this many starts refined (0: 24)
+  // ICP (coarse and fine) stops after an iteration that lowered the RMS by less than this
+  // fraction, in [0, 1) (0: always the full iteration counts).
+  double converged_rms_ratio = 0;
   std::size_t max_samples = 300;       // instance vertices used by ICP (evenly strided)
+  // The two-sided error on at most about this many vertices per side (evenly strided, with the ICP
+  // samples) instead of all (0: all). With it, RepeatInstance::vertices and matched hold the
+  // measured instance vertices only.
+  std::size_t error_samples = 0;
   int spectrum_size = 6;               // Laplace-Beltrami eigenvalues compared (0: no spectral check)
   double spectrum_tolerance = 0.05;    // relative eigenvalue difference
   std::size_t max_candidates = 8;      // alignments tried per submesh
@@ -61,7 +77,7 @@ struct RepeatInstance {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
   double error = 0;                     // alignment error, x representative bounding-box diagonal
   double spectrum_difference = 0;       // largest relative eigenvalue difference
-  std::vector<std::uint32_t> vertices;  // the instance's input vertex ids, ascending
+  std::vector<std::uint32_t> vertices;  // the instance's input vertex ids, ascending (see error_samples)
   std::vector<std::uint32_t> matched;   // per vertex: the representative's vertex (input id) nearest to
                                         // the closest point of its surface (a corner of that triangle)
 };

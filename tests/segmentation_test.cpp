@@ -1,7 +1,12 @@
 // Segmentation and partition: sharp-feature regions, disc bisection, the curve network.
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -845,6 +850,92 @@ TEST(RectangleRows, RefusesWhatItCannotTie) {
   disc.kind = TemplateKind::kDisc;
   EXPECT_FALSE(rectangle_rows(disc, {5, 5, 5, 5}));
   EXPECT_FALSE(rectangle_rows(rectangle_shape({{0}, {1}, {2}}), {5, 5, 5}));
+}
+
+
+// ---- Repeat search with the pipeline's options (remesh.cpp) on the shared meshes (issue #9) ----
+
+// Per mesh: the groups, the alignments tried and the CPU time of find_repeats with the options
+// remesh() uses, printed so that a change to the search can be compared before and after (the
+// groups must stay the same). Asserts the result's invariants and that it is reproducible.
+TEST(Repeats, PipelineOptionsOnSharedMeshesGiveConsistentReproducibleGroups) {
+  const std::string dir = DCQUAD_MESH_DIR;
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string ext = entry.path().extension().string();
+    if (ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".STL") files.push_back(entry.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_FALSE(files.empty());
+  RepeatOptions pipeline;  // as in remesh()
+  pipeline.max_candidates = 2;
+  pipeline.coarse_iterations = 3;
+  pipeline.fine_iterations = 15;
+  pipeline.spectrum_size = 0;
+  pipeline.start_exit_rms = 0.1;
+  pipeline.refined_starts = 6;
+  pipeline.converged_rms_ratio = 1e-3;
+  pipeline.error_samples = 4000;
+  pipeline.max_samples = 150;
+  for (const auto& file : files) {
+    SCOPED_TRACE(file);
+    RepairResult repaired;
+    try {
+      repaired = repair_mesh(read_mesh(file));
+    } catch (const Error&) {  // refused by the input policy: no submeshes to compare
+      continue;
+    }
+    const TriMesh mesh = to_trimesh(repaired.mesh);
+    const double h = compute_size_field(repaired.mesh).edge_length;
+    FeatureSegmentationOptions options;
+    options.min_region_area = 0.5 * h * h;
+    options.max_submesh_area = 2500 * h * h;
+    const Partition p = build_partition(mesh, segment_by_features(mesh, options).face_label);
+    const std::clock_t start = std::clock();
+    const RepeatResult r = find_repeats(mesh, p, pipeline);
+    const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    std::size_t instances = 0;
+    double error_sum = 0;  // with the motions: equal before and after a change that keeps results
+    std::uint64_t fingerprint = 1469598103934665603ull;  // FNV-1a over (representative, instance) ids
+    auto mix = [&](int v) { fingerprint = (fingerprint ^ static_cast<std::uint64_t>(v + 1)) * 1099511628211ull; };
+    ASSERT_EQ(r.representative.size(), p.submeshes.size());
+    for (const auto& g : r.groups) {
+      ASSERT_FALSE(g.instances.empty());
+      EXPECT_EQ(r.representative[static_cast<std::size_t>(g.representative)], g.representative);
+      mix(g.representative);
+      int previous = g.representative;
+      for (const auto& inst : g.instances) {
+        EXPECT_GT(inst.submesh, previous);
+        previous = inst.submesh;
+        EXPECT_EQ(r.representative[static_cast<std::size_t>(inst.submesh)], g.representative);
+        EXPECT_LE(inst.error, pipeline.max_alignment_error);
+        EXPECT_NEAR(inst.rotation.determinant(), 1.0, 1e-9);
+        EXPECT_EQ(inst.vertices.size(), inst.matched.size());
+        mix(inst.submesh);
+        error_sum += inst.error + inst.rotation.sum() + inst.translation.sum();
+        ++instances;
+      }
+    }
+    EXPECT_LE(r.alignments, pipeline.max_candidates * p.submeshes.size());
+    // Pairs are confirmed concurrently: one thread gives the same groups and motions.
+    RepeatResult again;
+    tbb::task_arena(1).execute([&] { again = find_repeats(mesh, p, pipeline); });
+    EXPECT_EQ(again.alignments, r.alignments);
+    EXPECT_EQ(again.representative, r.representative);
+    ASSERT_EQ(again.groups.size(), r.groups.size());
+    for (std::size_t g = 0; g < r.groups.size(); ++g) {
+      ASSERT_EQ(again.groups[g].instances.size(), r.groups[g].instances.size());
+      for (std::size_t i = 0; i < r.groups[g].instances.size(); ++i) {
+        EXPECT_EQ(again.groups[g].instances[i].submesh, r.groups[g].instances[i].submesh);
+        EXPECT_EQ(again.groups[g].instances[i].rotation, r.groups[g].instances[i].rotation);
+        EXPECT_EQ(again.groups[g].instances[i].error, r.groups[g].instances[i].error);
+        EXPECT_EQ(again.groups[g].instances[i].translation, r.groups[g].instances[i].translation);
+      }
+    }
+    std::printf("[ repeats  ] %-24s submeshes %4zu groups %3zu instances %4zu alignments %4zu rejected %4zu fp %016llx sum %.17g cpu %8.1f ms\n",
+                std::filesystem::path(file).filename().string().c_str(), p.submeshes.size(), r.groups.size(), instances,
+                r.alignments, r.rejected_alignment, static_cast<unsigned long long>(fingerprint), error_sum, cpu_ms);
+  }
 }
 
 }  // namespace

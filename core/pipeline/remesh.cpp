@@ -534,7 +534,15 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     repeat_options.coarse_iterations = 3;
     repeat_options.fine_iterations = 15;
     repeat_options.spectrum_size = 0;
-    const RepeatResult repeats = find_repeats(mesh, partition, repeat_options, context);
+    // Issue #9: the 24 starts best-first with an early exit, ICP until converged (same groups on
+    // every shared mesh as refining all 24; tests/segmentation_test.cpp prints them).
+    repeat_options.start_exit_rms = 0.1;
+    repeat_options.refined_starts = 6;
+    repeat_options.converged_rms_ratio = 1e-3;
+    repeat_options.error_samples = 4000;  // the transfer uses the motion and error, not `matched`
+    repeat_options.max_samples = 150;
+    RepeatResult repeats;  // pairs confirmed in the arena; the groups do not depend on its size
+    arena.execute([&] { repeats = find_repeats(mesh, partition, repeat_options, context); });
     for (const auto& g : repeats.groups) {
       repeat_group[static_cast<std::size_t>(g.representative)] = g.representative;
       Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
