@@ -225,6 +225,37 @@ std::optional<FacePartitionRecord> decode_partition(const std::string& payload) 
   return record;
 }
 
+// Writes magic, payload size, payload and trailer (a digest) to a temporary file next to `path`
+// (named after `key`, the process, the thread and `serial`), then renames it onto `path`, so that a
+// reader sees the old file or the whole new one. False (nothing left behind) on any failure.
+bool write_atomically(const fs::path& path, const std::string& key, const char (&magic)[8], const std::string& payload,
+                      const std::string& trailer, std::size_t serial) {
+  Writer header;
+  header.u64(payload.size());
+  const fs::path temp = path.parent_path() / (key + ".tmp." + std::to_string(::getpid()) + "." +
+                                              std::to_string(std::hash<std::thread::id>()(std::this_thread::get_id())) +
+                                              "." + std::to_string(serial));
+  std::error_code ec;
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out.write(magic, sizeof magic);
+    out.write(header.bytes().data(), static_cast<std::streamsize>(header.bytes().size()));
+    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+    out.write(trailer.data(), static_cast<std::streamsize>(trailer.size()));
+    out.close();
+    if (!out) {
+      fs::remove(temp, ec);
+      return false;
+    }
+  }
+  fs::rename(temp, path, ec);
+  if (ec) {
+    fs::remove(temp, ec);
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string partition_record_digest(const FacePartitionRecord& record) {
@@ -234,32 +265,9 @@ std::string partition_record_digest(const FacePartitionRecord& record) {
 std::optional<std::string> ResultCache::put_partition(const FacePartitionRecord& record) {
   const std::string payload = encode_partition(record);
   const std::string key = partition_digest_of(payload);
-  const fs::path path = options_.directory / (key + kPartitionSuffix);
-  Writer header;
-  header.u64(payload.size());
-  const fs::path temp =
-      options_.directory / (key + ".tmp." + std::to_string(::getpid()) + "." +
-                            std::to_string(std::hash<std::thread::id>()(std::this_thread::get_id())) + "." +
-                            std::to_string(temp_counter_++));
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    out.write(kPartitionMagic, sizeof kPartitionMagic);
-    out.write(header.bytes().data(), static_cast<std::streamsize>(header.bytes().size()));
-    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
-    out.write(key.data(), static_cast<std::streamsize>(key.size()));
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(temp, ec);
-      return std::nullopt;
-    }
-  }
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) {
-    fs::remove(temp, ec);
+  if (!write_atomically(options_.directory / (key + kPartitionSuffix), key, kPartitionMagic, payload, key,
+                        temp_counter_++))
     return std::nullopt;
-  }
   ++writes_;
   return key;
 }
@@ -344,35 +352,10 @@ std::optional<ResultCache::Hit> ResultCache::get(const std::string& key) {
 }
 
 std::optional<std::string> ResultCache::put(const std::string& key, const CacheEntry& entry) {
-  const fs::path path = path_of(key);
   check_entry(entry);
   const std::string payload = encode_payload(key, entry);
   const std::string digest = digest_of(payload);
-  Writer header;
-  header.u64(payload.size());
-  const fs::path temp =
-      options_.directory / (key + ".tmp." + std::to_string(::getpid()) + "." +
-                            std::to_string(std::hash<std::thread::id>()(std::this_thread::get_id())) + "." +
-                            std::to_string(temp_counter_++));
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    out.write(kMagic, sizeof kMagic);
-    out.write(header.bytes().data(), static_cast<std::streamsize>(header.bytes().size()));
-    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
-    out.write(digest.data(), static_cast<std::streamsize>(digest.size()));
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(temp, ec);
-      return std::nullopt;
-    }
-  }
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    return std::nullopt;
-  }
+  if (!write_atomically(path_of(key), key, kMagic, payload, digest, temp_counter_++)) return std::nullopt;
   ++writes_;
   return digest;
 }
