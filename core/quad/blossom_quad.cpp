@@ -15,7 +15,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kRematchRounds = 8;
 // The flip search's budget, in faces matched (sum over its trial matchings, per mesh).
 constexpr std::size_t kFlipSearchWork = 200000;
-constexpr double kMinFlipAngle = 10 * kPi / 180;  // flips that would make sharper triangles are refused
+constexpr double kMinFlipAngle = 10 * kPi / 180;
+constexpr double kFlipQuadQuality = 0.5;  // a kept flip search step makes no quad below this (or the worst before)  // flips that would make sharper triangles are refused
 
 using VH = OpenMesh::VertexHandle;
 using EH = OpenMesh::EdgeHandle;
@@ -34,12 +35,25 @@ double min_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
   return best;
 }
 
+// A flip of interior edge e takes one triangle from each of its ends: refused when that leaves an
+// end with fewer triangles than it needs (`required`: 1 or 2 at a boundary vertex, by its angle;
+// 3 inside), since no pairing could then give it the polygons it needs (a boundary vertex on a
+// straight stretch left with one triangle becomes a 180-degree quad corner after refinement).
+bool flip_keeps_polygons(const TriMesh& mesh, EH e, const std::vector<int>& required) {
+  for (int k = 0; k < 2; ++k) {
+    const VH v = mesh.to_vertex_handle(mesh.halfedge_handle(e, k));
+    const int faces = static_cast<int>(mesh.valence(v)) - (mesh.is_boundary(v) ? 1 : 0);
+    if (faces - 1 < (mesh.is_boundary(v) ? required[v.idx()] : 3)) return false;
+  }
+  return true;
+}
+
 // Edge flips before matching (the coarse triangulation is kept otherwise). An interior vertex
 // of degree 3 makes every pair of its triangles reflex there, so the three triangles can only
 // pair outwards, and a triangle whose other two vertices are on the boundary is then left alone:
 // the edge opposite the vertex in one of its triangles is flipped (the best-shaped convex flip),
 // which gives it degree 4. Returns the number of flips.
-std::size_t flip_degree3_vertices(TriMesh& mesh) {
+std::size_t flip_degree3_vertices(TriMesh& mesh, const std::vector<int>& required) {
   std::size_t flips = 0;
   for (int round = 0; round < 4; ++round) {
     std::size_t this_round = 0;
@@ -51,7 +65,7 @@ std::size_t flip_degree3_vertices(TriMesh& mesh) {
         // Triangle (c, p, q) with h: c -> p; its edge (p, q) is flipped to (c, s).
         const HH pq = mesh.next_halfedge_handle(h);
         const EH e = mesh.edge_handle(pq);
-        if (mesh.is_boundary(e) || !mesh.is_flip_ok(e)) continue;
+        if (mesh.is_boundary(e) || !mesh.is_flip_ok(e) || !flip_keeps_polygons(mesh, e, required)) continue;
         const VH p = mesh.to_vertex_handle(h), q = mesh.to_vertex_handle(pq);
         const VH s = mesh.to_vertex_handle(mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(pq)));
         const Vec3 pc = point(mesh, c), pp = point(mesh, p), pqv = point(mesh, q), ps = point(mesh, s);
@@ -218,10 +232,19 @@ Pairing pair_triangles(const TriMesh& mesh, const std::vector<int>& required, co
   return out;
 }
 
-// Is flipping interior edge e acceptable: both new triangles oriented as the old pair, none
+// The lowest quality eta of a pairing's quads (1 with none).
+double worst_quad(const TriMesh& mesh, const Pairing& pairing) {
+  double worst = 1;
+  for (auto e : mesh.edges())
+    if (pairing.removed[e.idx()]) worst = std::min(worst, pairing.eta[e.idx()]);
+  return worst;
+}
+
+// Is flipping interior edge e acceptable: neither end starved (flip_keeps_polygons), both new
+// triangles oriented as the old pair, none
 // sharper than kMinFlipAngle?
-bool good_flip(const TriMesh& mesh, EH e) {
-  if (mesh.is_boundary(e) || !mesh.is_flip_ok(e)) return false;
+bool good_flip(const TriMesh& mesh, EH e, const std::vector<int>& required) {
+  if (mesh.is_boundary(e) || !mesh.is_flip_ok(e) || !flip_keeps_polygons(mesh, e, required)) return false;
   const auto q = quad_of(mesh, mesh.halfedge_handle(e, 0));  // (u, y, w, x), diagonal u-w
   const Vec3 a = point(mesh, q[0]), b = point(mesh, q[1]), c = point(mesh, q[2]), d = point(mesh, q[3]);
   const Vec3 n_old = (b - a).cross(c - a) + (c - a).cross(d - a);
@@ -265,15 +288,18 @@ std::size_t flip_search(TriMesh& mesh, const std::vector<int>& required, const B
     for (int depth = 1; depth <= 2 && !improved; ++depth) {
       for (std::size_t i = 0; i < edges.size() && !improved && budget >= cost; ++i) {
         const EH e = edges[i];
-        if (!good_flip(mesh, e)) continue;
+        if (!good_flip(mesh, e, required)) continue;
         mesh.flip(e);
         for (std::size_t j = depth == 1 ? i : i + 1; j < edges.size() && !improved && budget >= cost; ++j) {
           const EH e2 = edges[j];
-          if (depth == 2 && !good_flip(mesh, e2)) continue;
+          if (depth == 2 && !good_flip(mesh, e2, required)) continue;
           if (depth == 2) mesh.flip(e2);
           budget -= cost;
           Pairing trial = pair_triangles(mesh, required, options);
-          if (trial.triangles < best.triangles) {
+          // Fewer triangles, and no quad worse than the worst one so far (or than kFlipQuadQuality):
+          // the flips must not buy a pairing with a flat quad.
+          if (trial.triangles < best.triangles &&
+              worst_quad(mesh, trial) >= std::min(worst_quad(mesh, best), kFlipQuadQuality)) {
             best = std::move(trial);
             kept += static_cast<std::size_t>(depth);
             improved = true;  // the unpaired set changed: gather the edges again
@@ -294,8 +320,9 @@ std::size_t flip_search(TriMesh& mesh, const std::vector<int>& required, const B
 BlossomQuadResult blossom_quad(const TriMesh& input, const BlossomQuadOptions& options) {
   BlossomQuadResult result;
   TriMesh mesh = input;  // flips change the connectivity only: vertex indices stay
-  result.flips = flip_degree3_vertices(mesh);
+  // A boundary vertex's angle is the sum of its triangles' angles there: flips do not change it.
   const std::vector<int> required = required_polygons(mesh, options);
+  result.flips = flip_degree3_vertices(mesh, required);
   Pairing pairing = pair_triangles(mesh, required, options);
   result.flips += flip_search(mesh, required, options, pairing);
   result.forbidden_pairs = pairing.forbidden_pairs;
