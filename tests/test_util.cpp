@@ -118,6 +118,72 @@ IndexedMesh make_open_cylinder(int nu, int nv, double height) {
   return m;
 }
 
+// A plate [0,n]x[0,1]x[0,1] with n round holes of radius 0.25 (16 segments) through it, one per
+// unit cell; hole walls have `layers` rows of triangles.
+IndexedMesh make_plate_with_holes(int n, int layers) {
+  constexpr double kPi = 3.14159265358979323846;
+  IndexedMesh m;
+  std::map<std::array<int, 3>, std::uint32_t> welded;  // (4x, 4y, layer) of square points
+  auto square_point = [&](int cell, int k, int layer) {
+    int ix = 0, iy = 0;
+    if (k < 4) {
+      ix = k;
+    } else if (k < 8) {
+      ix = 4;
+      iy = k - 4;
+    } else if (k < 12) {
+      ix = 4 - (k - 8);
+      iy = 4;
+    } else {
+      iy = 4 - (k - 12);
+    }
+    const std::array<int, 3> key{4 * cell + ix, iy, layer};
+    const auto it = welded.find(key);
+    if (it != welded.end()) return it->second;
+    const auto id = static_cast<std::uint32_t>(m.points.size());
+    m.points.emplace_back(key[0] / 4.0, key[1] / 4.0, layer == 0 ? 0.0 : 1.0);
+    welded.emplace(key, id);
+    return id;
+  };
+  for (int c = 0; c < n; ++c) {
+    // Circle points: ring r (0 = bottom .. layers = top), angle of square point k.
+    const auto circle0 = static_cast<std::uint32_t>(m.points.size());
+    for (int r = 0; r <= layers; ++r)
+      for (int k = 0; k < 16; ++k) {
+        const double a = -0.75 * kPi + 2 * kPi * k / 16;
+        m.points.emplace_back(c + 0.5 + 0.25 * std::cos(a), 0.5 + 0.25 * std::sin(a), static_cast<double>(r) / layers);
+      }
+    auto circle = [&](int k, int r) { return circle0 + static_cast<std::uint32_t>(r * 16 + (k % 16)); };
+    for (int k = 0; k < 16; ++k) {
+      const int k1 = (k + 1) % 16;
+      for (int top = 0; top < 2; ++top) {
+        const int layer = top;
+        const std::uint32_t s0 = square_point(c, k, layer), s1 = square_point(c, k1, layer);
+        const std::uint32_t c0 = circle(k, top ? layers : 0), c1 = circle(k1, top ? layers : 0);
+        if (top) {
+          m.add_face({s0, s1, c1});
+          m.add_face({s0, c1, c0});
+        } else {
+          m.add_face({s0, c1, s1});
+          m.add_face({s0, c0, c1});
+        }
+      }
+      for (int r = layers; r > 0; --r) {  // hole wall, facing the hole's axis
+        m.add_face({circle(k, r), circle(k1, r), circle(k1, r - 1)});
+        m.add_face({circle(k, r), circle(k1, r - 1), circle(k, r - 1)});
+      }
+      const bool outer = k < 4 || (k >= 8 && k < 12) || (k >= 4 && k < 8 && c == n - 1) || (k >= 12 && c == 0);
+      if (outer) {
+        const std::uint32_t t0 = square_point(c, k, 1), t1 = square_point(c, k1, 1);
+        const std::uint32_t b0 = square_point(c, k, 0), b1 = square_point(c, k1, 0);
+        m.add_face({t1, t0, b0});
+        m.add_face({t1, b0, b1});
+      }
+    }
+  }
+  return m;
+}
+
 std::string read_bytes(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;

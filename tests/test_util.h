@@ -30,6 +30,9 @@ IndexedMesh make_cube(int n, bool triangles = false);
 IndexedMesh make_icosphere(int level);
 // An open cylinder (no caps) of radius 1, height h: nu segments around, nv along, triangles.
 IndexedMesh make_open_cylinder(int nu, int nv, double height);
+// A plate [0,n]x[0,1]x[0,1] with n round holes of radius 0.25 (16 segments) through it, one per
+// unit cell; the hole walls have `layers` rows of triangles. Closed, welded, outward oriented.
+IndexedMesh make_plate_with_holes(int n, int layers);
 
 // The whole content of a file ("" if it cannot be read).
 std::string read_bytes(const std::filesystem::path& path);
