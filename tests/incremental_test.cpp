@@ -687,6 +687,28 @@ TEST_F(Incremental, ThePreviousPartitionIsUsedOnlyWithTheSameSegmentationOptions
   expect_valid(damaged.result);
 }
 
+// The input vertex nearest the centre of the median-sized submesh (by output quads) of `result`:
+// where the benchmark's median edit puts its bump.
+Vec3 middle_of_median_submesh(const RemeshResult& result, const IndexedMesh& input) {
+  const auto& subs = result.report.submeshes;
+  std::vector<int> by_size(subs.size());
+  for (std::size_t k = 0; k < subs.size(); ++k) by_size[k] = static_cast<int>(k);
+  std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) { return subs[a].quads < subs[b].quads; });
+  const int median = by_size[by_size.size() / 2];
+  Vec3 centre = Vec3::Zero();
+  double n = 0;
+  for (std::size_t f = 0; f < result.mesh.num_faces(); ++f)
+    if (result.face_submesh[f] == median) {
+      centre += result.mesh.points[result.mesh.face_begin(f)[0]];
+      n += 1;
+    }
+  centre /= n;
+  Vec3 best = input.points.front();
+  for (const auto& p : input.points)
+    if ((p - centre).squaredNorm() < (best - centre).squaredNorm()) best = p;
+  return best;
+}
+
 TEST_F(Incremental, TheTrayEditKeepsTheSegmentationAndReMeshesOnlyNearTheEdit) {
   // Regression (issue 13): the median edit of 1002_tray_bottom changed the whole segmentation
   // (region merging and bisection are not local), so almost nothing was reused.
@@ -694,23 +716,9 @@ TEST_F(Incremental, TheTrayEditKeepsTheSegmentationAndReMeshesOnlyNearTheEdit) {
   const IndexedMesh input = read_mesh(testing::mesh_path("1002_tray_bottom.STL"));
   const RunOutput first = run(input, options_, std::nullopt);
   expect_valid(first.result);
-  // The bump in the middle of the median-sized submesh (by output quads), as the benchmark does.
   const auto& subs0 = first.result.report.submeshes;
-  std::vector<int> by_size(subs0.size());
-  for (std::size_t k = 0; k < subs0.size(); ++k) by_size[k] = static_cast<int>(k);
-  std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) { return subs0[a].quads < subs0[b].quads; });
-  const int median = by_size[by_size.size() / 2];
-  Vec3 centre = Vec3::Zero();
-  double n = 0;
-  for (std::size_t f = 0; f < first.result.mesh.num_faces(); ++f)
-    if (first.result.face_submesh[f] == median) {
-      centre += first.result.mesh.points[first.result.mesh.face_begin(f)[0]];
-      n += 1;
-    }
-  centre /= n;
-  Vec3 best = input.points.front();
-  for (const auto& p : input.points)
-    if ((p - centre).squaredNorm() < (best - centre).squaredNorm()) best = p;
+  // The bump in the middle of the median-sized submesh (by output quads), as the benchmark does.
+  const Vec3 best = middle_of_median_submesh(first.result, input);
   const double h = first.result.report.target_edge_length;
   const IndexedMesh edited = bump(input, best, 3 * h, 0.3 * h);
   const RunOutput second = run(edited, options_, first.previous);
@@ -760,22 +768,7 @@ TEST_F(Incremental, RepeatedInstancesAreReusedConsistentlyAcrossIncrementalRuns)
   std::size_t instances = 0;
   for (const auto& s : first.result.report.submeshes) instances += s.representative && *s.representative != s.id;
   if (instances == 0) GTEST_SKIP() << "no repeated instances found";
-  const auto& subs0 = first.result.report.submeshes;
-  std::vector<int> by_size(subs0.size());
-  for (std::size_t k = 0; k < subs0.size(); ++k) by_size[k] = static_cast<int>(k);
-  std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) { return subs0[a].quads < subs0[b].quads; });
-  const int median = by_size[by_size.size() / 2];
-  Vec3 centre = Vec3::Zero();
-  double n = 0;
-  for (std::size_t f = 0; f < first.result.mesh.num_faces(); ++f)
-    if (first.result.face_submesh[f] == median) {
-      centre += first.result.mesh.points[first.result.mesh.face_begin(f)[0]];
-      n += 1;
-    }
-  centre /= n;
-  Vec3 best = input.points.front();
-  for (const auto& p : input.points)
-    if ((p - centre).squaredNorm() < (best - centre).squaredNorm()) best = p;
+  const Vec3 best = middle_of_median_submesh(first.result, input);
   const double h = first.result.report.target_edge_length;
   const IndexedMesh edited = bump(input, best, 3 * h, 0.3 * h);
   const RunOutput a = run(edited, options_, first.previous);
