@@ -151,24 +151,8 @@ IncrementalSegmentationResult segment_incrementally(const TriMesh& mesh, const s
     }
   }
   result.changed_faces = n - result.matched_faces;
-  while (!queue.empty()) {
-    const std::size_t f = queue.front();
-    queue.pop_front();
-    smooth_neighbours(f, [&](std::size_t g) {
-      if (label[g] >= 0) return;
-      label[g] = label[f];
-      queue.push_back(g);
-    });
-  }
-  context.throw_if_cancelled();
-
-  // 2. New regions of the changed faces left over.
-  int next_label = previous_count;
-  const int first_new = next_label;
-  for (std::size_t seed = 0; seed < n; ++seed) {
-    if (label[seed] >= 0) continue;
-    label[seed] = next_label;
-    queue.push_back(seed);
+  // Breadth-first: each queued face gives its label to its unlabelled smooth neighbours.
+  const auto flood = [&] {
     while (!queue.empty()) {
       const std::size_t f = queue.front();
       queue.pop_front();
@@ -178,6 +162,18 @@ IncrementalSegmentationResult segment_incrementally(const TriMesh& mesh, const s
         queue.push_back(g);
       });
     }
+  };
+  flood();
+  context.throw_if_cancelled();
+
+  // 2. New regions of the changed faces left over.
+  int next_label = previous_count;
+  const int first_new = next_label;
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (label[seed] >= 0) continue;
+    label[seed] = next_label;
+    queue.push_back(seed);
+    flood();
     ++next_label;
   }
   result.new_regions = static_cast<std::size_t>(next_label - first_new);

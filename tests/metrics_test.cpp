@@ -27,15 +27,6 @@ IndexedMesh translated(IndexedMesh mesh, const Vec3& t) {
   return mesh;
 }
 
-double bbox_diagonal(const IndexedMesh& mesh) {
-  Vec3 lo = mesh.points[0], hi = mesh.points[0];
-  for (const Vec3& p : mesh.points) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  return (hi - lo).norm();
-}
-
 QualityOptions fast_options() {
   QualityOptions options;
   options.hausdorff_samples = 5000;
@@ -172,7 +163,7 @@ TEST(Quality, RegressionStrayVertexFarAwayIsFast) {
   mesh.add_face({0, 1, static_cast<std::uint32_t>(mesh.points.size() - 1)});
   const QualityReport r = compute_quality(mesh, &reference, fast_options());
   ASSERT_TRUE(r.hausdorff.has_value());
-  EXPECT_NEAR(*r.hausdorff * bbox_diagonal(reference) / 1e21, 1.0, 1e-6);
+  EXPECT_NEAR(*r.hausdorff * testing::bbox_diagonal(reference) / 1e21, 1.0, 1e-6);
 }
 
 // ---- compute_quality: known answers ------------------------------------------------------------
@@ -439,9 +430,9 @@ TEST(Quality, TranslatedSphereHausdorffIsNearTheTranslation) {
   const IndexedMesh moved = translated(sphere, Vec3(0.03, 0.04, 0));  // |t| = 0.05
   const QualityReport r = compute_quality(sphere, &moved, fast_options());
   ASSERT_TRUE(r.hausdorff.has_value());
-  EXPECT_NEAR(*r.hausdorff * bbox_diagonal(moved), 0.05, 0.005);
+  EXPECT_NEAR(*r.hausdorff * testing::bbox_diagonal(moved), 0.05, 0.005);
   // Mean of |t cos(theta)| over the sphere = |t| / 2.
-  EXPECT_NEAR(*r.mean_distance * bbox_diagonal(moved), 0.025, 0.0025);
+  EXPECT_NEAR(*r.mean_distance * testing::bbox_diagonal(moved), 0.025, 0.0025);
 }
 
 TEST(Quality, DistancesAreDeterministicForASeed) {

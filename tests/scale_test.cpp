@@ -17,15 +17,6 @@
 namespace dcquad {
 namespace {
 
-double bbox_diagonal(const IndexedMesh& mesh) {
-  Vec3 lo = mesh.points[0], hi = mesh.points[0];
-  for (const Vec3& p : mesh.points) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  return (hi - lo).norm();
-}
-
 double area(const IndexedMesh& m) {
   double a = 0;
   for (std::size_t f = 0; f < m.num_faces(); ++f) {
@@ -113,7 +104,7 @@ TEST(QualityDistances, RegressionVertexMaximumIsNeverSkipped) {
     QualityOptions options;
     options.hausdorff_samples = 1000;  // few samples: the vertices decide the maximum
     options.seed = seed;
-    const double diagonal = bbox_diagonal(bumpy);
+    const double diagonal = testing::bbox_diagonal(bumpy);
     const QualityReport r = compute_quality(coarse, &bumpy, options);
     ASSERT_TRUE(r.hausdorff.has_value());
     EXPECT_GE(*r.hausdorff, brute_vertex_max(bumpy, coarse) / diagonal) << "seed " << seed;

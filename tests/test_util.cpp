@@ -120,6 +120,15 @@ IndexedMesh make_open_cylinder(int nu, int nv, double height) {
 
 // A plate [0,n]x[0,1]x[0,1] with n round holes of radius 0.25 (16 segments) through it, one per
 // unit cell; hole walls have `layers` rows of triangles.
+double bbox_diagonal(const IndexedMesh& mesh) {
+  Vec3 lo = mesh.points[0], hi = mesh.points[0];
+  for (const Vec3& p : mesh.points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return (hi - lo).norm();
+}
+
 IndexedMesh make_plate_with_holes(int n, int layers) {
   constexpr double kPi = 3.14159265358979323846;
   IndexedMesh m;

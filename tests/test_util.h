@@ -33,6 +33,8 @@ IndexedMesh make_open_cylinder(int nu, int nv, double height);
 // A plate [0,n]x[0,1]x[0,1] with n round holes of radius 0.25 (16 segments) through it, one per
 // unit cell; the hole walls have `layers` rows of triangles. Closed, welded, outward oriented.
 IndexedMesh make_plate_with_holes(int n, int layers);
+// The length of the bounding-box diagonal of a mesh with at least one point.
+double bbox_diagonal(const IndexedMesh& mesh);
 
 // The whole content of a file ("" if it cannot be read).
 std::string read_bytes(const std::filesystem::path& path);
