@@ -767,7 +767,7 @@ TEST_F(Incremental, RepeatedInstancesAreReusedConsistentlyAcrossIncrementalRuns)
   const RunOutput first = run(input, options_, std::nullopt);
   std::size_t instances = 0;
   for (const auto& s : first.result.report.submeshes) instances += s.representative && *s.representative != s.id;
-  if (instances == 0) GTEST_SKIP() << "no repeated instances found";
+  ASSERT_GT(instances, 0u) << "flange has repeated parts (its bolt holes): find_repeats found none";
   const Vec3 best = middle_of_median_submesh(first.result, input);
   const double h = first.result.report.target_edge_length;
   const IndexedMesh edited = bump(input, best, 3 * h, 0.3 * h);
