@@ -41,6 +41,7 @@ add_library(dcquad_core STATIC
   merge/merge.cpp
   merge/smooth.cpp
   merge/untangle.cpp
+  merge/star_cleanup.cpp
   metrics/quality_json.cpp
 )
 add_library(dcquad::core ALIAS dcquad_core)

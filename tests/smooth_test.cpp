@@ -14,6 +14,7 @@
 #include "core/geometry/quad_shape.h"
 #include "core/geometry/triangle_bvh.h"
 #include "core/merge/smooth.h"
+#include "core/merge/star_cleanup.h"
 #include "core/merge/untangle.h"
 #include "core/mesh/mesh_types.h"
 #include "core/quad/refine_to_quads.h"
@@ -281,6 +282,95 @@ TEST(RefineToQuads, EarAtANearlyStraightSampleIsSplit) {
     }
   }
   EXPECT_EQ(boundary, 8u);
+}
+
+// A hexagon outline (boundary points, global ids 0..5) around one interior vertex of valence 3.
+SubmeshQuads hexagon_star(const Vec3& centre) {
+  SubmeshQuads part;
+  for (int k = 0; k < 6; ++k) {
+    const double a = M_PI / 3 * k;
+    part.points.push_back(Vec3(std::cos(a), std::sin(a), 0));
+    part.global_id.push_back(k);
+  }
+  part.points.push_back(centre);
+  part.global_id.push_back(-1);
+  part.quads = {{6, 0, 1, 2}, {6, 2, 3, 4}, {6, 4, 5, 0}};
+  return part;
+}
+
+double part_min_sj(const SubmeshQuads& part) {
+  double worst = 1;
+  for (const auto& q : part.quads)
+    worst = std::min(worst, quad_scaled_jacobian(part.points[q[0]], part.points[q[1]], part.points[q[2]], part.points[q[3]]));
+  return worst;
+}
+
+// Each undirected edge with the number of quads using it.
+std::map<std::pair<std::uint32_t, std::uint32_t>, int> edge_use(const SubmeshQuads& part) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> use;
+  for (const auto& q : part.quads)
+    for (int k = 0; k < 4; ++k) ++use[std::minmax(q[k], q[(k + 1) % 4])];
+  return use;
+}
+
+TEST(StarCleanup, FoldedValenceThreeStarBecomesTwoConvexQuads) {
+  SubmeshQuads part = hexagon_star(Vec3(0.5, 1.6, 0));  // pushed out past the outline: folded
+  ASSERT_LE(part_min_sj(part), 0.0);
+  const StarCleanupResult r = remove_folded_stars(part);
+  EXPECT_EQ(r.removed_valence3, 1u);
+  EXPECT_EQ(r.removed_valence2, 0u);
+  ASSERT_EQ(part.quads.size(), 2u);
+  ASSERT_EQ(part.points.size(), 6u);
+  EXPECT_GT(part_min_sj(part), 0.5);
+  EXPECT_GT(r.worst_after, r.worst_before);
+  // The outline stays the boundary: its 6 edges once each, the diagonal twice, nothing else.
+  int once = 0, twice = 0;
+  for (const auto& [e, n] : edge_use(part)) (n == 1 ? once : twice) += 1;
+  EXPECT_EQ(once, 6);
+  EXPECT_EQ(twice, 1);
+  for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(part.global_id[i], static_cast<std::int64_t>(i));
+}
+
+TEST(StarCleanup, ConvexStarIsKept) {
+  SubmeshQuads part = hexagon_star(Vec3(0, 0, 0));
+  const SubmeshQuads before = part;
+  const StarCleanupResult r = remove_folded_stars(part);
+  EXPECT_EQ(r.removed_valence3 + r.removed_valence2, 0u);
+  EXPECT_EQ(part.quads, before.quads);
+  EXPECT_EQ(part.points.size(), before.points.size());
+}
+
+TEST(StarCleanup, ValenceTwoVertexMergesItsQuads) {
+  // A square (a, b, c, d) cut by a flat vertex on its diagonal a-c: two quads sharing two edges.
+  SubmeshQuads part;
+  part.points = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), Vec3(0.5, 0.5, 0)};
+  part.global_id = {0, 1, 2, 3, -1};
+  part.quads = {{4, 0, 1, 2}, {4, 2, 3, 0}};
+  const StarCleanupResult r = remove_folded_stars(part);
+  EXPECT_EQ(r.removed_valence2, 1u);
+  ASSERT_EQ(part.quads.size(), 1u);
+  EXPECT_EQ(part.points.size(), 4u);
+  EXPECT_NEAR(part_min_sj(part), 1.0, 1e-12);
+}
+
+TEST(StarCleanup, BoundaryPointsAreNeverRemoved) {
+  SubmeshQuads part = hexagon_star(Vec3(0.5, 1.6, 0));
+  part.global_id[6] = 6;  // the folded centre is a shared point now
+  const StarCleanupResult r = remove_folded_stars(part);
+  EXPECT_EQ(r.removed_valence3, 0u);
+  EXPECT_EQ(part.quads.size(), 3u);
+}
+
+TEST(StarCleanup, RefusesTrianglesAndBadOptions) {
+  SubmeshQuads part = hexagon_star(Vec3(0, 0, 0));
+  StarCleanupOptions bad;
+  bad.max_passes = 0;
+  EXPECT_THROW(remove_folded_stars(part, bad), Error);
+  part.triangles.push_back({0, 1, 2});
+  EXPECT_THROW(remove_folded_stars(part), Error);
+  SubmeshQuads wrong = hexagon_star(Vec3(0, 0, 0));
+  wrong.quads[0][1] = 99;
+  EXPECT_THROW(remove_folded_stars(wrong), Error);
 }
 
 }  // namespace

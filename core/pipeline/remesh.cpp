@@ -16,8 +16,10 @@
 #include <tbb/task_arena.h>
 
 #include "core/error.h"
+#include "core/geometry/quad_shape.h"
 #include "core/geometry/triangle_bvh.h"
 #include "core/merge/merge.h"
+#include "core/merge/star_cleanup.h"
 #include "core/mesh/io.h"
 #include "core/mesh/mesh_types.h"
 #include "core/mesh/partition.h"
@@ -1047,6 +1049,56 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   }
   SmoothResult smoothed = smooth_quad_mesh(merged.mesh, owner, surface_ptrs, smooth_options, sliding);
   result.mesh = std::move(smoothed.mesh);
+  // Folded stars (core/merge/star_cleanup.h): an interior vertex of valence 2 or 3 whose quads
+  // are still folded after smoothing is removed from its submesh, and the submeshes changed are
+  // merged again and smoothed once more with everything else fixed (their boundaries stay).
+  {
+    std::vector<char> folded(n_sub, 0);
+    bool any = false;
+    for (std::size_t f = 0; f < result.mesh.num_faces(); ++f) {
+      const auto* v = result.mesh.face_begin(f);
+      const auto& p = result.mesh.points;
+      const auto s = static_cast<std::size_t>(result.face_submesh[f]);
+      if (hits[s] || !parts[s].triangles.empty()) continue;
+      if (quad_scaled_jacobian(p[v[0]], p[v[1]], p[v[2]], p[v[3]]) <= 0) folded[s] = 1, any = true;
+    }
+    std::size_t removed = 0;
+    if (any) {
+      // The smoothed positions back into the parts (merged order: shared points, then each
+      // part's own points in order), so that the removal judges the quads as they are.
+      std::size_t next = net.shared_points.size();
+      for (std::size_t s = 0; s < n_sub; ++s) {
+        SubmeshQuads& part = parts[s];
+        for (std::size_t i = 0; i < part.points.size(); ++i)
+          part.points[i] = result.mesh.points[part.global_id[i] >= 0 ? static_cast<std::size_t>(part.global_id[i]) : next++];
+      }
+      for (std::size_t s = 0; s < n_sub; ++s) {
+        if (!folded[s]) continue;
+        const StarCleanupResult cleaned = remove_folded_stars(parts[s]);
+        const std::size_t n = cleaned.removed_valence2 + cleaned.removed_valence3;
+        if (n == 0) {
+          folded[s] = 0;
+          continue;
+        }
+        removed += n;
+        report.submeshes[s].removed_stars = n;
+        report.submeshes[s].quads = parts[s].quads.size();
+      }
+    }
+    if (removed > 0) {
+      const std::vector<Vec3> shared(result.mesh.points.begin(),
+                                     result.mesh.points.begin() + static_cast<std::ptrdiff_t>(net.shared_points.size()));
+      MergedMesh again = merge_submeshes(shared, parts);
+      result.face_submesh.clear();
+      for (std::size_t s = 0; s < n_sub; ++s)
+        result.face_submesh.insert(result.face_submesh.end(), parts[s].quads.size(), static_cast<int>(s));
+      std::vector<int> movable = again.vertex_owner;
+      for (auto& o : movable)
+        if (o >= 0 && !folded[static_cast<std::size_t>(o)]) o = -1;
+      SmoothResult resmoothed = smooth_quad_mesh(again.mesh, movable, surface_ptrs, smooth_options, {});
+      result.mesh = std::move(resmoothed.mesh);
+    }
+  }
   report.timings_ms.smooth = ms_since(t0);
   check_cancelled(context);
 

@@ -28,6 +28,7 @@ struct SubmeshReport {
   // Details of the blossom path.
   std::size_t coarse_triangles = 0, matched_pairs = 0, unmatched_triangles = 0;
   std::size_t inserted_for_deviation = 0, forced_collapses = 0;
+  std::size_t removed_stars = 0;  // folded valence-2/3 stars removed after smoothing (core/merge/star_cleanup.h)
   // Incremental re-meshing (issue 13).
   std::string hash;                   // identity of its geometry and options: the result cache's key
   std::string geometry_hash;          // identity of its geometry alone

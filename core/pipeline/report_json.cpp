@@ -48,6 +48,7 @@ nlohmann::json report_to_json(const RemeshReport& r) {
                     {"unmatched_triangles", s.unmatched_triangles},
                     {"inserted_for_deviation", s.inserted_for_deviation},
                     {"forced_collapses", s.forced_collapses},
+                    {"removed_stars", s.removed_stars},
                     {"hash", s.hash},
                     {"geometry_hash", s.geometry_hash},
                     {"reused", s.reused},
