@@ -25,7 +25,7 @@ HexmeshCommand::HexmeshCommand(CLI::App& app) {
   command_->add_option("--seeding", seeding_, "point front: lattice (one front) or surface (every surface vertex)")
       ->check(CLI::IsMember({"lattice", "surface"}));
   command_->add_option("--boundary-pass", boundary_pass_,
-                       "on: lattice nodes near the surface are moved onto it (thin walls; default off)")
+                       "on: lattice nodes near the surface are moved onto it (thin walls; default on)")
       ->check(CLI::IsMember({"on", "off"}));
 }
 
@@ -38,7 +38,7 @@ int HexmeshCommand::run() const {
   options.frame = frame_ == "axes" ? VolumeFrameKind::kAxisAligned : VolumeFrameKind::kPrincipalNormals;
   options.recombine.threads = threads_;
   options.seeding = seeding_ == "surface" ? PointSeeding::kSurfaceVertices : PointSeeding::kLattice;
-  options.project_to_surface = boundary_pass_ == "on";
+  options.project_to_surface = boundary_pass_ != "off";
   const HexMeshResult r = hex_dominant_mesh(surface, options);
   const auto t1 = std::chrono::steady_clock::now();
   write_volume_msh(output_, r.mesh);
@@ -58,8 +58,9 @@ int HexmeshCommand::run() const {
   }
   std::printf("volume: meshed %.6g, enclosed %.6g, error %.4f%%; inverted elements %zu; non-conforming quad faces %zu\n",
               r.meshed_volume, r.enclosed_volume, 100 * r.volume_error, r.inverted.count, r.nonconforming_quad_faces);
-  std::printf("boundary: %zu lattice points moved onto the surface, %zu + %zu midpoints, %zu triangles not recovered\n",
-              r.boundary_points, r.split_input_edges, r.steiner_points, r.missing_boundary_triangles);
+  std::printf("boundary: %zu lattice points moved onto the surface, %zu edge samples + %zu midpoints, %zu interior "
+              "points removed, %zu triangles not recovered\n",
+              r.boundary_points, r.split_input_edges, r.steiner_points, r.removed_points, r.missing_boundary_triangles);
   const auto& t = r.timings_ms;
   std::printf("time: %.0f ms (points %.0f, tetrahedralize %.0f, recombine %.0f, check %.0f; read %.0f, write %.0f)\n",
               t.total, t.points, t.tetrahedralize, t.recombine, t.check, read_ms, write_ms);

@@ -24,7 +24,7 @@ class HexmeshCommand {
 
  private:
   CLI::App* command_ = nullptr;
-  std::string input_, output_, frame_ = "normals", seeding_ = "lattice", boundary_pass_ = "off";
+  std::string input_, output_, frame_ = "normals", seeding_ = "lattice", boundary_pass_ = "on";
   std::optional<std::string> report_;
   std::optional<double> size_;
   unsigned threads_ = 0;

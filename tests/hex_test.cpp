@@ -302,6 +302,13 @@ TEST(HexMesh, CubeWithADividingSizeIsAllHexahedra) {
   EXPECT_EQ(r.inverted.count, 0u);
   EXPECT_LT(r.volume_error, 1e-9);
   EXPECT_EQ(r.nonconforming_quad_faces, 0u);
+  // With the boundary pass (lattice nodes on the faces coincide with the surface vertices).
+  options.project_to_surface = true;
+  const HexMeshResult p = hex_dominant_mesh(box, options);
+  EXPECT_EQ(p.mesh.points.size(), 125u);
+  EXPECT_EQ(p.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].count, 64u);
+  EXPECT_EQ(p.mesh.elements.size(), 64u);
+  options.project_to_surface = false;
   // A non-cubic box too.
   options.size = 0.5;
   const HexMeshResult b = hex_dominant_mesh(grid_box(2, 3, 5, 0.5), options);
@@ -390,6 +397,71 @@ TEST(Tetrahedralize, BoundedKeepsTheBoundaryAndTheEnclosedVolume) {
   bool used = false;
   for (const auto& t : e.boundary) used = used || std::find(t.begin(), t.end(), extra[0].point) != t.end();
   EXPECT_TRUE(used);
+}
+
+// Interior points that encroach the coarse boundary triangles: removing them (max_removal_radius)
+// recovers the boundary with fewer Steiner points than splitting alone, the volume stays exact and
+// the removed points are in no tetrahedron.
+TEST(Tetrahedralize, RecoveryByRemovalNeedsFewerSteinerPoints) {
+  const IndexedMesh surface = voxel_surface({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, Vec3(1, 1, 1));
+  const ClosedSurface domain(surface);
+  std::vector<Vec3> points = surface.points;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 5; ++k) {
+        const Vec3 q(0.1 + 0.2 * i + 0.013 * j, 0.1 + 0.2 * j + 0.007 * k, 0.1 + 0.2 * k + 0.011 * i);
+        if (domain.inside(q)) points.push_back(q);
+      }
+  const auto inside = [&](const Vec3& c) { return domain.inside(c); };
+  const BoundedTetrahedralization split = tetrahedralize_bounded(points, triangles_of(surface), {}, inside);
+  BoundedTetrahedralizationOptions options;
+  options.max_removal_radius = 0.8;  // the unit squares' triangles have circumradius sqrt(2)/2
+  const BoundedTetrahedralization removed = tetrahedralize_bounded(points, triangles_of(surface), {}, inside, options);
+  EXPECT_EQ(removed.missing_triangles, 0u);
+  EXPECT_GT(removed.removed_points, 0u);
+  EXPECT_LT(removed.steiner_points, split.steiner_points);
+  ASSERT_EQ(removed.removed.size(), removed.points.size());
+  for (const Tetrahedron& t : removed.tets)
+    for (const std::uint32_t v : t) EXPECT_FALSE(removed.removed[v]) << "a removed point is in a tetrahedron";
+  double v = 0;
+  for (const Tetrahedron& t : removed.tets) v += tet_volume(removed.points, t);
+  EXPECT_NEAR(v, 3.0, 1e-9);
+  expect_conforming(removed.points, removed.tets, removed.boundary);
+}
+
+// Edge sampling (boundary_edge_spacing): every input edge of length l gets round(l / s) - 1
+// points, shared by its two triangles; the refined surface encloses the same volume and the
+// tetrahedra conform to it.
+TEST(Tetrahedralize, EdgeSamplingRefinesTheBoundaryConformingly) {
+  const IndexedMesh surface = voxel_surface({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, Vec3(1, 1, 1));
+  const ClosedSurface domain(surface);
+  const auto tris = triangles_of(surface);
+  const double spacing = 0.7;  // the unit edges stay, the diagonals get their (exact) midpoint
+  std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k)
+      edges.insert(std::minmax(t[static_cast<std::size_t>(k)], t[static_cast<std::size_t>((k + 1) % 3)]));
+  std::size_t expected = 0;
+  for (const auto& [a, b] : edges)
+    expected += static_cast<std::size_t>(std::round((surface.points[a] - surface.points[b]).norm() / spacing)) - 1;
+  ASSERT_GT(expected, 0u);
+  BoundedTetrahedralizationOptions options;
+  options.boundary_edge_spacing = spacing;
+  const BoundedTetrahedralization r =
+      tetrahedralize_bounded(surface.points, tris, {}, [&](const Vec3& c) { return domain.inside(c); }, options);
+  EXPECT_EQ(r.split_edges, expected);
+  EXPECT_EQ(r.missing_triangles, 0u);
+  double area_volume = 0, v = 0;
+  std::set<std::uint32_t> used;
+  for (const auto& t : r.boundary) {
+    area_volume += r.points[t[0]].dot(r.points[t[1]].cross(r.points[t[2]])) / 6;
+    used.insert(t.begin(), t.end());
+  }
+  EXPECT_NEAR(area_volume, 3.0, 1e-12);
+  EXPECT_EQ(used.size(), surface.points.size() + expected) << "every edge sample is a boundary vertex";
+  for (const Tetrahedron& t : r.tets) v += tet_volume(r.points, t);
+  EXPECT_NEAR(v, 3.0, 1e-9);
+  expect_conforming(r.points, r.tets, r.boundary);
 }
 
 TEST(Tetrahedralize, SplitLongEdgesKeepsTheSurface) {

@@ -115,6 +115,8 @@ HexMeshResult hex_dominant_mesh(const IndexedMesh& surface, const HexMeshOptions
   BoundedTetrahedralizationOptions to;
   to.min_edge_length = 1e-4 * out.size;
   if (options.boundary_edge_factor) to.max_boundary_edge = *options.boundary_edge_factor * out.size;
+  if (options.edge_sampling_factor) to.boundary_edge_spacing = *options.edge_sampling_factor * out.size;
+  if (options.removal_radius_factor) to.max_removal_radius = *options.removal_radius_factor * out.size;
   BoundedTetrahedralization bounded =
       tetrahedralize_bounded(std::move(points.points), std::move(triangles), on_surface,
                              [&](const Vec3& c) { return domain.inside(c); }, to);
@@ -122,8 +124,21 @@ HexMeshResult hex_dominant_mesh(const IndexedMesh& surface, const HexMeshOptions
   out.steiner_points = bounded.steiner_points;
   out.recovery_rounds = bounded.rounds;
   out.missing_boundary_triangles = bounded.missing_triangles;
+  out.removed_points = bounded.removed_points;
   std::vector<Vec3>& all_points = bounded.points;
   std::vector<Tetrahedron>& tets = bounded.tets;
+  if (bounded.removed_points > 0) {  // compact: the removed points are in no tetrahedron
+    std::vector<std::uint32_t> renumber(all_points.size(), 0);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < all_points.size(); ++i) {
+      if (bounded.removed[i]) continue;
+      renumber[i] = static_cast<std::uint32_t>(kept);
+      all_points[kept++] = all_points[i];
+    }
+    all_points.resize(kept);
+    for (Tetrahedron& t : tets)
+      for (std::uint32_t& v : t) v = renumber[v];
+  }
   // Slivers of 4 (nearly) coplanar points (on a flat part of the boundary, or 4 corners of a
   // lattice cell's face, coplanar up to rounding) are positive in exact arithmetic but their
   // volume is below what doubles resolve, so they would count as inverted. They are dropped (a
@@ -200,7 +215,8 @@ nlohmann::json hex_mesh_report_json(const HexMeshResult& r) {
   j["inverted_elements"] = r.inverted.count;
   j["nonconforming_quad_faces"] = r.nonconforming_quad_faces;
   j["flat_boundary_tets_dropped"] = r.flat_boundary_tets;
-  j["boundary_recovery"] = {{"split_input_edges", r.split_input_edges}, {"steiner_points", r.steiner_points}, {"rounds", r.recovery_rounds},
+  j["boundary_recovery"] = {{"split_input_edges", r.split_input_edges}, {"steiner_points", r.steiner_points},
+                            {"removed_points", r.removed_points}, {"rounds", r.recovery_rounds},
                             {"missing_triangles", r.missing_boundary_triangles}};
   j["candidates"] = {{"hexahedra", r.hex_candidates}, {"prisms", r.prism_candidates}, {"pyramids", r.pyramid_candidates}};
   j["points"] = {{"surface", r.surface_vertices}, {"interior", r.interior_points}, {"boundary", r.boundary_points},

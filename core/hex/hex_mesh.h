@@ -5,12 +5,15 @@
 //      (no boundary edge), manifold and oriented outward, with positive enclosed volume;
 //   2. frame: one global frame (core/hex/point_insertion.h, compute_volume_frame);
 //   3. points: L-infinity insertion at the uniform size h (insert_points_frontal, `seeding`), and
-//      with project_to_surface the lattice nodes near the surface moved onto it;
+//      with project_to_surface (default) the lattice nodes near the surface moved onto it;
 //   4. tetrahedralize: boundary-conforming Delaunay (core/hex/tetrahedralize.h,
-//      tetrahedralize_bounded): the moved points inserted into the boundary, boundary edges longer
-//      than boundary_edge_factor * h split, missing boundary triangles recovered by coplanar flips
-//      and edge midpoints, and the inside tetrahedra found by a flood fill across the boundary;
-//      so the tetrahedra fill exactly the enclosed volume (missing_boundary_triangles = 0);
+//      tetrahedralize_bounded): the input edges sampled at edge_sampling_factor * h and each
+//      triangle retriangulated with its samples and moved points (constrained 2D Delaunay),
+//      boundary edges longer than boundary_edge_factor * h split, missing boundary triangles
+//      recovered by coplanar flips, by removing the interior points that encroach them
+//      (removal_radius_factor) and by edge midpoints, and the inside tetrahedra found by a flood
+//      fill across the boundary; so the tetrahedra fill exactly the enclosed volume
+//      (missing_boundary_triangles = 0);
 //   5. recombine: hexahedra, then prisms, then pyramids (core/hex/recombine.h);
 //   6. check: inverted elements (core/hex/volume_mesh.h) and the meshed volume against the
 //      enclosed volume.
@@ -42,11 +45,18 @@ struct HexMeshOptions {
   VolumeFrameKind frame = VolumeFrameKind::kPrincipalNormals;  // global frame of the points
   PointSeeding seeding = PointSeeding::kLattice;  // one lattice front, or every surface vertex
   double box_factor = 0.7;      // L-inf exclusion half-width of point insertion, units of h
-  bool project_to_surface = false;  // the lattice's boundary pass (point_insertion.h); off: see README
+  bool project_to_surface = true;  // the lattice's boundary pass (point_insertion.h); see README
   double surface_factor = 0.5;  // interior points keep this distance to the surface, units of h
   // Boundary edges longer than this x h (after the boundary pass) are split at their midpoints
   // before the tetrahedralisation (tetrahedralize.h; the surface is unchanged); unset: none.
   std::optional<double> boundary_edge_factor = 3.0;
+  // The input boundary edges are sampled at this x h first (tetrahedralize.h,
+  // boundary_edge_spacing: boundary triangles at the lattice's scale); unset: not sampled.
+  std::optional<double> edge_sampling_factor = 1.0;
+  // Boundary recovery by removal (tetrahedralize.h, max_removal_radius): a missing boundary
+  // triangle of circumradius <= this x h loses the interior points that encroach it instead of
+  // being split; unset: splits only (more Steiner points).
+  std::optional<double> removal_radius_factor = 1.0;
   std::size_t max_points = 5'000'000;  // limit on points (Error(kResourceExhausted) above)
   RecombineOptions recombine;  // qualities, prisms/pyramids on, threads (0 = all cores)
 };
@@ -65,8 +75,11 @@ struct HexMeshResult {
   std::size_t boundary_points = 0;      // lattice nodes moved onto the surface (point_insertion.h)
   std::size_t tetrahedra = 0;           // before recombination
   std::size_t flat_boundary_tets = 0;   // slivers with |det| <= 1e-9 l^3 (l: longest edge), dropped
-  std::size_t split_input_edges = 0;    // midpoints of long boundary edges (boundary_edge_factor)
+  // Boundary points added before the Delaunay: edge samples (edge_sampling_factor) and long-edge
+  // midpoints (boundary_edge_factor).
+  std::size_t split_input_edges = 0;
   std::size_t steiner_points = 0;       // boundary midpoints inserted by the recovery (tetrahedralize.h)
+  std::size_t removed_points = 0;       // interior points removed by the recovery (removal_radius_factor)
   std::size_t recovery_rounds = 0;
   std::size_t missing_boundary_triangles = 0;  // not recovered (0: the tets fill the enclosed volume)
   std::array<ElementTypeStats, kElementTypeCount> by_type{};  // indexed by ElementType

@@ -42,6 +42,8 @@ std::size_t split_long_edges(std::vector<Vec3>& points, std::vector<std::array<s
 //      edge split at the midpoint (the two triangles of the edge become four; the midpoint lies on
 //      the surface, so the enclosed volume is unchanged), the midpoints are inserted, and this
 //      repeats until every boundary triangle is a face or max_rounds is reached;
+//      with max_removal_radius, free points encroaching a small missing triangle are removed
+//      from the triangulation instead (fewer Steiner points; the boundary is unchanged);
 //   3. classification: the cells are flood-filled from the infinite cells; crossing a boundary
 //      triangle flips outside/inside. When every triangle was recovered, the kept tetrahedra fill
 //      exactly the enclosed volume and have the boundary triangles as faces; otherwise (reported
@@ -55,18 +57,30 @@ struct BoundaryPoint {
 
 struct BoundedTetrahedralizationOptions {
   std::optional<double> max_boundary_edge;  // after step 0, longer boundary edges are split (split_long_edges)
+  // Step 0 with the surface sampled: every input boundary edge is cut into max(1, round(l / spacing))
+  // equal parts first, and each triangle with edge samples or boundary points becomes the constrained
+  // Delaunay triangulation of its sampled sides and points (boundary triangles at the point
+  // spacing, fewer recovery splits). Unset: only the boundary points are inserted.
+  std::optional<double> boundary_edge_spacing;
   std::size_t max_rounds = 64;             // recovery rounds before giving up
   double min_edge_length = 0;              // edges shorter than this are not split (near-degenerate cascades)
   std::size_t max_steiner_points = 2'000'000;  // midpoints inserted at most, over all rounds
+  // Recovery by removal: a missing triangle whose circumradius is at most this has the free points
+  // (those in no boundary triangle) strictly inside its diametral sphere (centre in its plane)
+  // removed instead of an edge split; the sphere is then empty, so the triangle becomes a face
+  // unless boundary points encroach it (then it is split as above). Unset: splits only.
+  std::optional<double> max_removal_radius;
 };
 
 struct BoundedTetrahedralization {
   std::vector<Vec3> points;  // the input points (same indices), then the midpoints inserted
   std::vector<std::array<std::uint32_t, 3>> boundary;  // the refined boundary, outward
   std::vector<std::array<std::uint32_t, 4>> tets;      // the inside tetrahedra
-  std::size_t split_edges = 0;       // midpoints added by max_boundary_edge
+  std::size_t split_edges = 0;       // points added by boundary_edge_spacing and max_boundary_edge
   std::size_t flips = 0;             // coplanar boundary edges flipped to match the triangulation
   std::size_t steiner_points = 0;    // midpoints inserted
+  std::size_t removed_points = 0;    // free points removed by the recovery (max_removal_radius)
+  std::vector<char> removed;         // per point of `points`: 1 if removed (in no tetrahedron)
   std::size_t rounds = 0;            // recovery rounds run
   std::size_t missing_triangles = 0;  // boundary triangles still not faces at the end (0 = conforming)
   std::size_t inconsistent_faces = 0;  // flood-fill conflicts (0 when conforming)
