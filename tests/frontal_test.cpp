@@ -11,7 +11,9 @@
 #include "core/param/harmonic_map.h"
 #include "core/pipeline/remesh.h"
 #include "core/quad/blossom_quad.h"
+#include "core/geometry/triangle_bvh.h"
 #include "core/quad/frontal_placement.h"
+#include "core/quad/isotropic_remesh.h"
 #include "core/quad/quadrangulate_submesh.h"
 #include "tests/test_util.h"
 
@@ -282,6 +284,29 @@ TEST(FrontalPlacement, PipelineKeepsCurveCountsOnFandisk) {
   const RemeshResult b = remesh(input, options);
   EXPECT_EQ(a.mesh.face_vertices, b.mesh.face_vertices);
   EXPECT_EQ(a.mesh.points, b.mesh.points);
+}
+
+// Regression (issue 7, tri % on cheese): the deviation-driven insertion of the isotropic placement
+// split faces and edges and left their fans obtuse, and Blossom-Quad cannot pair two triangles
+// whose corners at the shared edge add up to more than 180 degrees. The split fans are now relaxed
+// on the surface between rounds: on a sphere cap with a tight deviation bound, the vertices stay
+// on the sphere, the bound holds, and the recombination leaves few triangles.
+TEST(IsotropicPlacement, DeviationRefinementKeepsTheCoarseMeshRecombinable) {
+  IndexedMesh cap = sphere_cap();
+  const std::size_t n = disc_boundary_loop(cap).size();
+  const std::size_t stride = n % 4 == 0 ? 4 : 2;
+  ASSERT_EQ(n % stride, 0u) << n;
+  const SubmeshTask task = task_from_disc(cap, stride);
+  const TriangleBVH surface(task.surface);
+  FixedBoundaryRemeshOptions options;
+  options.target_edge_length = 2 * task.edge_length;
+  options.max_deviation = 0.01 * options.target_edge_length;  // tight: the refinement must insert
+  const FixedBoundaryRemeshResult r = remesh_with_fixed_boundary(task, surface, options);
+  EXPECT_GT(r.inserted_for_deviation, 0u);
+  for (auto v : r.mesh.vertices()) EXPECT_NEAR(to_eigen(r.mesh.point(v)).norm(), 1.0, 0.01);
+  const BlossomQuadResult quads = blossom_quad(r.mesh);
+  const std::size_t parity = r.mesh.n_faces() % 2;
+  EXPECT_LE(quads.triangles, parity + r.mesh.n_faces() / 20) << quads.triangles << " of " << r.mesh.n_faces();
 }
 
 }  // namespace

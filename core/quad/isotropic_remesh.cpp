@@ -543,9 +543,13 @@ class Remesher {
         ++this_round;
       }
       inserted += this_round;
-      // Repair the shape of the split fans without moving the new vertices off their spots.
+      // Repair the shape of the split fans: flips, then a tangential relaxation projected onto
+      // the surface (a split leaves obtuse triangles, whose pairs are reflex quads that
+      // Blossom-Quad cannot use); the next round's check catches any probe the moves uncovered.
       flip_edges();
       if (this_round == 0) break;
+      improve_angles();
+      smooth(0.5);
     }
     return inserted;
   }

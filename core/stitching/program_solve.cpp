@@ -196,8 +196,9 @@ std::int64_t best_alone(const Reduced& r, std::size_t j) {
   return parabola(r, j, static_cast<double>(lo)) < parabola(r, j, static_cast<double>(hi)) ? lo : hi;
 }
 
-// The parity structure of a component, when it has one: every equality row is sum a_X x_X = 2 k
-// with k an auxiliary variable (no objective, in no other row, lower bound as given).
+// The parity structure of a component, when it has one: every equality row is sum a_X x_X = 2 k + b
+// with k an auxiliary variable (no objective, in no other row, lower bound as given) and b a
+// constant (fixed counts substituted into the row).
 struct ParityRows {
   std::vector<std::size_t> rows;      // component rows that are parity rows
   std::vector<int> aux;               // per parity row, its k
@@ -213,7 +214,6 @@ std::optional<ParityRows> parity_structure(const Reduced& r, const std::vector<s
       out.bound_rows.push_back(i);
       continue;
     }
-    if (row.rhs != 0) return std::nullopt;
     int aux = -1;
     for (const auto& [v, c] : row.terms) {
       const auto k = static_cast<std::size_t>(v);
@@ -352,7 +352,7 @@ TJoin solve_t_join(const Reduced& r, const ParityRows& pr, const std::vector<std
   std::map<int, std::vector<std::size_t>> odd_rows;  // per variable, the parity rows it flips
   std::vector<int> parity(nodes, 0);
   for (std::size_t i = 0; i < m; ++i) {
-    Int s = 0;
+    Int s = -static_cast<Int>(r.rows[pr.rows[i]].rhs);
     for (const auto& [v, c] : r.rows[pr.rows[i]].terms) {
       if (v == pr.aux[i]) continue;
       s += static_cast<Int>(c) * x[static_cast<std::size_t>(v)];

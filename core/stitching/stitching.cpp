@@ -187,72 +187,102 @@ StitchingResult solve_stitching(const StitchingInput& input, const StitchingOpti
       if (static_cast<std::size_t>(t.first) < nc) t.second *= scale;
     return r;
   };
-  IntegerProgram p;
-  p.lower.resize(nc + n_strips, 1);
-  p.target.resize(nc);
-  p.weight.resize(nc);
-  for (std::size_t c = 0; c < nc; ++c) {
-    p.lower[c] = lower[c] / scale;
-    p.target[c] = (result.continuous[c] + kTieBreak) / static_cast<double>(scale);
-    p.weight[c] = weight[c] * static_cast<double>(scale * scale);
-  }
-  for (const auto& r : hard) p.rows.push_back(scaled(r));
-  for (std::size_t s = 0; s < subs.size(); ++s) {
-    if (matched[s]) continue;
-    Row parity;
-    for (const auto& loop : subs[s].loops) {
-      Row at_least{{}, 2 * static_cast<std::int64_t>(options.min_loop_segments), false};
-      for (auto c : loop.curves) {
-        at_least.terms.push_back({static_cast<int>(c), 1});
-        parity.terms.push_back({static_cast<int>(c), 1});
-      }
-      if (!at_least.terms.empty()) p.rows.push_back(scaled(std::move(at_least)));
-    }
-    if (!even && !parity.terms.empty()) {
-      const int m_var = static_cast<int>(p.lower.size());
-      p.lower.push_back(1);
-      parity.terms.push_back({m_var, -2});
-      p.rows.push_back(std::move(parity));
-      p.parity_rows = true;
-    }
-  }
-
-  // Fixed counts: x[C] = kappa / scale substituted into every row; the variable keeps only its own
-  // objective, centred on the fixed value with the fixed value as its bound, so it stays there.
-  if (!input.fixed_kappa.empty()) {
+  // Curves named by a template or repeated-pair row. A loop with one of them gets no mod-4 row: it
+  // would join the parity rows to those rows, a part that only Cbc solves, and slowly.
+  std::vector<bool> tied(nc, false);
+  for (const auto& r : hard)
+    for (const auto& t : r.terms)
+      if (static_cast<std::size_t>(t.first) < nc) tied[static_cast<std::size_t>(t.first)] = true;
+  // Built twice at most: with the mod-4 loop rows, then (when they leave it infeasible) without.
+  auto build_program = [&](bool mod4, std::size_t& mod4_loops) {
+    mod4_loops = 0;
+    IntegerProgram p;
+    p.lower.resize(nc + n_strips, 1);
+    p.target.resize(nc);
+    p.weight.resize(nc);
     for (std::size_t c = 0; c < nc; ++c) {
-      if (!input.fixed_kappa[c]) continue;
-      const std::int64_t k = *input.fixed_kappa[c];
-      if (k % scale != 0 || k < lower[c])
-        throw Error(ErrorKind::kSolver, "stitching: fixed count " + std::to_string(k) + " of curve " +
-                                            std::to_string(c) + " is odd or below its minimum " +
-                                            std::to_string(lower[c]));
-      const std::int64_t x = k / scale;
-      for (auto& row : p.rows) {
-        for (const auto& t : row.terms)
-          if (t.first == static_cast<int>(c)) row.rhs -= t.second * x;
-        row.terms.erase(std::remove_if(row.terms.begin(), row.terms.end(),
-                                       [&](const std::pair<int, std::int64_t>& t) { return t.first == static_cast<int>(c); }),
-                        row.terms.end());
+      p.lower[c] = lower[c] / scale;
+      p.target[c] = (result.continuous[c] + kTieBreak) / static_cast<double>(scale);
+      p.weight[c] = weight[c] * static_cast<double>(scale * scale);
+    }
+    for (const auto& r : hard) p.rows.push_back(scaled(r));
+    for (std::size_t s = 0; s < subs.size(); ++s) {
+      if (matched[s]) continue;
+      Row parity;
+      for (const auto& loop : subs[s].loops) {
+        Row at_least{{}, 2 * static_cast<std::int64_t>(options.min_loop_segments), false};
+        for (auto c : loop.curves) {
+          at_least.terms.push_back({static_cast<int>(c), 1});
+          parity.terms.push_back({static_cast<int>(c), 1});
+        }
+        if (!at_least.terms.empty()) p.rows.push_back(scaled(std::move(at_least)));
+        // sum kappa = 0 mod 4 is sum n = 2 k in the halved variables (a row of n, not scaled).
+        const bool free_loop = std::none_of(loop.curves.begin(), loop.curves.end(), [&](std::uint32_t c) { return tied[c]; });
+        if (mod4 && even && subs[s].loop_parity == LoopParity::kMultipleOfFour && !loop.curves.empty() && free_loop) {
+          Row four;
+          for (auto c : loop.curves) four.terms.push_back({static_cast<int>(c), 1});
+          four.terms.push_back({static_cast<int>(p.lower.size()), -2});
+          p.lower.push_back(0);
+          p.rows.push_back(std::move(four));
+          p.parity_rows = true;
+          ++mod4_loops;
+        }
       }
-      p.lower[c] = x;
-      p.target[c] = static_cast<double>(x);
+      if (!even && !parity.terms.empty()) {
+        const int m_var = static_cast<int>(p.lower.size());
+        p.lower.push_back(1);
+        parity.terms.push_back({m_var, -2});
+        p.rows.push_back(std::move(parity));
+        p.parity_rows = true;
+      }
     }
-    // A row left without variables is either met or a contradiction of the fixes.
-    for (std::size_t i = 0; i < p.rows.size(); ++i) {
-      const auto& row = p.rows[i];
-      if (!row.terms.empty()) continue;
-      if (row.equality ? row.rhs != 0 : row.rhs > 0)
-        throw Error(ErrorKind::kSolver, "stitching: the fixed counts violate a row of the program");
-    }
-    p.rows.erase(std::remove_if(p.rows.begin(), p.rows.end(), [](const Row& r) { return r.terms.empty(); }),
-                 p.rows.end());
-  }
 
+    // Fixed counts: x[C] = kappa / scale substituted into every row; the variable keeps only its own
+    // objective, centred on the fixed value with the fixed value as its bound, so it stays there.
+    if (!input.fixed_kappa.empty()) {
+      for (std::size_t c = 0; c < nc; ++c) {
+        if (!input.fixed_kappa[c]) continue;
+        const std::int64_t k = *input.fixed_kappa[c];
+        if (k % scale != 0 || k < lower[c])
+          throw Error(ErrorKind::kSolver, "stitching: fixed count " + std::to_string(k) + " of curve " +
+                                              std::to_string(c) + " is odd or below its minimum " +
+                                              std::to_string(lower[c]));
+        const std::int64_t x = k / scale;
+        for (auto& row : p.rows) {
+          for (const auto& t : row.terms)
+            if (t.first == static_cast<int>(c)) row.rhs -= t.second * x;
+          row.terms.erase(std::remove_if(row.terms.begin(), row.terms.end(),
+                                         [&](const std::pair<int, std::int64_t>& t) { return t.first == static_cast<int>(c); }),
+                          row.terms.end());
+        }
+        p.lower[c] = x;
+        p.target[c] = static_cast<double>(x);
+      }
+      // A row left without variables is either met or a contradiction of the fixes.
+      for (std::size_t i = 0; i < p.rows.size(); ++i) {
+        const auto& row = p.rows[i];
+        if (!row.terms.empty()) continue;
+        if (row.equality ? row.rhs != 0 : row.rhs > 0)
+          throw Error(ErrorKind::kSolver, "stitching: the fixed counts violate a row of the program");
+      }
+      p.rows.erase(std::remove_if(p.rows.begin(), p.rows.end(), [](const Row& r) { return r.terms.empty(); }),
+                   p.rows.end());
+    }
+    return p;
+  };
+
+  std::size_t mod4_loops = 0;
+  IntegerProgram p = build_program(true, mod4_loops);
   stitching_detail::SolveProgramOptions solve_options;
   solve_options.presolve = options.presolve;
   solve_options.time_limit_s = options.time_limit_s;
   ProgramSolution sol = stitching_detail::solve_program(p, solve_options);
+  if (!sol.feasible && mod4_loops > 0) {  // proven infeasible (or no point in time): the even rows alone
+    result.mod4_dropped = true;
+    p = build_program(false, mod4_loops);
+    sol = stitching_detail::solve_program(p, solve_options);
+  }
+  result.mod4_loops = mod4_loops;
   result.components = sol.components;
   result.components_by_rounding = sol.by_rounding;
   result.components_by_t_join = sol.by_t_join;

@@ -52,8 +52,21 @@ struct MatchedCurve {
   std::vector<StripUse> strips;
 };
 
+// What an unmatched submesh asks of each of its loops, beyond an even count.
+enum class LoopParity {
+  kEven,            // sum over the loop of kappa even (every curve even already gives it)
+  kMultipleOfFour,  // sum of kappa = 0 mod 4: the Blossom-Quad path, whose coarse mesh has kappa/2
+                    // edges per curve, so that an odd sum(kappa)/2 (odd triangle count) cannot occur
+};
+
 struct StitchingSubmesh {
   SubmeshClass kind = SubmeshClass::kUnmatched;
+  // Unmatched only, with ParityMode::kEveryCurveEven (ignored otherwise): kMultipleOfFour adds the
+  // row sum_{C in loop} n[C] = 2 k per loop, except on loops with a curve that a template or
+  // repeated-pair row names (those would join Cbc parts; such loops stay only even). When the rows
+  // leave the program infeasible (fixed counts), the solve is repeated without them and
+  // StitchingResult says so.
+  LoopParity loop_parity = LoopParity::kEven;
   std::vector<StitchingLoop> loops;  // its boundary loops
   std::size_t n_strips = 0;          // matched: quad strips of the template
   std::vector<MatchedCurve> matched_curves;  // matched: one entry per boundary curve
@@ -129,6 +142,8 @@ struct StitchingResult {
   std::size_t components_by_rounding = 0;  // met every row at the per-curve optimum
   std::size_t components_by_t_join = 0;    // parity parts solved as a minimum-cost T-join
   std::size_t components_by_cbc = 0;       // given to Cbc
+  std::size_t mod4_loops = 0;              // loops that asked sum kappa = 0 mod 4 (LoopParity)
+  bool mod4_dropped = false;               // those rows were infeasible: solved without them
 };
 
 // \throw Error(kInvalidInput) when sizes disagree, an id is unknown, or targets are not finite;
