@@ -1,12 +1,14 @@
 // build/bin/dcquad-incremental-bench [--threads T] [--target-quads N] [MESH...] — issue 13:
-// incremental re-meshing after a local edit ([--edit largest|median] [--out DIR]
+// incremental re-meshing after a local edit ([--edit largest|median] [--out DIR] [--no-patches]
 // [--max-submesh-quads Q]: smaller submeshes, so that an edit re-meshes a smaller part). Per CAD mesh (default: the CAD meshes of
 // ../shared/data/meshes): a first full run fills a fresh result cache; the edit pushes a smooth
 // bump (radius 3h, height 0.3h) into the middle of the largest (or median-sized) submesh and splits one triangle
 // there (new geometry and connectivity); then the edited part is remeshed in full (no reuse) and
 // incrementally (--reuse of the first run's report). Prints both times, the speed-up, the
 // fraction of submeshes reused and the incremental run's stage times; checks both outputs are
-// closed all-quad meshes. Times are wall-clock medians of --repeats runs.
+// closed all-quad meshes. Times are wall-clock medians of --repeats runs. A changed submesh that
+// continues a previous one re-meshes only the patch around the edit ("patched",
+// core/pipeline/patch_remesh.h); the per-submesh reasons of the patched and wholly re-meshed ones follow.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -96,6 +98,7 @@ int main(int argc, char** argv) {
   std::optional<double> max_submesh_quads;  // RemeshOptions::max_submesh_quads (a finer split: smaller submeshes)
   std::vector<std::string> meshes;
   std::optional<std::string> out_dir;
+  bool patches = true;  // --no-patches: RemeshOptions::reuse_patches off (changed submeshes re-meshed whole)
   bool edit_median = false;  // --edit median: bump the median-sized submesh instead of the largest  // writes NAME-edited.obj, NAME-full.obj, NAME-incremental.obj
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
@@ -104,6 +107,8 @@ int main(int argc, char** argv) {
       repeats = std::max(1, std::stoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--edit") && i + 1 < argc)
       edit_median = std::string(argv[++i]) == "median";
+    else if (!std::strcmp(argv[i], "--no-patches"))
+      patches = false;
     else if (!std::strcmp(argv[i], "--out") && i + 1 < argc)
       out_dir = argv[++i];
     else if (!std::strcmp(argv[i], "--target-quads") && i + 1 < argc)
@@ -118,8 +123,8 @@ int main(int argc, char** argv) {
       meshes.push_back(std::string(DCQUAD_MESH_DIR) + "/" + name);
   std::printf("threads %u, median of %d runs, edit in the %s submesh; full = the edited part remeshed without reuse\n",
               threads, repeats, edit_median ? "median-sized" : "largest");
-  std::printf("%-22s %5s %9s %9s %7s %8s %7s   incremental stages (ms): segment+fields stitch quad merge smooth quality\n",
-              "mesh", "subs", "full ms", "incr ms", "speedup", "reused", "valid");
+  std::printf("%-22s %5s %9s %9s %7s %8s %7s %7s   incremental stages (ms): segment+fields stitch patch quad merge smooth quality\n",
+              "mesh", "subs", "full ms", "incr ms", "speedup", "reused", "patched", "valid");
   int status = 0;
   for (const auto& path : meshes) {
     if (!std::filesystem::exists(path)) {
@@ -176,6 +181,7 @@ int main(int argc, char** argv) {
       full_options.cache.reset();  // a plain full run
       RemeshOptions incremental_options = options;
       incremental_options.reuse = previous;
+      incremental_options.reuse_patches = patches;
       for (int r = 0; r < repeats; ++r) {
         auto t0 = Clock::now();
         full = remesh(edited, full_options);
@@ -196,23 +202,29 @@ int main(int argc, char** argv) {
       const bool ok = valid(full) && valid(incremental);
       if (!ok) status = 1;
       const auto& t = rep.timings_ms;
-      std::printf("%-22s %5zu %9.0f %9.0f %6.1fx %3zu/%-3zu %7s   %.0f %.0f %.0f %.0f %.0f %.0f\n",
+      std::printf("%-22s %5zu %9.0f %9.0f %6.1fx %3zu/%-3zu %7zu %7s   %.0f %.0f %.0f %.0f %.0f %.0f %.0f\n",
                   std::filesystem::path(path).filename().c_str(), rep.submeshes.size(), f, i, f / i, rep.reuse.reused,
-                  rep.submeshes.size(), ok ? "yes" : "NO", t.segment + t.fields, t.stitch, t.quadrangulate, t.merge,
-                  t.smooth, t.quality);
+                  rep.submeshes.size(), rep.reuse.patched, ok ? "yes" : "NO", t.segment + t.fields, t.stitch, t.patch,
+                  t.quadrangulate, t.merge, t.smooth, t.quality);
       std::printf("%-22s full hausdorff %.5f, incremental (remeshed part + previous) %.5f; min SJ %.3f vs %.3f\n", "",
                   full.report.quality->hausdorff.value_or(-1), rep.quality->hausdorff.value_or(-1),
                   full.report.quality->scaled_jacobian.min, rep.quality->scaled_jacobian.min);
-      std::size_t remeshed_faces = 0, faces = 0;
+      std::size_t remeshed_faces = 0, patched_faces = 0, faces = 0;
       for (const auto& sr : rep.submeshes) {
         faces += sr.faces;
-        if (!sr.reused) remeshed_faces += sr.faces;
+        const bool patched = sr.reuse_reason.rfind("patch re-meshed", 0) == 0;
+        if (!sr.reused && !patched) remeshed_faces += sr.faces;
+        if (patched) patched_faces += sr.faces;
       }
       std::printf(
-          "%-22s re-meshed %.1f%% of the input faces; segmentation %s (%zu of %zu previous submeshes untouched, "
-          "%zu faces changed)\n",
-          "", 100.0 * static_cast<double>(remeshed_faces) / static_cast<double>(faces), rep.reuse.segmentation.c_str(),
+          "%-22s re-meshed whole %.1f%% of the input faces, patched submeshes %.1f%%; segmentation %s (%zu of %zu "
+          "previous submeshes untouched, %zu faces changed)\n",
+          "", 100.0 * static_cast<double>(remeshed_faces) / static_cast<double>(faces),
+          100.0 * static_cast<double>(patched_faces) / static_cast<double>(faces), rep.reuse.segmentation.c_str(),
           rep.reuse.kept_submeshes, first.report.submeshes.size(), rep.reuse.changed_faces);
+      for (const auto& sr : rep.submeshes)
+        if (sr.reuse_reason.rfind("patch re-meshed", 0) == 0 || sr.reuse_reason.rfind("re-meshed whole", 0) == 0)
+          std::printf("%-22s submesh %d (%zu faces): %s\n", "", sr.id, sr.faces, sr.reuse_reason.c_str());
       const auto& ft = full.report.timings_ms;
       std::printf(
           "%-22s full run stages (ms): segment %.0f fields %.0f stitch %.0f quad %.0f merge %.0f smooth %.0f "

@@ -27,6 +27,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dcquad", default=os.path.join(ROOT, "build", "bin", "dcquad"))
     ap.add_argument("--out", default=None, help="directory for outputs and reports (default: a temporary one)")
+    ap.add_argument("--reuse-reports", action="store_true",
+                    help="read the reports already in --out instead of running dcquad (re-print a table)")
     ap.add_argument("meshes", nargs="*", default=CAD)
     args = ap.parse_args()
     out = args.out or tempfile.mkdtemp(prefix="dcquad-templates-")
@@ -39,9 +41,10 @@ def main():
         reports = {}
         for mode in ("on", "off"):
             rep = os.path.join(out, f"{base}_{mode}.json")
-            subprocess.run([args.dcquad, "remesh", os.path.join(mesh_dir(), m), os.path.join(out, f"{base}_{mode}.obj"),
-                            "--templates", mode, "--threads", "2", "--no-cache", "--report", rep, "--quiet"],
-                           check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            if not args.reuse_reports:
+                subprocess.run([args.dcquad, "remesh", os.path.join(mesh_dir(), m), os.path.join(out, f"{base}_{mode}.obj"),
+                                "--templates", mode, "--threads", "2", "--no-cache", "--report", rep, "--quiet"],
+                               check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
             try:
                 with open(rep) as f:
                     reports[mode] = json.load(f)
@@ -59,7 +62,7 @@ def main():
         both = lambda key, fmt: " / ".join(fmt.format(q[k][key]) for k in ("on", "off"))
         sj = " / ".join("{:.2f}".format(q[k]["scaled_jacobian"]["min"]) for k in ("on", "off"))
         print(f"| {base} | {templated} / {matched} / {len(subs)} | {transferred} / {instances} | "
-              f"{both('angle_rsd', '{:.3f}')} | {sj} | {both('singularities', '{}')} | {both('quads', '{}')} | "
+              f"{both('angle_rsd', '{:.4f}')} | {sj} | {both('singularities', '{}')} | {both('quads', '{}')} | "
               f"{both('hausdorff', '{:.4f}')} |")
     return 0
 

@@ -231,4 +231,99 @@ std::optional<RectangleRows> rectangle_rows(const SubmeshShape& shape, const std
   return rows;
 }
 
+std::optional<RectangleRows> cylinder_rows(const SubmeshShape& shape, const std::vector<double>& curve_targets,
+                                           double max_loop_ratio) {
+  if (shape.kind != TemplateKind::kCylinder || shape.sides.size() != 2) return std::nullopt;
+  std::vector<std::uint32_t> seen;
+  std::array<double, 2> total{0, 0};
+  for (std::size_t l = 0; l < 2; ++l) {
+    if (shape.sides[l].empty()) return std::nullopt;
+    for (const auto& use : shape.sides[l]) {
+      if (use.curve >= curve_targets.size() || !(curve_targets[use.curve] > 0) ||
+          !std::isfinite(curve_targets[use.curve]))
+        return std::nullopt;
+      seen.push_back(use.curve);
+      total[l] += curve_targets[use.curve];
+    }
+  }
+  std::sort(seen.begin(), seen.end());
+  if (std::adjacent_find(seen.begin(), seen.end()) != seen.end()) return std::nullopt;
+  if (!(max_loop_ratio >= 1) || std::max(total[0], total[1]) > max_loop_ratio * std::min(total[0], total[1]))
+    return std::nullopt;
+  // Loop 1 backwards, so that both loops run the same way around the ring.
+  const std::array<std::vector<CurveUse>, 2> loop{
+      shape.sides[0], std::vector<CurveUse>(shape.sides[1].rbegin(), shape.sides[1].rend())};
+  struct Line {
+    double at;           // relative position around the ring, [0, 1)
+    std::size_t loop;    // 0 or 1
+    std::size_t before;  // the line starts curve `before` of its loop (in `loop` order)
+  };
+  std::vector<Line> lines;
+  for (std::size_t l = 0; l < 2; ++l) {
+    if (loop[l].size() < 2) continue;  // one closed curve: no junction
+    double acc = 0;
+    for (std::size_t j = 0; j < loop[l].size(); ++j) {
+      lines.push_back({acc / total[l], l, j});
+      acc += curve_targets[loop[l][j].curve];
+    }
+  }
+  std::sort(lines.begin(), lines.end(), [](const Line& x, const Line& y) {
+    return x.at != y.at ? x.at < y.at : x.loop != y.loop ? x.loop < y.loop : x.before < y.before;
+  });
+  RectangleRows rows;
+  rows.n_strips = std::max<std::size_t>(1, lines.size());
+  std::array<std::vector<MatchedCurve>, 2> by_use;
+  for (std::size_t l = 0; l < 2; ++l) {
+    if (loop[l].size() < 2) {  // the closed curve spans every strip once
+      MatchedCurve mc;
+      mc.curve = loop[l][0].curve;
+      for (std::size_t k = 0; k < rows.n_strips; ++k) mc.strips.push_back({static_cast<std::uint32_t>(k), 1});
+      by_use[l].push_back(std::move(mc));
+      continue;
+    }
+    std::vector<std::size_t> line_of(loop[l].size(), 0);  // the line where curve j starts
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      if (lines[i].loop == l) line_of[lines[i].before] = i;
+    for (std::size_t j = 0; j < loop[l].size(); ++j) {
+      MatchedCurve mc;
+      mc.curve = loop[l][j].curve;
+      const std::size_t end = line_of[(j + 1) % loop[l].size()];
+      for (std::size_t k = line_of[j]; k != end; k = (k + 1) % rows.n_strips)
+        mc.strips.push_back({static_cast<std::uint32_t>(k), 1});
+      by_use[l].push_back(std::move(mc));
+    }
+  }
+  std::reverse(by_use[1].begin(), by_use[1].end());  // back to the loop's own order
+  for (auto& side : by_use)
+    for (auto& mc : side) rows.curves.push_back(std::move(mc));
+  return rows;
+}
+
+std::optional<SegmentationResult> keep_only_cylinders(const TriMesh& mesh, const std::vector<int>& with_cylinders,
+                                                      const std::vector<int>& discs,
+                                                      const PartitionOptions& partition_options,
+                                                      const ClassifyOptions& classify_options,
+                                                      const FeatureSegmentationOptions& caps) {
+  const Partition partition = build_partition(mesh, with_cylinders, partition_options);
+  const ClassificationResult classes = classify_submeshes(mesh, partition, classify_options);
+  bool other_annulus = false;
+  for (std::size_t s = 0; s < partition.submeshes.size(); ++s)
+    other_annulus = other_annulus || (partition.submeshes[s].loops.size() != 1 &&
+                                      classes.submeshes[s].kind != TemplateKind::kCylinder);
+  if (!other_annulus) return std::nullopt;
+  int next = 0;
+  for (int l : discs) next = std::max(next, l + 1);
+  std::vector<int> cylinder_label(partition.submeshes.size(), -1);
+  for (std::size_t s = 0; s < partition.submeshes.size(); ++s)
+    if (classes.submeshes[s].kind == TemplateKind::kCylinder) cylinder_label[s] = next++;
+  std::vector<int> combined(discs);
+  for (std::size_t f = 0; f < combined.size(); ++f) {
+    const int c = cylinder_label[static_cast<std::size_t>(with_cylinders[f])];
+    if (c >= 0) combined[f] = c;
+  }
+  FeatureSegmentationOptions split = caps;
+  split.keep_cylinders = true;
+  return split_into_bounded_discs(mesh, std::move(combined), split);
+}
+
 }  // namespace dcquad

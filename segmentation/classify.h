@@ -24,6 +24,7 @@
 #include "core/mesh/mesh_types.h"
 #include "core/mesh/partition.h"
 #include "core/stitching/stitching.h"
+#include "segmentation/feature_segmentation.h"
 
 namespace dcquad {
 
@@ -86,5 +87,34 @@ struct RectangleRowsOptions {
 // a target is not positive and finite, or opposite sides exceed max_side_ratio. Never throws.
 std::optional<RectangleRows> rectangle_rows(const SubmeshShape& shape, const std::vector<double>& curve_targets,
                                             const RectangleRowsOptions& options = {});
+
+// The stitching rows of an open cylinder (the ring template of template_quad.h): its two loops get
+// equal output edge counts. Every junction of two curves of a loop is a strip line, placed by the
+// relative continuous counts (curve_targets) from the loop's start, loop 1 walked backwards so that
+// both run the same way around; the lines of both loops are sorted around the ring, strip k lies
+// between line k and line k + 1 (cyclically), and each curve is the sum of the strips it spans
+// (multiplicity 1, sigma >= 1), so each loop's sum is the sum of all strips. Two loops that are
+// single closed curves give one strip (kappa equal on both).
+// \pre shape.kind == kCylinder from classify_submeshes, curve_targets indexed by curve id.
+// std::nullopt when the shape is not a two-loop cylinder, a curve is used twice, a target is not
+// positive and finite, or the loops' continuous counts differ by more than max_loop_ratio (>= 1).
+// Never throws.
+std::optional<RectangleRows> cylinder_rows(const SubmeshShape& shape, const std::vector<double>& curve_targets,
+                                           double max_loop_ratio = 1.15);
+
+// Only the open cylinders kept whole. `with_cylinders` is a labelling made with keep_cylinders
+// (every annulus within the caps whole), `discs` the same segmentation without it (every submesh a
+// disc). The annuli of `with_cylinders` that classify as kCylinder (build_partition with
+// partition_options, then classify_submeshes) keep their faces together; every other face takes its
+// label in `discs`; the result is split again by split_into_bounded_discs (caps, keep_cylinders on),
+// so an annulus with corners (a cheese hole, a ring of faces) is bisected as without
+// keep_cylinders. std::nullopt when every annulus is a cylinder (with_cylinders as it is).
+// \pre both labellings of this mesh, labels in [0, n) with every label used.
+// \throw what build_partition and split_into_bounded_discs throw.
+std::optional<SegmentationResult> keep_only_cylinders(const TriMesh& mesh, const std::vector<int>& with_cylinders,
+                                                      const std::vector<int>& discs,
+                                                      const PartitionOptions& partition_options,
+                                                      const ClassifyOptions& classify_options,
+                                                      const FeatureSegmentationOptions& caps);
 
 }  // namespace dcquad

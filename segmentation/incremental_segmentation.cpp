@@ -80,6 +80,19 @@ FacePartitionRecord make_partition_record(const std::vector<std::uint64_t>& keys
   return record;
 }
 
+std::vector<std::int32_t> previous_face_labels(const std::vector<std::uint64_t>& keys,
+                                               const FacePartitionRecord& previous) {
+  if (previous.keys.size() != previous.labels.size())
+    throw Error(ErrorKind::kInvalidInput, "incremental segmentation: the record needs one label per key");
+  std::vector<std::int32_t> label(keys.size(), -1);
+  for (std::size_t f = 0; f < keys.size(); ++f) {
+    const auto it = std::lower_bound(previous.keys.begin(), previous.keys.end(), keys[f]);
+    if (it != previous.keys.end() && *it == keys[f])
+      label[f] = previous.labels[static_cast<std::size_t>(it - previous.keys.begin())];
+  }
+  return label;
+}
+
 IncrementalSegmentationResult segment_incrementally(const TriMesh& mesh, const std::vector<std::uint64_t>& keys,
                                                     const FacePartitionRecord& previous,
                                                     const FeatureSegmentationOptions& options,

@@ -56,6 +56,13 @@ struct FacePartitionRecord {
 FacePartitionRecord make_partition_record(const std::vector<std::uint64_t>& keys, const std::vector<int>& labels,
                                           std::string options_digest);
 
+// #F: the submesh each face had in `previous` (the label of its key), or -1 for a face whose key
+// is not in the record (new or moved). What remesh() uses to tell which previous submesh a new
+// one continues and which of its faces changed (core/pipeline/patch_remesh.h).
+// \throw Error(kInvalidInput) if the record's sizes differ.
+std::vector<std::int32_t> previous_face_labels(const std::vector<std::uint64_t>& keys,
+                                               const FacePartitionRecord& previous);
+
 struct IncrementalSegmentationResult {
   SegmentationResult segmentation;    // face_label, submesh_count, bisections (the other counts 0)
   std::size_t matched_faces = 0;      // faces found in the record

@@ -2,6 +2,7 @@
 // stitching, and remesh() with a previous run: same input twice, one feature edited, an option changed.
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -13,6 +14,8 @@
 
 #include "core/error.h"
 #include "core/mesh/io.h"
+#include "core/geometry/triangle_bvh.h"
+#include "core/pipeline/patch_remesh.h"
 #include "core/pipeline/remesh.h"
 #include "core/pipeline/result_cache.h"
 #include "core/pipeline/reuse.h"
@@ -465,6 +468,294 @@ TEST_F(Incremental, OneEditedFeatureReMeshesOnlyItAndItsNeighbours) {
   const RunOutput third = run(edited, options_, second.previous);
   EXPECT_EQ(third.result.report.reuse.remeshed, 0u);
   EXPECT_EQ(third.result.mesh.points, second.result.mesh.points);
+}
+
+// ---- re-meshing only the edited patch (issue 13, goal "re-mesh only what changed") -----------
+
+// A previous result: an n-by-n grid of unit quads; its border points are curve points (curve 0).
+CacheEntry grid_entry(int n) {
+  const IndexedMesh grid = testing::make_grid(n, n);
+  CacheEntry entry;
+  entry.points = grid.points;
+  for (const auto& p : grid.points) {
+    const bool border = p.x() == 0 || p.y() == 0 || p.x() == n || p.y() == n;
+    entry.refs.push_back(border ? CachedPointRef{0, static_cast<std::int32_t>(entry.refs.size())} : CachedPointRef{});
+  }
+  for (std::size_t f = 0; f < grid.num_faces(); ++f) {
+    const auto* v = grid.face_begin(f);
+    entry.quads.push_back({v[0], v[1], v[2], v[3]});
+  }
+  entry.curves.push_back({"grid", 4 * n, {}});
+  return entry;
+}
+
+// The same square as triangles of side 1/2, with a smooth bump of `radius` and `height` at `c`;
+// `changed` receives the faces with a moved vertex.
+IndexedMesh bumped_square(int n, const Vec3& c, double radius, double height, std::vector<std::uint32_t>& changed) {
+  IndexedMesh s = testing::make_grid(2 * n, 2 * n, true);
+  std::vector<bool> moved(s.num_vertices(), false);
+  for (std::size_t v = 0; v < s.num_vertices(); ++v) {
+    s.points[v] *= 0.5;
+    const double d = (s.points[v] - c).norm();
+    if (d >= radius) continue;
+    s.points[v].z() += height * 0.5 * (1 + std::cos(3.14159265358979 * d / radius));
+    moved[v] = true;
+  }
+  for (std::uint32_t f = 0; f < s.num_faces(); ++f) {
+    const auto* v = s.face_begin(f);
+    if (moved[v[0]] || moved[v[1]] || moved[v[2]]) changed.push_back(f);
+  }
+  return s;
+}
+
+using QuadCorners = std::array<double, 12>;
+QuadCorners corners_of(const std::vector<Vec3>& points, const std::array<std::uint32_t, 4>& q) {
+  QuadCorners c{};
+  for (int k = 0; k < 4; ++k)
+    for (int d = 0; d < 3; ++d) c[3 * k + d] = points[q[k]][d];
+  return c;
+}
+
+// Undirected open edges of a quad set, by their end positions.
+std::set<std::array<double, 6>> open_edges_by_position(const std::vector<Vec3>& points,
+                                                       const std::vector<std::array<std::uint32_t, 4>>& quads) {
+  std::map<std::array<double, 6>, int> uses;
+  for (const auto& q : quads)
+    for (int k = 0; k < 4; ++k) {
+      Vec3 a = points[q[k]], b = points[q[(k + 1) % 4]];
+      if (std::lexicographical_compare(b.data(), b.data() + 3, a.data(), a.data() + 3)) std::swap(a, b);
+      ++uses[{a.x(), a.y(), a.z(), b.x(), b.y(), b.z()}];
+    }
+  std::set<std::array<double, 6>> open;
+  for (const auto& [e, n] : uses)
+    if (n == 1) open.insert(e);
+  return open;
+}
+
+PatchRemeshOptions unit_patch_options() {
+  PatchRemeshOptions o;
+  o.edge_length = 1;
+  o.coarse_half_edge = std::sqrt(2 / std::sqrt(3.0));
+  o.max_deviation = 0.05;
+  return o;
+}
+
+// The invariants of a spliced result: all quads, every directed edge once, the previous open
+// edges (the submesh's boundary) and boundary points unchanged.
+void expect_valid_splice(const CacheEntry& previous, const PatchRemeshResult& r) {
+  ASSERT_EQ(r.refs.size(), r.points.size());
+  std::set<std::pair<std::uint32_t, std::uint32_t>> half;
+  for (const auto& q : r.quads)
+    for (int k = 0; k < 4; ++k) {
+      ASSERT_LT(q[k], r.points.size());
+      EXPECT_TRUE(half.insert({q[k], q[(k + 1) % 4]}).second) << "a directed edge used twice";
+    }
+  EXPECT_EQ(open_edges_by_position(r.points, r.quads), open_edges_by_position(previous.points, previous.quads));
+  std::set<std::array<double, 3>> boundary_before;
+  for (std::size_t v = 0; v < previous.points.size(); ++v)
+    if (previous.refs[v].curve >= 0) boundary_before.insert({previous.points[v].x(), previous.points[v].y(), previous.points[v].z()});
+  for (std::size_t v = 0; v < r.points.size(); ++v) {
+    if (r.refs[v].curve < 0) continue;
+    EXPECT_TRUE(boundary_before.count({r.points[v].x(), r.points[v].y(), r.points[v].z()})) << "boundary point moved";
+  }
+}
+
+TEST(PatchRemesh, ABumpInsideKeepsTheQuadsAwayFromItByteForByte) {
+  const int n = 24;
+  const CacheEntry previous = grid_entry(n);
+  const Vec3 centre(12, 12, 0);
+  std::vector<std::uint32_t> changed;
+  const IndexedMesh surface = bumped_square(n, centre, 3, 0.3, changed);
+  const PatchRemeshResult r = remesh_patch(previous, surface, changed, unit_patch_options());
+  expect_valid_splice(previous, r);
+  EXPECT_GT(r.removed_quads, 0u);
+  EXPECT_LT(2 * r.removed_quads, previous.quads.size());
+  EXPECT_EQ(r.loop_edges % 2, 0u);
+  EXPECT_FALSE(r.touches_boundary);
+  EXPECT_EQ(r.kept_quads + r.removed_quads, previous.quads.size());
+  // The kept quads are previous quads, byte for byte; every previous quad far from the bump is kept.
+  std::set<QuadCorners> before, kept;
+  for (const auto& q : previous.quads) before.insert(corners_of(previous.points, q));
+  for (std::size_t q = 0; q < r.kept_quads; ++q) {
+    kept.insert(corners_of(r.points, r.quads[q]));
+    EXPECT_TRUE(before.count(corners_of(r.points, r.quads[q]))) << "kept quad " << q << " changed";
+  }
+  for (const auto& q : previous.quads) {
+    bool far = true;
+    for (auto v : q) far = far && (previous.points[v] - centre).norm() > 9;
+    if (!far) continue;
+    EXPECT_TRUE(kept.count(corners_of(previous.points, q))) << "a quad far from the bump was replaced";
+  }
+  // The patch lies on the new (bumped) surface, and near the bump.
+  const TriangleBVH bvh(surface);
+  for (std::size_t q = r.kept_quads; q < r.quads.size(); ++q)
+    for (auto v : r.quads[q]) {
+      EXPECT_LT(std::sqrt(bvh.closest_point(r.points[v]).squared_distance), 1e-6) << "patch point off the surface";
+      EXPECT_LT((r.points[v] - centre).norm(), 10.0);
+    }
+  EXPECT_GT(r.min_scaled_jacobian, 0.05);
+}
+
+TEST(PatchRemesh, ABumpReachingTheBoundaryIsRefusedOrKeepsTheCurvePoints) {
+  const int n = 24;
+  const CacheEntry previous = grid_entry(n);
+  std::vector<std::uint32_t> changed;
+  const IndexedMesh surface = bumped_square(n, Vec3(3, 12, 0), 3, 0.3, changed);
+  PatchRemeshOptions off = unit_patch_options();
+  off.keep_off_boundary = true;
+  try {
+    remesh_patch(previous, surface, changed, off);
+    FAIL() << "a patch touching the boundary was accepted with keep_off_boundary";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kInternal);
+    EXPECT_NE(std::string(e.what()).find("boundary"), std::string::npos) << e.what();
+  }
+  // Allowed to reach the curves: their points stay where they were.
+  const PatchRemeshResult r = remesh_patch(previous, surface, changed, unit_patch_options());
+  EXPECT_TRUE(r.touches_boundary);
+  expect_valid_splice(previous, r);
+}
+
+TEST(PatchRemesh, NothingNearTheChangedFacesIsRefused) {
+  const CacheEntry previous = grid_entry(8);
+  std::vector<std::uint32_t> changed;
+  const IndexedMesh surface = bumped_square(8, Vec3(100, 100, 0), 1, 0.3, changed);  // moves nothing
+  EXPECT_THROW(remesh_patch(previous, surface, {0}, unit_patch_options()), Error);
+  EXPECT_THROW(remesh_patch(previous, surface, {}, unit_patch_options()), Error);
+}
+
+// A full run, then the largest submesh bumped in its middle (radius 3h, height 0.3h): only a patch
+// of it is re-meshed; the rest of it, and every other submesh, come back byte for byte.
+TEST_F(Incremental, ABumpInsideALargeSubmeshReMeshesOnlyAPatch) {
+  if (!testing::mesh_exists("fandisk.off")) GTEST_SKIP() << "fandisk.off is not in " << DCQUAD_MESH_DIR;
+  const IndexedMesh input = read_mesh(testing::mesh_path("fandisk.off"));
+  options_.target_quads = 4000;
+  const RunOutput first = run(input, options_, std::nullopt);
+  expect_valid(first.result);
+  const auto& subs0 = first.result.report.submeshes;
+  const int largest = static_cast<int>(std::max_element(subs0.begin(), subs0.end(), [](const auto& a, const auto& b) {
+                                          return a.quads < b.quads;
+                                        }) - subs0.begin());
+  Vec3 middle = Vec3::Zero();
+  std::size_t n = 0;
+  for (std::size_t f = 0; f < first.result.mesh.num_faces(); ++f)
+    if (first.result.face_submesh[f] == largest) {
+      middle += first.result.mesh.points[first.result.mesh.face_begin(f)[0]];
+      ++n;
+    }
+  middle /= static_cast<double>(n);
+  Vec3 centre = input.points.front();  // the input vertex nearest the middle
+  for (const auto& p : input.points)
+    if ((p - middle).squaredNorm() < (centre - middle).squaredNorm()) centre = p;
+  const double h = first.result.report.target_edge_length;
+  const IndexedMesh edited = bump(input, centre, 3 * h, 0.3 * h);
+  ASSERT_NE(edited.num_faces(), input.num_faces());
+
+  const RunOutput second = run(edited, options_, first.previous);
+  expect_valid(second.result);
+  const auto& rep = second.result.report;
+  ASSERT_EQ(rep.reuse.patched, 1u) << "the bumped submesh should be patched";
+  EXPECT_EQ(rep.reuse.reused + rep.reuse.patched + rep.reuse.remeshed, rep.submeshes.size());
+  EXPECT_EQ(rep.reuse.remeshed, 0u);
+  int patched = -1;
+  for (const auto& s : rep.submeshes)
+    if (s.reuse_reason.rfind("patch re-meshed: ", 0) == 0) patched = s.id;
+  ASSERT_GE(patched, 0);
+  EXPECT_FALSE(rep.submeshes[static_cast<std::size_t>(patched)].reused);
+  // Away from the bump its quads are the first run's, byte for byte; what is new lies near the
+  // bump and on the edited surface.
+  const auto before = quads_of(first.result, largest);
+  const auto after = quads_of(second.result, patched);
+  const std::set<std::array<double, 12>> before_set(before.begin(), before.end()), after_set(after.begin(), after.end());
+  auto far = [&](const std::array<double, 12>& q) {
+    for (int k = 0; k < 4; ++k)
+      if ((Vec3(q[3 * k], q[3 * k + 1], q[3 * k + 2]) - centre).norm() < 10 * h) return false;
+    return true;
+  };
+  std::size_t far_quads = 0, fresh = 0;
+  for (const auto& q : before)
+    if (far(q)) {
+      ++far_quads;
+      EXPECT_TRUE(after_set.count(q)) << "a quad far from the bump changed";
+    }
+  EXPECT_GT(far_quads, before.size() / 4);
+  const TriangleBVH surface(edited);
+  const double allowed = options_.max_deviation * testing::bbox_diagonal(input);
+  for (const auto& q : after) {
+    if (before_set.count(q)) continue;
+    ++fresh;
+    EXPECT_FALSE(far(q)) << "a new quad far from the bump";
+    Vec3 centroid = Vec3::Zero();
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 p(q[3 * k], q[3 * k + 1], q[3 * k + 2]);
+      centroid += 0.25 * p;
+      // Within the smoothing's bound: its untangling may leave the surface by up to half the
+      // allowed deviation (SmoothOptions::max_deviation in remesh()), as in a full run.
+      EXPECT_LT(std::sqrt(surface.closest_point(p).squared_distance), 0.5 * allowed) << "patch corner off the surface";
+    }
+    EXPECT_LT(std::sqrt(surface.closest_point(centroid).squared_distance), allowed) << "patch quad off the surface";
+  }
+  EXPECT_GT(fresh, 0u);
+  EXPECT_LT(2 * fresh, after.size());
+  // Every other submesh: reused, byte for byte.
+  std::map<std::string, int> first_by_hash;
+  for (const auto& s : subs0) first_by_hash[s.hash] = s.id;
+  for (const auto& s : rep.submeshes) {
+    if (!s.reused) continue;
+    EXPECT_EQ(quads_of(second.result, s.id), quads_of(first.result, first_by_hash.at(s.hash))) << "submesh " << s.id;
+  }
+  // The patched result is cached in turn: the edited part again reuses everything.
+  const RunOutput third = run(edited, options_, second.previous);
+  EXPECT_EQ(third.result.report.reuse.remeshed, 0u);
+  EXPECT_EQ(third.result.report.reuse.patched, 0u);
+  EXPECT_EQ(third.result.mesh.points, second.result.mesh.points);
+  EXPECT_EQ(third.result.mesh.face_vertices, second.result.mesh.face_vertices);
+}
+
+// The same edit with patches turned off re-meshes the submesh whole; an edit that moves the
+// submesh's boundary curve cannot be a patch (its curves are not the previous ones) and says so.
+TEST_F(Incremental, ABumpThatMovesTheBoundaryReMeshesTheSubmeshWhole) {
+  if (!testing::mesh_exists("fandisk.off")) GTEST_SKIP() << "fandisk.off is not in " << DCQUAD_MESH_DIR;
+  const IndexedMesh input = read_mesh(testing::mesh_path("fandisk.off"));
+  options_.target_quads = 4000;
+  const RunOutput first = run(input, options_, std::nullopt);
+  const auto& subs0 = first.result.report.submeshes;
+  const int largest = static_cast<int>(std::max_element(subs0.begin(), subs0.end(), [](const auto& a, const auto& b) {
+                                          return a.quads < b.quads;
+                                        }) - subs0.begin());
+  // A curve point of the largest submesh (the middle of its longest curve), pushed with the bump.
+  int curve = -1;
+  for (const auto& c : first.result.report.curves)
+    if ((c.submeshes[0] == largest || c.submeshes[1] == largest) &&
+        (curve < 0 || c.kappa > first.result.report.curves[static_cast<std::size_t>(curve)].kappa))
+      curve = c.id;
+  ASSERT_GE(curve, 0);
+  const auto& along = first.result.curve_vertices[static_cast<std::size_t>(curve)];
+  const Vec3 on_curve = first.result.mesh.points[along[along.size() / 2]];
+  Vec3 centre = input.points.front();
+  for (const auto& p : input.points)
+    if ((p - on_curve).squaredNorm() < (centre - on_curve).squaredNorm()) centre = p;
+  const double h = first.result.report.target_edge_length;
+  // Every vertex within the radius moves, sharp or not: the curve itself moves.
+  IndexedMesh edited = input;
+  for (auto& p : edited.points) {
+    const double d = (p - centre).norm();
+    if (d < 3 * h) p += 0.3 * h * 0.5 * (1 + std::cos(3.14159265358979 * d / (3 * h))) * Vec3(0.3, 0.5, 0.8).normalized();
+  }
+  const RunOutput second = run(edited, options_, first.previous);
+  expect_valid(second.result);
+  const auto& rep = second.result.report;
+  EXPECT_EQ(rep.reuse.patched, 0u);
+  std::size_t whole = 0;
+  for (const auto& s : rep.submeshes) {
+    EXPECT_EQ(s.reuse_reason.rfind("patch", 0), std::string::npos) << s.reuse_reason;
+    if (!s.reused) {
+      ++whole;
+      EXPECT_FALSE(s.reuse_reason.empty());
+    }
+  }
+  EXPECT_GT(whole, 0u);
+  EXPECT_EQ(rep.reuse.remeshed, whole);
 }
 
 // ---- a stable segmentation (issue 13, goal 1) ---------------------------------------------------

@@ -494,5 +494,66 @@ TEST(RepeatedSubmeshes, PlateHoleWallsAreGroupedAndTransferredWhenTheirCurvesPai
   RecordProperty("transferred_walls", static_cast<int>(transferred));
 }
 
+// Issue 5, done-when: a plate with N equal holes has N hole walls with identical connectivity.
+// With templates on, each hole wall stays one open cylinder (keep_only_cylinders), the N walls form
+// one repeated group, and in the OUTPUT the N walls' quads are the same list (vertex for vertex, in
+// order): a wall takes a meshed wall's quads (transfer) when its curves pair with that wall's, else
+// it is the cylinder template with the same counts (its ring rows tie both loops; the rims'
+// neighbours are cut differently next to each hole, so not every wall's curves pair).
+TEST(RepeatedSubmeshes, PlateWithEqualHolesHasHoleWallsWithIdenticalConnectivity) {
+  for (const int holes : {3, 4}) {
+    SCOPED_TRACE("holes " + std::to_string(holes));
+    const IndexedMesh input = testing::make_plate_with_holes(holes, 3);
+    RemeshOptions options;
+    options.threads = 2;
+    const RemeshResult r = remesh(input, options);
+    ASSERT_TRUE(r.report.quality.has_value());
+    EXPECT_EQ(r.report.quality->quad_fraction, 1.0);
+    EXPECT_EQ(r.report.quality->boundary_edges, 0u);
+    EXPECT_EQ(r.report.quality->non_manifold_edges, 0u);
+    ASSERT_EQ(r.face_submesh.size(), r.mesh.num_faces());
+    // The wall of each hole: the submeshes all of whose output vertices lie on its cylinder.
+    std::map<int, int> hole_of;  // submesh -> its hole (-1: not a wall)
+    for (std::size_t f = 0; f < r.mesh.num_faces(); ++f) {
+      int hole = -1;
+      for (std::uint32_t k = 0; k < r.mesh.face_degree(f); ++k) {
+        const Vec3& p = r.mesh.points[r.mesh.face_begin(f)[k]];
+        const double cx = std::floor(p.x()) + 0.5;
+        const bool on = std::abs(std::hypot(p.x() - cx, p.y() - 0.5) - 0.25) < 0.02;
+        const int h = on ? static_cast<int>(std::floor(p.x())) : -2;
+        hole = k == 0 ? h : (hole == h ? h : -2);
+      }
+      auto [it, inserted] = hole_of.emplace(r.face_submesh[f], hole < 0 ? -1 : hole);
+      if (!inserted && it->second != hole) it->second = -1;
+    }
+    std::map<int, std::vector<int>> walls_of_hole;
+    for (const auto& [s, hole] : hole_of)
+      if (hole >= 0) walls_of_hole[hole].push_back(s);
+    ASSERT_EQ(walls_of_hole.size(), static_cast<std::size_t>(holes));
+    std::vector<int> walls;
+    for (const auto& [hole, subs] : walls_of_hole) {
+      ASSERT_EQ(subs.size(), 1u) << "hole " << hole << ": its wall is not one submesh";
+      walls.push_back(subs[0]);
+      EXPECT_EQ(r.report.submeshes[static_cast<std::size_t>(subs[0])].tmpl.value_or("none"), "cylinder");
+    }
+    const auto reference = part_connectivity(r, walls.front());
+    ASSERT_FALSE(reference.empty());
+    for (int s : walls) {
+      const SubmeshReport& sr = r.report.submeshes[static_cast<std::size_t>(s)];
+      ASSERT_TRUE(sr.representative.has_value()) << "hole wall " << s << " is in no repeated group";
+      if (sr.method == "transfer") {
+        EXPECT_NE(*sr.representative, s);
+      } else {
+        EXPECT_EQ(sr.method, "template-cylinder") << "hole wall " << s << ": " << sr.fallback.value_or("");
+        if (s != walls.front()) {
+          EXPECT_TRUE(sr.fallback.has_value()) << "hole wall " << s << ": not transferred, no reason";
+        }
+      }
+      EXPECT_EQ(part_connectivity(r, s), reference) << "hole wall " << s;
+    }
+    for (const auto& c : r.report.curves) EXPECT_EQ(c.output_edges, c.kappa) << "curve " << c.id;
+  }
+}
+
 }  // namespace
 }  // namespace dcquad

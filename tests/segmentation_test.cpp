@@ -795,6 +795,65 @@ TEST(RectangleRows, RefusesWhatItCannotTie) {
   EXPECT_FALSE(rectangle_rows(rectangle_shape({{0}, {1}, {2}}), {5, 5, 5}));
 }
 
+// ---- cylinder_rows: the ring template's rows (its two loops equal) ---------------------------
+
+// For any positive strip values, both loops of a cylinder sum to the same count, every curve is
+// crossed by at least one strip, and each strip is used once per loop.
+TEST(CylinderRows, BothLoopsSumToTheSameCountForAnyStripValues) {
+  struct Case {
+    std::vector<std::vector<std::uint32_t>> loops;
+    std::vector<double> targets;
+  };
+  const std::vector<Case> cases{
+      {{{0}, {1}}, {12, 12.5}},               // two closed curves: one strip
+      {{{0, 1}, {2}}, {6, 6, 11}},            // one loop split in two
+      {{{0, 1, 2}, {3, 4}}, {3, 5, 4, 7, 6}},  // both split, at different places
+  };
+  for (const auto& c : cases) {
+    SubmeshShape shape = rectangle_shape(c.loops);
+    shape.kind = TemplateKind::kCylinder;
+    const auto rows = cylinder_rows(shape, c.targets);
+    ASSERT_TRUE(rows.has_value());
+    std::size_t curves = 0;
+    for (const auto& loop : c.loops) curves += loop.size();
+    ASSERT_EQ(rows->curves.size(), curves);
+    const std::size_t junctions = (c.loops[0].size() > 1 ? c.loops[0].size() : 0) + (c.loops[1].size() > 1 ? c.loops[1].size() : 0);
+    EXPECT_EQ(rows->n_strips, std::max<std::size_t>(1, junctions));
+    for (int trial = 0; trial < 3; ++trial) {
+      std::vector<int> sigma(rows->n_strips);
+      for (std::size_t k = 0; k < sigma.size(); ++k) sigma[k] = 1 + static_cast<int>((k * 7 + trial * 3) % 5);
+      const auto kappa = kappa_of(*rows, sigma);
+      std::array<int, 2> sum{0, 0};
+      for (std::size_t l = 0; l < 2; ++l)
+        for (auto curve : c.loops[l]) {
+          ASSERT_TRUE(kappa.count(curve));
+          EXPECT_GE(kappa.at(curve), 1);
+          sum[l] += kappa.at(curve);
+        }
+      EXPECT_EQ(sum[0], sum[1]);
+    }
+    for (std::size_t l = 0, at = 0; l < 2; ++l) {  // every strip once per loop
+      std::vector<int> uses(rows->n_strips, 0);
+      for (std::size_t j = 0; j < c.loops[l].size(); ++j, ++at)
+        for (const auto& u : rows->curves[at].strips) uses[u.strip] += u.multiplicity;
+      for (int u : uses) EXPECT_EQ(u, 1);
+    }
+  }
+}
+
+TEST(CylinderRows, RefusesWhatItCannotTie) {
+  SubmeshShape shape = rectangle_shape({{0}, {1}});
+  shape.kind = TemplateKind::kCylinder;
+  EXPECT_TRUE(cylinder_rows(shape, {10, 11}));
+  EXPECT_FALSE(cylinder_rows(shape, {10, 20}));       // loops too different for the ratio
+  EXPECT_TRUE(cylinder_rows(shape, {10, 20}, 2.5));   // unless the ratio allows it
+  EXPECT_FALSE(cylinder_rows(shape, {10, 0}));        // a target that is not positive
+  EXPECT_FALSE(cylinder_rows(rectangle_shape({{0}, {0}}), {10}));  // not a cylinder
+  SubmeshShape twice = rectangle_shape({{0, 1}, {1}});
+  twice.kind = TemplateKind::kCylinder;
+  EXPECT_FALSE(cylinder_rows(twice, {5, 5}));  // a curve used twice
+}
+
 
 // ---- Repeat search with the pipeline's options (remesh.cpp) on the shared meshes (issue #9) ----
 

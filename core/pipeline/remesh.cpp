@@ -24,6 +24,7 @@
 #include "core/mesh/mesh_types.h"
 #include "core/mesh/partition.h"
 #include "core/pipeline/fields_stage.h"
+#include "core/pipeline/patch_remesh.h"
 #include "core/pipeline/submesh_hash.h"
 #include "core/stitching/curve_sampling.h"
 #include "core/stitching/stitching.h"
@@ -37,6 +38,11 @@ namespace dcquad {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// An open cylinder's two loops are tied to equal counts (cylinder_rows) when their continuous
+// counts differ by at most this ratio: a taper (a spout, a cone) gives trapezoids, which the
+// template's own checks refuse when too skewed (then the stitching is re-solved without the rows).
+constexpr double kMaxCylinderLoopRatio = 1.6;
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -410,6 +416,8 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   seg_options.min_region_area = options.min_region_quads * h * h;
   seg_options.max_submesh_faces = options.max_submesh_faces;
   seg_options.max_submesh_area = options.max_submesh_quads * h * h;
+  // Open cylinders (annuli: hole walls) stay whole for their template (issue 5).
+  seg_options.keep_cylinders = options.templates == TemplateMode::kOn;
   check_cancelled(context);
   // Incremental runs (issue 13) keep the previous run's face partition away from the edit when it
   // was made with the same segmentation options and most faces are still there; every run with a
@@ -427,6 +435,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     if (previous_partition && previous_partition->options != seg_digest) previous_partition.reset();
   }
   std::optional<SegmentationResult> kept;
+  std::vector<std::int32_t> previous_label;  // incremental: per face, its previous submesh or -1 (changed)
   if (previous_partition) {
     IncrementalSegmentationResult incremental =
         segment_incrementally(mesh, face_keys, *previous_partition, seg_options, context);
@@ -435,9 +444,25 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       report.reuse.kept_submeshes = incremental.kept_submeshes;
       report.reuse.changed_faces = incremental.changed_faces;
       kept = std::move(incremental.segmentation);
+      previous_label = previous_face_labels(face_keys, *previous_partition);
     }
   }
   SegmentationResult segmentation = kept ? std::move(*kept) : segment_by_features(mesh, seg_options, context);
+  if (!kept && seg_options.keep_cylinders) {  // issue 5: only the annuli that are open cylinders stay whole
+    FeatureSegmentationOptions discs_only = seg_options;
+    discs_only.keep_cylinders = false;
+    ClassifyOptions classify_corners;
+    classify_corners.corner_angle_deg = options.corner_angle_deg;
+    PartitionOptions cylinder_partition;
+    cylinder_partition.feature_angle_deg = options.feature_angle_deg;
+    cylinder_partition.corner_angle_deg = options.corner_angle_deg;
+    if (auto only = keep_only_cylinders(mesh, segmentation.face_label,
+                                        segment_by_features(mesh, discs_only, context).face_label,
+                                        cylinder_partition, classify_corners, seg_options)) {
+      segmentation.face_label = std::move(only->face_label);
+      segmentation.submesh_count = only->submesh_count;
+    }
+  }
   if (options.cache)
     report.reuse.partition =
         options.cache->put_partition(make_partition_record(face_keys, segmentation.face_label, seg_digest));
@@ -446,8 +471,9 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   part_options.corner_angle_deg = options.corner_angle_deg;
   const Partition partition = build_partition(mesh, std::move(segmentation.face_label), part_options);
   for (std::size_t s = 0; s < partition.submeshes.size(); ++s)
-    if (partition.submeshes[s].loops.size() != 1)
-      throw Error(ErrorKind::kInternal, "segmentation: submesh " + std::to_string(s) + " is not a disc");
+    if (partition.submeshes[s].loops.size() != 1 && !(seg_options.keep_cylinders && partition.submeshes[s].loops.size() == 2))
+      throw Error(ErrorKind::kInternal, "segmentation: submesh " + std::to_string(s) + " is not a disc" +
+                                            (seg_options.keep_cylinders ? " or an annulus" : ""));
   report.timings_ms.segment = ms_since(t0) - report.timings_ms.fields;
   context.message(LogLevel::kInfo, std::to_string(partition.submeshes.size()) + " submeshes, " +
                                        std::to_string(partition.curves.size()) + " curves");
@@ -517,6 +543,17 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   for (std::size_t s = 0; s < partition.submeshes.size(); ++s)
     rectangle_rows_of[s] = rectangle_rows(shapes[s], stitch_input.curve_targets);
   auto rectangle_curves = [&](std::size_t s) -> const std::optional<RectangleRows>& { return rectangle_rows_of[s]; };
+  // An open cylinder (the ring template) asks equal counts on its two loops (cylinder_rows()).
+  std::vector<std::optional<RectangleRows>> cylinder_rows_of(partition.submeshes.size());
+  for (std::size_t s = 0; s < partition.submeshes.size(); ++s)
+    cylinder_rows_of[s] = cylinder_rows(shapes[s], stitch_input.curve_targets, kMaxCylinderLoopRatio);
+  // Why a matched shape has no template (the report's fallback when it takes the general path).
+  std::vector<std::string> no_template(partition.submeshes.size());
+  for (std::size_t s = 0; s < partition.submeshes.size(); ++s)
+    if (shapes[s].kind == TemplateKind::kRectangle && !rectangle_rows_of[s])
+      no_template[s] = "no template: opposite sides' counts differ beyond the side-ratio limit (no stitching rows)";
+    else if (shapes[s].kind == TemplateKind::kCylinder && !cylinder_rows_of[s])
+      no_template[s] = "no template: the two loops' counts differ beyond the loop-ratio limit (no stitching rows)";
   // Repeated submeshes (sec. 3.1, 4.4, 5): congruent submeshes (find_repeats) whose curves pair up
   // one to one under their alignment; each instance gets its representative's counts (the
   // stitching's repeated-pair rows) and, after the parallel loop, its representative's quads.
@@ -575,10 +612,20 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       for (const auto& use : loop) l.curves.push_back(use.curve);
       sub.loops.push_back(std::move(l));
     }
+    // Blossom-path submeshes (all but disc templates, and not the wave method) ask sum kappa = 0
+    // mod 4 per loop: their coarse mesh has kappa/2 edges per curve, an odd sum leaves a triangle.
+    // A rectangle template ignores it unless the stitching demotes it to the Blossom path.
+    const bool disc_template = options.templates == TemplateMode::kOn && shapes[s].kind == TemplateKind::kDisc;
+    if (!disc_template && options.quad.unmatched == UnmatchedMethod::kBlossom)
+      sub.loop_parity = LoopParity::kMultipleOfFour;
     if (const auto& rows = rectangle_curves(s)) {
       sub.kind = SubmeshClass::kMatched;
       sub.n_strips = rows->n_strips;
       sub.matched_curves = rows->curves;
+    } else if (const auto& ring = cylinder_rows_of[s]) {
+      sub.kind = SubmeshClass::kMatched;
+      sub.n_strips = ring->n_strips;
+      sub.matched_curves = ring->curves;
     }
     stitch_input.submeshes.push_back(std::move(sub));
   }
@@ -597,6 +644,10 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   std::vector<CurveIdentity> curve_identity(n_curves);
   for (std::size_t c = 0; c < n_curves; ++c) curve_identity[c] = hash_curve(curve_polyline(mesh, partition.curves[c]), tolerance);
   report.submeshes.resize(n_sub);
+  // Per submesh: the identity of its options, and whether a patch of it may be re-meshed alone
+  // (no per-vertex or per-face fields: the patch task has none).
+  std::vector<std::string> options_hash(n_sub);
+  std::vector<char> patchable(n_sub, 0);
   {
     std::vector<std::int64_t> local_of(mesh.n_vertices(), -1);
     for (std::size_t s = 0; s < n_sub; ++s) {
@@ -610,6 +661,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       result_options.quad = options.quad;
       result_options.path = rectangle_curves(s)                          ? "template-rectangle"
                             : shapes[s].kind == TemplateKind::kDisc ? "template-disc"
+                            : cylinder_rows_of[s]                   ? "template-cylinder"
                                                                     : "general";
       result_options.edge_length = h_half;
       result_options.max_deviation = options.max_deviation * diagonal;
@@ -621,15 +673,67 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       result_options.fields = hash_task_fields(scratch, h_half, field_options.cross);
       SubmeshReport& sr = report.submeshes[s];
       sr.geometry_hash = hash_submesh_geometry(scratch.surface, nodes, tolerance);
-      sr.hash = combine_hashes(sr.geometry_hash, hash_submesh_options(result_options));
+      options_hash[s] = hash_submesh_options(result_options);
+      sr.hash = combine_hashes(sr.geometry_hash, options_hash[s]);
       sr.reuse_reason = "no previous run";
+      patchable[s] = scratch.vertex_size.empty() && scratch.face_size.empty() && scratch.face_direction.empty();
     }
   }
   // Which submeshes come back from the cache: the hash is the previous run's, the entry is the
   // one that run wrote (its digest), and the entry's curves are this submesh's curves.
   std::vector<std::optional<ResultCache::Hit>> hits(n_sub);
   std::vector<std::vector<std::uint32_t>> hit_curve(n_sub);  // per entry curve: the partition curve
+  // Changed submeshes that continue a previous one: hits[s] holds that one's entry (so its curve
+  // counts and points are fixed as a reused submesh's are), and only the patch around the changed
+  // faces is re-meshed (the patch block below); patch_source[s] is the previous submesh.
+  std::vector<std::optional<std::size_t>> patch_source(n_sub);
   report.reuse.requested = options.reuse.has_value();
+  // The entry's curves as this submesh's partition curves (empty when they differ).
+  const auto entry_curves = [&](std::size_t s, const CacheEntry& entry) {
+    std::map<std::string, std::uint32_t> by_identity;
+    for (auto c : submesh_curves(partition, s)) by_identity.emplace(curve_identity[c].id, c);
+    std::vector<std::uint32_t> out;
+    if (by_identity.size() != entry.curves.size()) return out;
+    for (const auto& cc : entry.curves) {
+      const auto found = by_identity.find(cc.identity);
+      if (found == by_identity.end()) return std::vector<std::uint32_t>{};
+      out.push_back(found->second);
+    }
+    return out;
+  };
+  // A changed submesh continues previous submesh p when all its faces are p's or changed, at least
+  // half are p's, and its options are p's; then p's entry is taken if it is the previous run's and
+  // its curves are this submesh's. Returns the reuse reason: why not, or the patch source.
+  const auto take_patch_source = [&](std::size_t s) -> std::string {
+    if (!options.reuse_patches || previous_label.empty() || !options.cache) return "changed";
+    std::map<std::int32_t, std::size_t> count;
+    for (auto f : partition.submeshes[s].faces) ++count[previous_label[f]];
+    std::int32_t p = -1;
+    std::size_t most = 0;
+    for (const auto& [label, n] : count)
+      if (label >= 0 && n > most) {
+        p = label;
+        most = n;
+      }
+    const std::size_t n_changed = count.count(-1) ? count.at(-1) : 0;
+    if (p < 0 || n_changed == 0 || most + n_changed != partition.submeshes[s].faces.size() ||
+        2 * most < partition.submeshes[s].faces.size())
+      return "changed";
+    if (!patchable[s]) return "re-meshed whole: only submeshes with a uniform size field and no cross field are patched";
+    if (static_cast<std::size_t>(p) >= options.reuse->submeshes.size()) return "changed";
+    const PreviousSubmesh& prev = options.reuse->submeshes[static_cast<std::size_t>(p)];
+    if (combine_hashes(prev.geometry_hash, options_hash[s]) != prev.hash || !prev.result)
+      return "re-meshed whole: the previous submesh " + std::to_string(p) + " had other options or no cached result";
+    std::optional<ResultCache::Hit> hit = options.cache->get(prev.hash);
+    if (!hit || hit->digest != *prev.result)
+      return "re-meshed whole: the cache entry of previous submesh " + std::to_string(p) + " is missing or not the previous run's";
+    std::vector<std::uint32_t> curves = entry_curves(s, hit->entry);
+    if (curves.empty()) return "re-meshed whole: its boundary curves differ from previous submesh " + std::to_string(p) + "'s";
+    hits[s] = std::move(hit);
+    hit_curve[s] = std::move(curves);
+    patch_source[s] = static_cast<std::size_t>(p);
+    return "patch of previous submesh " + std::to_string(p);
+  };
   if (options.reuse) {
     std::unordered_map<std::string, std::optional<std::string>> previous;
     std::set<std::string> previous_geometry;
@@ -641,7 +745,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       SubmeshReport& sr = report.submeshes[s];
       const auto it = previous.find(sr.hash);
       if (it == previous.end()) {
-        sr.reuse_reason = previous_geometry.count(sr.geometry_hash) ? "option changed" : "changed";
+        sr.reuse_reason = previous_geometry.count(sr.geometry_hash) ? "option changed" : take_patch_source(s);
         continue;
       }
       if (!options.cache) {
@@ -691,6 +795,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       if (!agree) {
         hits[s].reset();
         hit_curve[s].clear();
+        patch_source[s].reset();
         report.submeshes[s].reuse_reason = "its curve points differ from a reused neighbour's";
         continue;
       }
@@ -702,7 +807,23 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   // next to re-meshed ones are released, ring by ring.
   StitchingResult stitching;
   std::vector<bool> fixed_curve(n_curves, false);
+  // A reused submesh's quads already fit its fixed counts: its template and repeated-pair rows
+  // (which the previous run may have dropped after a refusal) are not asked again.
+  const std::vector<StitchingSubmesh> stitch_submeshes = stitch_input.submeshes;
+  const auto stitch_repeated = stitch_input.repeated;
   for (;;) {
+    stitch_input.submeshes = stitch_submeshes;
+    stitch_input.repeated.clear();
+    for (std::size_t s = 0; s < n_sub; ++s)
+      if (hits[s]) {
+        StitchingSubmesh& sub = stitch_input.submeshes[s];
+        sub.kind = SubmeshClass::kUnmatched;
+        sub.loop_parity = LoopParity::kEven;
+        sub.n_strips = 0;
+        sub.matched_curves.clear();
+      }
+    for (const auto& pair : stitch_repeated)
+      if (!hits[pair.a] && !hits[pair.b]) stitch_input.repeated.push_back(pair);
     stitch_input.fixed_kappa.assign(n_curves, std::nullopt);
     std::fill(fixed_curve.begin(), fixed_curve.end(), false);
     bool any = false;
@@ -718,6 +839,18 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       break;
     } catch (const Error& e) {
       if (!any || e.kind() != ErrorKind::kSolver) throw;
+      // Patch candidates first: re-meshed whole, their curves free, before any reused submesh goes.
+      bool released_patch = false;
+      for (std::size_t s = 0; s < n_sub; ++s)
+        if (patch_source[s]) {
+          hits[s].reset();
+          hit_curve[s].clear();
+          patch_source[s].reset();
+          report.submeshes[s].reuse_reason =
+              std::string("re-meshed whole: its previous curve counts left the stitching infeasible (") + e.what() + ")";
+          released_patch = true;
+        }
+      if (released_patch) continue;
       std::vector<std::size_t> release;
       for (std::size_t s = 0; s < n_sub; ++s) {
         if (!hits[s]) continue;
@@ -733,6 +866,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       for (auto s : release) {
         hits[s].reset();
         hit_curve[s].clear();
+        patch_source[s].reset();
         report.submeshes[s].reuse_reason = std::string("released: the fixed curve counts left the stitching infeasible (") +
                                            e.what() + ")";
         ++report.reuse.released;
@@ -749,8 +883,61 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       fixed_points[c] = hits[s]->entry.curves[j].points;  // canonical direction
       if (curve_identity[c].reversed) std::reverse(fixed_points[c]->begin(), fixed_points[c]->end());
     }
-  const CurveNetwork net = discretise_curves(mesh, partition, stitching.kappa, fixed_points);
+  CurveNetwork net = discretise_curves(mesh, partition, stitching.kappa, fixed_points);  // re-made after template refusals
   report.timings_ms.stitch = ms_since(t0);
+  check_cancelled(context);
+
+  // Patches (issue 13): a changed submesh that continues a previous one keeps that one's quads
+  // away from its changed faces and re-meshes only the disc around them on its new input
+  // (core/pipeline/patch_remesh.h); its curves keep the previous counts and points. A refused
+  // patch re-meshes the submesh whole (it is then no hit: it gets a task below), and says why.
+  const auto t_patch = Clock::now();
+  std::vector<std::optional<PatchRemeshResult>> patches(n_sub);
+  std::vector<IndexedMesh> patch_surface(n_sub);  // the new input of each patched submesh (local ids)
+  {
+    std::vector<std::size_t> todo;
+    for (std::size_t s = 0; s < n_sub; ++s)
+      if (patch_source[s] && hits[s]) todo.push_back(s);
+    std::vector<std::string> refused(n_sub);
+    arena.execute([&] {
+      tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t i) {
+        const std::size_t s = todo[i];
+        std::vector<std::int64_t> local_of(mesh.n_vertices(), -1);
+        patch_surface[s] = submesh_surface(mesh, partition, static_cast<int>(s), local_of);
+        std::vector<std::uint32_t> changed_faces;  // local face ids: the submesh's faces in order
+        const auto& faces = partition.submeshes[s].faces;
+        for (std::uint32_t k = 0; k < faces.size(); ++k)
+          if (previous_label[faces[k]] < 0) changed_faces.push_back(k);
+        PatchRemeshOptions patch_options;
+        patch_options.edge_length = h;
+        patch_options.coarse_half_edge = h_half;
+        patch_options.max_deviation = options.max_deviation * diagonal;
+        patch_options.id = static_cast<std::uint32_t>(s);
+        patch_options.quad = options.quad;
+        patch_options.smooth = smooth_options;
+        try {
+          patches[s] = remesh_patch(hits[s]->entry, patch_surface[s], changed_faces, patch_options);
+        } catch (const Error& e) {
+          refused[s] = e.what();
+        }
+      });
+    });
+    for (auto s : todo) {
+      SubmeshReport& sr = report.submeshes[s];
+      if (patches[s]) {
+        sr.reuse_reason = "patch re-meshed: " + std::to_string(patches[s]->removed_quads) + " of " +
+                          std::to_string(hits[s]->entry.quads.size()) + " quads replaced by " +
+                          std::to_string(patches[s]->quads.size() - patches[s]->kept_quads) +
+                          (patches[s]->touches_boundary ? " (reaching its curves, their points kept)" : "");
+        continue;
+      }
+      sr.reuse_reason = "re-meshed whole: " + refused[s];
+      hits[s].reset();  // re-meshed whole; its curves stay fixed as they were stitched
+      patch_source[s].reset();
+      patch_surface[s] = IndexedMesh();
+    }
+  }
+  report.timings_ms.patch = ms_since(t_patch);
   check_cancelled(context);
 
   // Quadrangulate every submesh in the worker pool.
@@ -789,28 +976,97 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   // starts where its first curve starts; every curve contributes kappa / 2 samples).
   std::vector<std::optional<TemplateSpec>> specs(n_sub);
   std::vector<std::string> demoted_reason(n_sub);
-  for (const auto& d : stitching.demoted) demoted_reason[d.submesh] = d.reason;
-  for (std::size_t s = 0; s < n_sub && options.templates == TemplateMode::kOn; ++s) {
-    if (hits[s]) continue;
-    const auto& loop = partition.submeshes[s].loops[0];
-    if (shapes[s].kind == TemplateKind::kDisc && tasks[s].loops[0].size() >= 2) {
-      specs[s] = TemplateSpec{QuadTemplate::kDisc, {{}}};
-    } else if (rectangle_curves(s) && demoted_reason[s].empty()) {
-      std::vector<std::uint32_t> start(loop.size(), 0);
-      for (std::size_t j = 1; j < loop.size(); ++j)
-        start[j] = start[j - 1] + static_cast<std::uint32_t>(stitching.kappa[loop[j - 1].curve] / 2);
-      std::vector<std::uint32_t> corners;
-      for (const auto& side : shapes[s].sides)
-        for (std::size_t j = 0; j < loop.size(); ++j)
-          if (loop[j].curve == side[0].curve && loop[j].reversed == side[0].reversed) corners.push_back(start[j]);
-      std::sort(corners.begin(), corners.end());
-      if (corners.size() == 4) specs[s] = TemplateSpec{QuadTemplate::kRectangle, {corners}};
+  const auto make_specs = [&] {
+    std::fill(specs.begin(), specs.end(), std::nullopt);
+    for (const auto& d : stitching.demoted)
+      if (demoted_reason[d.submesh].empty()) demoted_reason[d.submesh] = d.reason;
+    for (std::size_t s = 0; s < n_sub && options.templates == TemplateMode::kOn; ++s) {
+      if (hits[s]) continue;
+      const auto& loop = partition.submeshes[s].loops[0];
+      if (shapes[s].kind == TemplateKind::kDisc && tasks[s].loops[0].size() >= 2) {
+        specs[s] = TemplateSpec{QuadTemplate::kDisc, {{}}};
+      } else if (rectangle_curves(s) && demoted_reason[s].empty()) {
+        std::vector<std::uint32_t> start(loop.size(), 0);
+        for (std::size_t j = 1; j < loop.size(); ++j)
+          start[j] = start[j - 1] + static_cast<std::uint32_t>(stitching.kappa[loop[j - 1].curve] / 2);
+        std::vector<std::uint32_t> corners;
+        for (const auto& side : shapes[s].sides)
+          for (std::size_t j = 0; j < loop.size(); ++j)
+            if (loop[j].curve == side[0].curve && loop[j].reversed == side[0].reversed) corners.push_back(start[j]);
+        std::sort(corners.begin(), corners.end());
+        if (corners.size() == 4) specs[s] = TemplateSpec{QuadTemplate::kRectangle, {corners}};
+      } else if (cylinder_rows_of[s] && demoted_reason[s].empty() && tasks[s].loops.size() == 2) {
+        specs[s] = TemplateSpec{QuadTemplate::kOpenCylinder, {{}, {}}};
+      }
     }
-  }
+  };
+  make_specs();
   // Repeated instances take their representative's quads after the parallel loop (neither reused).
   std::vector<char> transferred(n_sub, 0);
   for (std::size_t s = 0; s < n_sub; ++s)
     transferred[s] = repeat_plan[s] && !hits[s] && !hits[repeat_plan[s]->representative];
+  // Templates tried before the parallel loop: a template that would be refused (its own checks or
+  // check_template_result) while its rows tie curve counts is demoted, and the stitching re-solved
+  // without its rows, so that its curves (and its neighbours') get their natural counts; every
+  // task and spec then follows the new counts. Until no template with rows is refused, at most 3
+  // rounds. A refused disc has no rows: the parallel loop refuses it again and takes the general path.
+  for (int round = 0; round < 3 && options.templates == TemplateMode::kOn; ++round) {
+    std::vector<std::string> refusal(n_sub);
+    arena.execute([&] {
+      tbb::parallel_for(std::size_t{0}, n_sub, [&](std::size_t s) {
+        if (!specs[s] || transferred[s] || stitch_input.submeshes[s].kind != SubmeshClass::kMatched) return;
+        try {
+          check_template_result(quadrangulate_template(tasks[s], *specs[s]), tasks[s]);
+        } catch (const Error& e) {
+          refusal[s] = e.what();
+        }
+      });
+    });
+    StitchingInput demoted_input = stitch_input;
+    bool any_refused = false;
+    for (std::size_t s = 0; s < n_sub; ++s) {
+      if (refusal[s].empty()) continue;
+      StitchingSubmesh& sub = demoted_input.submeshes[s];
+      sub.kind = SubmeshClass::kUnmatched;
+      sub.n_strips = 0;
+      sub.matched_curves.clear();
+      any_refused = true;
+    }
+    if (!any_refused) break;
+    StitchingResult resolved;
+    try {
+      resolved = solve_stitching(demoted_input);
+    } catch (const Error& e) {  // keep the first solution: the refused templates take the general path
+      context.message(LogLevel::kWarning, std::string("stitching re-solve after template refusals failed: ") + e.what());
+      break;
+    }
+    stitch_input = std::move(demoted_input);
+    for (std::size_t s = 0; s < n_sub; ++s)
+      if (!refusal[s].empty())
+        demoted_reason[s] = "its template was refused (" + refusal[s] + "): rows dropped, stitching re-solved";
+    stitching = std::move(resolved);
+    report.stitching = {stitching.solver, stitching.n_integer_vars, stitching.objective, stitching.solve_ms,
+                        stitching.demoted.size()};
+    net = discretise_curves(mesh, partition, stitching.kappa, fixed_points);
+    std::atomic<std::size_t> next_task{0};
+    arena.execute([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<std::size_t>(0, workers, 1),
+          [&](const tbb::blocked_range<std::size_t>& range) {
+            for (std::size_t w = range.begin(); w != range.end(); ++w) {
+              std::vector<std::int64_t> local_of(mesh.n_vertices(), -1);  // the worker's scratch
+              for (std::size_t i = next_task++; i < n_sub; i = next_task++) {
+                const std::size_t s = by_size[i];
+                if (hits[s]) continue;
+                tasks[s] = make_task(mesh, partition, net, fields, static_cast<int>(s), h_half, local_of);
+                tasks[s].max_deviation = options.max_deviation * diagonal;
+              }
+            }
+          },
+          tbb::simple_partitioner());
+    });
+    make_specs();
+  }
   std::vector<SubmeshQuads> parts(n_sub);
   std::vector<std::string> errors(n_sub);
   // A submesh's report: its id, size and class, whichever way its quads come.
@@ -824,13 +1080,14 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     }
     return sr;
   };
-  // Reused submeshes: their cached quads, boundary points mapped to this run's global ids.
+  // Reused submeshes: their cached quads, boundary points mapped to this run's global ids; and
+  // patched ones: the kept quads with their patch (the same refs, its own points -1).
   for (std::size_t s = 0; s < n_sub; ++s) {
     if (!hits[s]) continue;
     const CacheEntry& entry = hits[s]->entry;
     SubmeshQuads& q = parts[s];
-    q.points = entry.points;
-    for (const auto& ref : entry.refs) {
+    q.points = patches[s] ? patches[s]->points : entry.points;
+    for (const auto& ref : patches[s] ? patches[s]->refs : entry.refs) {
       if (ref.curve < 0) {
         q.global_id.push_back(-1);
         continue;
@@ -840,18 +1097,22 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       const int k = curve_identity[c].reversed ? kappa - ref.index : ref.index;
       q.global_id.push_back(net.points[c][static_cast<std::size_t>(k)].global_id);
     }
-    q.quads = entry.quads;
+    q.quads = patches[s] ? patches[s]->quads : entry.quads;
     q.method = entry.method;
     q.placement = entry.placement;
     SubmeshReport& sr = start_report(s);
     sr.method = q.method;
     sr.placement = q.placement;
     sr.quads = q.quads.size();
+    if (patches[s]) {  // re-meshed in part: its result is cached again below
+      ++report.reuse.patched;
+      continue;
+    }
     sr.reused = true;
     sr.result = hits[s]->digest;
     ++report.reuse.reused;
   }
-  report.reuse.remeshed = n_sub - report.reuse.reused;
+  report.reuse.remeshed = n_sub - report.reuse.reused - report.reuse.patched;
   std::atomic<std::size_t> done{0};
   const auto run_task = [&options](const SubmeshTask& task, const SubmeshQuadOptions& quad) {
     return options.submesh_executor ? options.submesh_executor(task, quad) : quadrangulate_submesh(task, quad);
@@ -966,6 +1227,11 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       context.report("quadrangulate", static_cast<double>(++done) / static_cast<double>(n_sub));
     });
   });
+  for (std::size_t s = 0; s < n_sub; ++s) {
+    SubmeshReport& sr = report.submeshes[s];
+    if (!no_template[s].empty() && !hits[s] && !transferred[s] && sr.method.rfind("template-", 0) != 0)
+      sr.fallback = sr.fallback ? no_template[s] + "; " + *sr.fallback : no_template[s];
+  }
   for (std::size_t s = 0; s < n_sub; ++s) {
     if (!repeat_group[s]) continue;
     SubmeshReport& sr = report.submeshes[s];
@@ -1111,7 +1377,10 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       for (std::size_t i = 0; i < part.points.size(); ++i)
         merged_index[i] = part.global_id[i] >= 0 ? static_cast<std::uint32_t>(part.global_id[i])
                                                  : static_cast<std::uint32_t>(next++);
-      if (hits[s]) continue;
+      if (hits[s] && !patches[s]) continue;  // reused: its entry is already the cache's
+      // Released: same key as the previous run's entry, which other runs from that report still
+      // reuse; this run's different result is not written over it (the next run re-meshes it).
+      if (report.submeshes[s].reuse_reason.rfind("released: ", 0) == 0) continue;
       CacheEntry entry;
       std::unordered_map<std::uint32_t, CachedPointRef> ref_of;  // global id -> place on a curve
       for (auto c : submesh_curves(partition, s)) {
@@ -1160,10 +1429,28 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     const auto t_quality = Clock::now();
     QualityOptions quality_options = options.quality;
     quality_options.seed = options.seed;
-    // The re-meshed share of the input area (when most is re-meshed, a full sampling is as cheap).
+    // The re-meshed part: whole re-meshed submeshes (their input), and patches (the input faces
+    // under them, and the patch's quads); its share of the input area (when most is re-meshed, a
+    // full sampling is as cheap).
+    std::vector<const IndexedMesh*> in_parts;
+    std::vector<std::vector<std::uint32_t>> in_faces;
+    for (std::size_t s = 0; s < n_sub; ++s) {
+      if (!hits[s]) {
+        in_parts.push_back(&tasks[s].surface);
+        in_faces.emplace_back(tasks[s].surface.num_faces());
+        for (std::uint32_t f = 0; f < tasks[s].surface.num_faces(); ++f) in_faces.back()[f] = f;
+      } else if (patches[s]) {
+        in_parts.push_back(&patch_surface[s]);
+        in_faces.push_back(patches[s]->input_faces);
+      }
+    }
     double local_area = 0;
-    for (std::size_t s = 0; s < n_sub; ++s)
-      if (!hits[s]) local_area += surface_area(tasks[s].surface);
+    for (std::size_t i = 0; i < in_parts.size(); ++i) {
+      IndexedMesh part;
+      part.points = in_parts[i]->points;
+      for (auto f : in_faces[i]) part.add_face({in_parts[i]->face_begin(f)[0], in_parts[i]->face_begin(f)[1], in_parts[i]->face_begin(f)[2]});
+      local_area += surface_area(part);
+    }
     const double total_area = surface_area(repaired.mesh);
     const double fraction = total_area > 0 ? std::clamp(local_area / total_area, 0.0, 1.0) : 1.0;
     const bool incremental_distances = options.reuse && options.reuse_quality == ReuseQuality::kRemeshed &&
@@ -1178,22 +1465,18 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       report.quality_distances = "remeshed";
       double hausdorff = *options.reuse->hausdorff, mean = *options.reuse->mean_distance;
       std::vector<std::uint32_t> out_faces;
-      for (std::size_t f = 0; f < result.mesh.num_faces(); ++f)
-        if (!hits[static_cast<std::size_t>(result.face_submesh[f])]) out_faces.push_back(static_cast<std::uint32_t>(f));
+      std::vector<std::size_t> nth(n_sub, 0);  // faces of each submesh so far (a patch's follow its kept quads)
+      for (std::size_t f = 0; f < result.mesh.num_faces(); ++f) {
+        const auto s = static_cast<std::size_t>(result.face_submesh[f]);
+        if (!hits[s] || (patches[s] && nth[s] >= patches[s]->kept_quads)) out_faces.push_back(static_cast<std::uint32_t>(f));
+        ++nth[s];
+      }
       if (!out_faces.empty() && bbox_diagonal > 0) {
-        std::vector<const IndexedMesh*> in_parts;
-        for (std::size_t s = 0; s < n_sub; ++s)
-          if (!hits[s]) in_parts.push_back(&tasks[s].surface);
         const auto samples = static_cast<std::size_t>(
             std::ceil(fraction * static_cast<double>(quality_options.hausdorff_samples)));
         const TriangleBVH input_bvh(repaired.mesh), output_bvh(result.mesh);
         const OneSided forward = sampled_distances({&result.mesh}, {out_faces}, samples, input_bvh,
                                                    quality_options.seed, arena);
-        std::vector<std::vector<std::uint32_t>> in_faces;
-        for (const auto* m : in_parts) {
-          in_faces.emplace_back(m->num_faces());
-          for (std::uint32_t f = 0; f < m->num_faces(); ++f) in_faces.back()[f] = f;
-        }
         const OneSided backward =
             sampled_distances(in_parts, in_faces, samples, output_bvh, quality_options.seed + 1, arena);
         hausdorff = std::max(hausdorff, std::max(forward.max, backward.max) / bbox_diagonal);

@@ -85,6 +85,14 @@ struct RemeshOptions {
   std::optional<PreviousRun> reuse;              // the previous run; unset: nothing is reused
   std::shared_ptr<ResultCache> cache;            // results are written here (and read back); null: none
   ReuseQuality reuse_quality = ReuseQuality::kRemeshed;  // quality distances when `reuse` is set
+  // A changed submesh that continues a previous one (every face the previous submesh's or changed,
+  // at least half the previous submesh's, the same boundary curves and options, no per-vertex size
+  // or cross field) re-meshes only the patch around its changed faces (core/pipeline/patch_remesh.h),
+  // the rest of its previous quads kept byte for byte and its curves' counts and points fixed; if
+  // the patch is refused (or its fixed counts make the stitching infeasible) it is re-meshed whole.
+  // The report's reuse_reason says which ("patch re-meshed: ..." | "re-meshed whole: ..."), and
+  // reuse.patched counts them. false: changed submeshes are always re-meshed whole.
+  bool reuse_patches = true;
 };
 
 struct RemeshResult {

@@ -51,7 +51,8 @@ struct CurveReport {
 struct ReuseReport {
   bool requested = false;     // a previous run was given
   std::size_t reused = 0;     // submeshes whose quads were reused
-  std::size_t remeshed = 0;   // submeshes quadrangulated
+  std::size_t remeshed = 0;   // submeshes quadrangulated whole
+  std::size_t patched = 0;    // changed submeshes of which only the edited patch was re-meshed
   std::size_t released = 0;   // reusable submeshes re-meshed because the fixed counts were infeasible
   std::size_t cached = 0;     // results written to the cache by this run
   // The segmentation of this run: "full", or "incremental" (the previous run's partition kept
@@ -85,6 +86,7 @@ struct FieldReport {
 struct StageTimings {
   double load = 0, segment = 0, fields = 0, stitch = 0, quadrangulate = 0, merge = 0, smooth = 0,
          quality = 0, write = 0, total = 0;
+  double patch = 0;  // incremental: re-meshing the edited patches of changed submeshes (core/pipeline/patch_remesh.h)
 };
 
 struct RemeshReport {

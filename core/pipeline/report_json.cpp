@@ -71,11 +71,13 @@ nlohmann::json report_to_json(const RemeshReport& r) {
                      {"stitch", t.stitch}, {"quadrangulate", t.quadrangulate},
                      {"merge", t.merge},   {"smooth", t.smooth},   {"quality", t.quality},
                      {"write", t.write},
+                     {"patch", t.patch},
                      {"total", t.total}};
   j["threads"] = r.threads;
   j["quality_distances"] = r.quality_distances;
   j["reuse"] = {{"requested", r.reuse.requested}, {"reused", r.reuse.reused}, {"remeshed", r.reuse.remeshed},
                 {"released", r.reuse.released}, {"cached", r.reuse.cached}};
+  j["reuse"]["patched"] = r.reuse.patched;
   j["reuse"]["segmentation"] = r.reuse.segmentation;
   if (r.reuse.segmentation != "full") {
     j["reuse"]["kept_submeshes"] = r.reuse.kept_submeshes;

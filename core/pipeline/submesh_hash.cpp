@@ -136,7 +136,7 @@ std::string hash_submesh_options(const SubmeshResultOptions& o) {
   Hasher h;
   // v2: smoothing untangles; v3: Blossom-Quad flips and re-matches, templates on chained sides,
   // repeated transfer (cached quads of older builds differ, so they must not be served).
-  h.add(std::string("submesh-options-v3"));
+  h.add(std::string("submesh-options-v4"));
   h.add(static_cast<std::uint64_t>(o.quad.remesh_iterations));
   h.add(static_cast<std::uint64_t>(o.quad.blossom.pair_weight));
   h.add(static_cast<std::uint64_t>(o.quad.blossom.quality_weight));

@@ -70,7 +70,9 @@ SubmeshQuads quad_dominant_result(const Coarse& coarse, const BlossomQuadResult&
 
 }  // namespace
 
-SubmeshQuads quadrangulate_submesh(const SubmeshTask& task, const SubmeshQuadOptions& options) {
+// Both overloads: projection null means task.surface.
+static SubmeshQuads quadrangulate_on(const SubmeshTask& task, const SubmeshQuadOptions& options,
+                                     const TriangleBVH* projection) {
   std::optional<std::string> method_fallback;
   if (options.unmatched == UnmatchedMethod::kWave) {
     if (options.quad_dominant) {
@@ -85,7 +87,8 @@ SubmeshQuads quadrangulate_submesh(const SubmeshTask& task, const SubmeshQuadOpt
       }
     }
   }
-  const TriangleBVH surface(task.surface);
+  const TriangleBVH own_surface = projection ? TriangleBVH() : TriangleBVH(task.surface);
+  const TriangleBVH& surface = projection ? *projection : own_surface;
   Coarse coarse = coarse_triangulation(task, surface, options);
   const auto recombined = blossom_quad(coarse.mesh, options.blossom);
 
@@ -119,6 +122,15 @@ SubmeshQuads quadrangulate_submesh(const SubmeshTask& task, const SubmeshQuadOpt
   quads.inserted_for_deviation = coarse.inserted_for_deviation;
   quads.forced_collapses = coarse.forced_collapses;
   return quads;
+}
+
+SubmeshQuads quadrangulate_submesh(const SubmeshTask& task, const SubmeshQuadOptions& options) {
+  return quadrangulate_on(task, options, nullptr);
+}
+
+SubmeshQuads quadrangulate_submesh(const SubmeshTask& task, const SubmeshQuadOptions& options,
+                                   const TriangleBVH& projection) {
+  return quadrangulate_on(task, options, &projection);
 }
 
 }  // namespace dcquad

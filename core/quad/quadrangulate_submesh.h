@@ -20,6 +20,8 @@
 
 namespace dcquad {
 
+class TriangleBVH;  // core/geometry/triangle_bvh.h
+
 enum class Placement {
   kLinfFrontal,  // frontal L-infinity packing along the cross field (Remacle et al. 2013)
   kIsotropic,    // isotropic remeshing with the boundary fixed (Botsch & Kobbelt 2004)
@@ -50,5 +52,14 @@ struct SubmeshQuadOptions {
 // \throw Error(kInternal) if the boundary cannot be conformed (by the Blossom path, after any
 //        wave refusal); the caller records the failure.
 SubmeshQuads quadrangulate_submesh(const SubmeshTask& task, const SubmeshQuadOptions& options = {});
+
+// The same, with a separate projection surface: the Blossom path's coarse triangulation and
+// full-quad split project onto `projection` (and measure max_deviation against it) instead of
+// task.surface, which then only gives the starting triangulation and the boundary. Incremental
+// patches (core/pipeline/patch_remesh.h) pass the new input here, their task.surface being the
+// triangulated hole in the previous quads. A wave attempt (options.unmatched) runs on task.surface.
+// Not on the wire (a local surface); same throws.
+SubmeshQuads quadrangulate_submesh(const SubmeshTask& task, const SubmeshQuadOptions& options,
+                                   const TriangleBVH& projection);
 
 }  // namespace dcquad
