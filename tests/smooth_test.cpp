@@ -298,13 +298,6 @@ SubmeshQuads hexagon_star(const Vec3& centre) {
   return part;
 }
 
-double part_min_sj(const SubmeshQuads& part) {
-  double worst = 1;
-  for (const auto& q : part.quads)
-    worst = std::min(worst, quad_scaled_jacobian(part.points[q[0]], part.points[q[1]], part.points[q[2]], part.points[q[3]]));
-  return worst;
-}
-
 // Each undirected edge with the number of quads using it.
 std::map<std::pair<std::uint32_t, std::uint32_t>, int> edge_use(const SubmeshQuads& part) {
   std::map<std::pair<std::uint32_t, std::uint32_t>, int> use;
@@ -315,13 +308,13 @@ std::map<std::pair<std::uint32_t, std::uint32_t>, int> edge_use(const SubmeshQua
 
 TEST(StarCleanup, FoldedValenceThreeStarBecomesTwoConvexQuads) {
   SubmeshQuads part = hexagon_star(Vec3(0.5, 1.6, 0));  // pushed out past the outline: folded
-  ASSERT_LE(part_min_sj(part), 0.0);
+  ASSERT_LE(testing::min_scaled_jacobian(part), 0.0);
   const StarCleanupResult r = remove_folded_stars(part);
   EXPECT_EQ(r.removed_valence3, 1u);
   EXPECT_EQ(r.removed_valence2, 0u);
   ASSERT_EQ(part.quads.size(), 2u);
   ASSERT_EQ(part.points.size(), 6u);
-  EXPECT_GT(part_min_sj(part), 0.5);
+  EXPECT_GT(testing::min_scaled_jacobian(part), 0.5);
   EXPECT_GT(r.worst_after, r.worst_before);
   // The outline stays the boundary: its 6 edges once each, the diagonal twice, nothing else.
   int once = 0, twice = 0;
@@ -350,7 +343,7 @@ TEST(StarCleanup, ValenceTwoVertexMergesItsQuads) {
   EXPECT_EQ(r.removed_valence2, 1u);
   ASSERT_EQ(part.quads.size(), 1u);
   EXPECT_EQ(part.points.size(), 4u);
-  EXPECT_NEAR(part_min_sj(part), 1.0, 1e-12);
+  EXPECT_NEAR(testing::min_scaled_jacobian(part), 1.0, 1e-12);
 }
 
 TEST(StarCleanup, BoundaryPointsAreNeverRemoved) {

@@ -79,12 +79,6 @@ Valence valences(const SubmeshQuads& q) {
   return v;
 }
 
-double min_jacobian(const SubmeshQuads& q) {
-  double m = 1;
-  for (const auto& f : q.quads)
-    m = std::min(m, quad_scaled_jacobian(q.points[f[0]], q.points[f[1]], q.points[f[2]], q.points[f[3]]));
-  return m;
-}
 
 // The output boundary is exactly the task's samples and midpoints: every gap's two edges are
 // quad edges used once, and no other boundary edge exists.
@@ -195,7 +189,7 @@ TEST(TemplateQuad, SquarePatchBecomesExactGrid) {
     EXPECT_EQ(q.quads.size(), static_cast<std::size_t>(4 * n * k));
     EXPECT_EQ(q.points.size(), static_cast<std::size_t>((2 * n + 1) * (2 * k + 1)));
     expect_boundary_is_task(q, s.task);
-    EXPECT_GE(min_jacobian(q), 0.9) << n << "x" << k;
+    EXPECT_GE(testing::min_scaled_jacobian(q), 0.9) << n << "x" << k;
     const Valence v = valences(q);
     for (std::size_t i = 0; i < q.points.size(); ++i) {
       if (!v.boundary[i]) {
@@ -218,7 +212,7 @@ TEST(TemplateQuad, CurvedRectangleLiesOnTheSurface) {
     const SubmeshQuads q = quadrangulate_template(s.task, rectangle_spec(s));
     EXPECT_EQ(q.quads.size(), 4u * 4 * 3);
     expect_boundary_is_task(q, s.task);
-    EXPECT_GE(min_jacobian(q), 0.9) << "bend " << bend;
+    EXPECT_GE(testing::min_scaled_jacobian(q), 0.9) << "bend " << bend;
     const TriangleBVH surface(m);
     for (const auto& p : q.points) {
       EXPECT_LE(std::hypot(p.x(), p.y()), 1 + 1e-9);  // on the input's chords: inside the circle
@@ -334,7 +328,7 @@ TEST(TemplateQuad, DiscCapHasFourValenceThreeVertices) {
       }
       EXPECT_EQ(valence3, 4) << "gaps " << gaps << " cap " << cap;
       EXPECT_EQ(other, 0);
-      EXPECT_GT(min_jacobian(q), 0.3) << "gaps " << gaps << " cap " << cap;
+      EXPECT_GT(testing::min_scaled_jacobian(q), 0.3) << "gaps " << gaps << " cap " << cap;
       const TemplateStrips strips = template_strips(spec, {{gaps}});
       const int a = *strips.sigma[0], b = *strips.sigma[1];
       // centre a x b, ring of depth r around: a*b + 2*r*(a + b) quads.
@@ -367,7 +361,7 @@ TEST(TemplateQuad, OpenCylinderWallIsARingGrid) {
     const std::size_t rows = q.quads.size() / static_cast<std::size_t>(2 * gaps);
     EXPECT_EQ(q.quads.size(), rows * static_cast<std::size_t>(2 * gaps));
     EXPECT_EQ(rows, static_cast<std::size_t>(std::lround(height / edge)));
-    EXPECT_GE(min_jacobian(q), 0.9);
+    EXPECT_GE(testing::min_scaled_jacobian(q), 0.9);
     const QualityReport quality = compute_quality(to_mesh(q));
     EXPECT_EQ(quality.boundary_loops, 2u);
     EXPECT_EQ(quality.euler_characteristic, 0);
@@ -475,7 +469,7 @@ TEST(Transfer, RotatedCopyGetsIdenticalConnectivity) {
   // And the template itself gives the instance the same mesh up to the loop's starting point.
   const SubmeshQuads direct = quadrangulate_template(instance.task, rectangle_spec(instance));
   EXPECT_EQ(direct.quads.size(), moved.quads.size());
-  EXPECT_NEAR(min_jacobian(direct), min_jacobian(moved), 1e-6);
+  EXPECT_NEAR(testing::min_scaled_jacobian(direct), testing::min_scaled_jacobian(moved), 1e-6);
 }
 
 TEST(Transfer, CountMismatchNamesTheLoop) {
@@ -524,8 +518,8 @@ TEST(TemplateQuad, BothMapWeightsGiveTheTemplate) {
   double far = 0;
   for (std::size_t v = 0; v < a.points.size(); ++v) far = std::max(far, (a.points[v] - b.points[v]).norm());
   EXPECT_LT(far, 0.5 * 0.3);  // within half an output edge
-  EXPECT_GT(min_jacobian(a), 0.3);
-  EXPECT_GT(min_jacobian(b), 0.3);
+  EXPECT_GT(testing::min_scaled_jacobian(a), 0.3);
+  EXPECT_GT(testing::min_scaled_jacobian(b), 0.3);
 }
 
 TEST(TemplateQuad, DeterministicForTheSameTask) {

@@ -1,5 +1,8 @@
 #include "tests/test_util.h"
 
+#include "core/geometry/quad_shape.h"
+
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -206,6 +209,13 @@ std::filesystem::path make_temp_dir(const std::string& prefix, const std::string
                    (prefix + "-" + tag + "-" + std::to_string(rd()) + std::to_string(rd()));
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+double min_scaled_jacobian(const SubmeshQuads& quads) {
+  double worst = 1;
+  for (const auto& f : quads.quads)
+    worst = std::min(worst, quad_scaled_jacobian(quads.points[f[0]], quads.points[f[1]], quads.points[f[2]], quads.points[f[3]]));
+  return worst;
 }
 
 }  // namespace dcquad::testing

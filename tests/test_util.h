@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/mesh/indexed_mesh.h"
+#include "core/quad/submesh_task.h"
 
 // Which sanitizer instruments this test binary: GCC defines __SANITIZE_THREAD__ /
 // __SANITIZE_ADDRESS__, clang answers __has_feature(thread_sanitizer / address_sanitizer).
@@ -35,6 +36,9 @@ IndexedMesh make_open_cylinder(int nu, int nv, double height);
 IndexedMesh make_plate_with_holes(int n, int layers);
 // The length of the bounding-box diagonal of a mesh with at least one point.
 double bbox_diagonal(const IndexedMesh& mesh);
+
+// The worst scaled Jacobian over a submesh result's quads (1 with none).
+double min_scaled_jacobian(const SubmeshQuads& quads);
 
 // The whole content of a file ("" if it cannot be read).
 std::string read_bytes(const std::filesystem::path& path);

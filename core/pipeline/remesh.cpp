@@ -953,7 +953,9 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   });
   const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(threads, n_sub));
   std::vector<SubmeshTask> tasks(n_sub);
-  {
+  // Every re-meshed submesh's task from the current curve network, largest first, one scratch
+  // array per worker (also after a re-solve of the stitching, below).
+  const auto build_tasks = [&] {
     std::atomic<std::size_t> next{0};
     arena.execute([&] {
       tbb::parallel_for(
@@ -971,7 +973,8 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
           },
           tbb::simple_partitioner());
     });
-  }
+  };
+  build_tasks();
   // The template of each matched submesh: its corners as sample indices of its loop (a side
   // starts where its first curve starts; every curve contributes kappa / 2 samples).
   std::vector<std::optional<TemplateSpec>> specs(n_sub);
@@ -1048,23 +1051,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     report.stitching = {stitching.solver, stitching.n_integer_vars, stitching.objective, stitching.solve_ms,
                         stitching.demoted.size()};
     net = discretise_curves(mesh, partition, stitching.kappa, fixed_points);
-    std::atomic<std::size_t> next_task{0};
-    arena.execute([&] {
-      tbb::parallel_for(
-          tbb::blocked_range<std::size_t>(0, workers, 1),
-          [&](const tbb::blocked_range<std::size_t>& range) {
-            for (std::size_t w = range.begin(); w != range.end(); ++w) {
-              std::vector<std::int64_t> local_of(mesh.n_vertices(), -1);  // the worker's scratch
-              for (std::size_t i = next_task++; i < n_sub; i = next_task++) {
-                const std::size_t s = by_size[i];
-                if (hits[s]) continue;
-                tasks[s] = make_task(mesh, partition, net, fields, static_cast<int>(s), h_half, local_of);
-                tasks[s].max_deviation = options.max_deviation * diagonal;
-              }
-            }
-          },
-          tbb::simple_partitioner());
-    });
+    build_tasks();
     make_specs();
   }
   std::vector<SubmeshQuads> parts(n_sub);
