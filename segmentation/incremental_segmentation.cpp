@@ -7,21 +7,12 @@
 #include <map>
 
 #include "core/error.h"
+#include "core/hash_mix.h"
 
 namespace dcquad {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// The splitmix64 finaliser.
-std::uint64_t mix(std::uint64_t x) {
-  x ^= x >> 30;
-  x *= 0xbf58476d1ce4e5b9ull;
-  x ^= x >> 27;
-  x *= 0x94d049bb133111ebull;
-  x ^= x >> 31;
-  return x;
-}
 
 std::uint64_t position_key(const OpenMesh::Vec3d& p, double tolerance) {
   std::uint64_t h = 0x243f6a8885a308d3ull;
@@ -29,7 +20,7 @@ std::uint64_t position_key(const OpenMesh::Vec3d& p, double tolerance) {
     const double v = std::round(p[k] / tolerance);
     if (!std::isfinite(v) || std::abs(v) > 9.0e18)
       throw Error(ErrorKind::kInvalidInput, "face keys: coordinate out of range for the tolerance");
-    h = mix(h ^ static_cast<std::uint64_t>(static_cast<std::int64_t>(v)));
+    h = splitmix64(h ^ static_cast<std::uint64_t>(static_cast<std::int64_t>(v)));
   }
   return h;
 }
@@ -50,7 +41,7 @@ std::vector<std::uint64_t> face_position_keys(const TriMesh& mesh, double tolera
     // Start at the smallest corner key: the same key whatever the rotation, not the reflection.
     const int first = static_cast<int>(std::min_element(c.begin(), c.end()) - c.begin());
     std::uint64_t h = 0x13198a2e03707344ull;
-    for (int j = 0; j < 3; ++j) h = mix(h ^ mix(c[(first + j) % 3] + static_cast<std::uint64_t>(j)));
+    for (int j = 0; j < 3; ++j) h = splitmix64(h ^ splitmix64(c[(first + j) % 3] + static_cast<std::uint64_t>(j)));
     keys[f.idx()] = h;
   }
   return keys;

@@ -29,6 +29,15 @@
 namespace dcquad {
 namespace {
 
+// A closed, manifold, all-quad output with one submesh per face.
+void expect_closed_all_quads(const RemeshResult& r) {
+  ASSERT_TRUE(r.report.quality.has_value());
+  EXPECT_EQ(r.report.quality->quad_fraction, 1.0);
+  EXPECT_EQ(r.report.quality->boundary_edges, 0u);
+  EXPECT_EQ(r.report.quality->non_manifold_edges, 0u);
+  ASSERT_EQ(r.face_submesh.size(), r.mesh.num_faces());
+}
+
 constexpr double kHalfPi = 1.57079632679489661923;
 
 class RealMesh : public ::testing::TestWithParam<const char*> {};
@@ -428,11 +437,8 @@ TEST(RepeatedSubmeshes, CongruentPartsAreMeshedOnceAndTransferred) {
   options.threads = 2;
   options.target_quads = 600;
   const RemeshResult r = remesh(input, options);
-  ASSERT_TRUE(r.report.quality.has_value());
-  EXPECT_EQ(r.report.quality->quad_fraction, 1.0);
-  EXPECT_EQ(r.report.quality->boundary_edges, 0u);
-  EXPECT_EQ(r.report.quality->non_manifold_edges, 0u);
-  ASSERT_EQ(r.face_submesh.size(), r.mesh.num_faces());
+  expect_closed_all_quads(r);
+  if (::testing::Test::HasFatalFailure()) return;
   std::size_t transferred = 0;
   for (const auto& sr : r.report.submeshes) {
     ASSERT_TRUE(sr.representative.has_value()) << "submesh " << sr.id << ": 18 congruent squares, one group";
@@ -507,11 +513,8 @@ TEST(RepeatedSubmeshes, PlateWithEqualHolesHasHoleWallsWithIdenticalConnectivity
     RemeshOptions options;
     options.threads = 2;
     const RemeshResult r = remesh(input, options);
-    ASSERT_TRUE(r.report.quality.has_value());
-    EXPECT_EQ(r.report.quality->quad_fraction, 1.0);
-    EXPECT_EQ(r.report.quality->boundary_edges, 0u);
-    EXPECT_EQ(r.report.quality->non_manifold_edges, 0u);
-    ASSERT_EQ(r.face_submesh.size(), r.mesh.num_faces());
+    expect_closed_all_quads(r);
+    if (::testing::Test::HasFatalFailure()) return;
     // The wall of each hole: the submeshes all of whose output vertices lie on its cylinder.
     std::map<int, int> hole_of;  // submesh -> its hole (-1: not a wall)
     for (std::size_t f = 0; f < r.mesh.num_faces(); ++f) {

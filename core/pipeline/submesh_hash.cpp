@@ -6,19 +6,10 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "core/hash_mix.h"
 
 namespace dcquad {
 namespace {
-
-// The splitmix64 finaliser: a bijective 64-bit mixer.
-std::uint64_t mix(std::uint64_t x) {
-  x ^= x >> 30;
-  x *= 0xbf58476d1ce4e5b9ull;
-  x ^= x >> 27;
-  x *= 0x94d049bb133111ebull;
-  x ^= x >> 31;
-  return x;
-}
 
 using Quantised = std::array<std::int64_t, 3>;
 
@@ -46,8 +37,8 @@ void add_point(Hasher& h, const Quantised& q) {
 
 void Hasher::add(std::uint64_t word) {
   ++count_;
-  a_ = mix(a_ ^ mix(word + 0x9e3779b97f4a7c15ull * count_));
-  b_ = mix((b_ + word) * 0xff51afd7ed558ccdull ^ (count_ << 1 | 1)) ^ (a_ >> 17);
+  a_ = splitmix64(a_ ^ splitmix64(word + 0x9e3779b97f4a7c15ull * count_));
+  b_ = splitmix64((b_ + word) * 0xff51afd7ed558ccdull ^ (count_ << 1 | 1)) ^ (a_ >> 17);
 }
 
 void Hasher::add(double value) {
@@ -73,7 +64,7 @@ void Hasher::add(const std::string& text) {
 std::string Hasher::hex() const {
   static const char* digits = "0123456789abcdef";
   std::string out(32, '0');
-  const std::uint64_t a = mix(a_ ^ count_), b = mix(b_ + a);
+  const std::uint64_t a = splitmix64(a_ ^ count_), b = splitmix64(b_ + a);
   for (int i = 0; i < 16; ++i) {
     out[i] = digits[(a >> (60 - 4 * i)) & 15];
     out[16 + i] = digits[(b >> (60 - 4 * i)) & 15];
