@@ -1,5 +1,5 @@
 // dcquad-hex-bench [MESH] [--vertices N] [--threads T] [--report R.json] [--frame axes]
-// [--no-split] [--no-sampling] [--no-removal] [--no-project] — issue 11: times the hex-dominant
+// [--no-split] [--no-sampling] [--no-removal] [--no-project] [--no-fit] — issue 11: times the hex-dominant
 // mesher (core/hex/hex_mesh.h) on a volume of about N vertices (default 130,000, the size of the
 // slides' CUBO / BLADES examples). One uniform size h, chosen so that the estimated vertex count
 // (surface vertices + V / h^3, + max(0, A / h^2 - surface vertices) with the boundary pass, + the
@@ -9,7 +9,8 @@
 // are not split to 3 h; --no-project: without the lattice's boundary pass
 // (HexMeshOptions::project_to_surface, on by default; --project is accepted); --no-sampling:
 // boundary edges not sampled at h (edge_sampling_factor); --no-removal: recovery by splits only
-// (removal_radius_factor).
+// (removal_radius_factor); --no-fit: the lattice at step h from the bounding box corner instead
+// of fitted to the planar faces (HexMeshOptions::fit_planes).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
   double vertices = 130000;
   unsigned threads = 0;
   std::string report;
-  bool axes = false, split = true, project = true, sampling = true, removal = true;
+  bool axes = false, split = true, project = true, sampling = true, removal = true, fit = true;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--vertices") && i + 1 < argc) {
       vertices = std::atof(argv[++i]);
@@ -47,6 +48,8 @@ int main(int argc, char** argv) {
       project = true;
     } else if (!std::strcmp(argv[i], "--no-project")) {
       project = false;
+    } else if (!std::strcmp(argv[i], "--no-fit")) {
+      fit = false;
     } else if (!std::strcmp(argv[i], "--report") && i + 1 < argc) {
       report = argv[++i];
     } else {
@@ -88,6 +91,7 @@ int main(int argc, char** argv) {
     if (axes) options.frame = dcquad::VolumeFrameKind::kAxisAligned;
     if (!split) options.boundary_edge_factor.reset();
     options.project_to_surface = project;
+    options.fit_planes = fit;
     if (!sampling) options.edge_sampling_factor.reset();
     if (!removal) options.removal_radius_factor.reset();
     const dcquad::HexMeshResult r = dcquad::hex_dominant_mesh(surface, options);
@@ -109,6 +113,9 @@ int main(int argc, char** argv) {
                 "%zu interior points removed, %zu rounds, %zu triangles missing\n",
                 r.surface_vertices, r.interior_points, r.boundary_points, r.split_input_edges, r.steiner_points,
                 r.removed_points, r.recovery_rounds, r.missing_boundary_triangles);
+    std::printf("lattice steps %.4g %.4g %.4g (h %.4g); %.1f%% of the axis-facing plane area on lattice planes\n",
+                r.lattice_step.x(), r.lattice_step.y(), r.lattice_step.z(), r.size,
+                r.axis_plane_area > 0 ? 100 * r.fitted_plane_area / r.axis_plane_area : 0.0);
     const auto& t = r.timings_ms;
     std::printf("stages (ms): validate %.0f, points %.0f, tetrahedralize %.0f, recombine %.0f (hex %.0f, prism %.0f, "
                 "pyramid %.0f), check %.0f\n",

@@ -14,7 +14,7 @@ namespace dcquad::client {
 
 HexmeshCommand::HexmeshCommand(CLI::App& app) {
   command_ = app.add_subcommand("hexmesh", "hex-dominant volume mesh of a closed surface (Gmsh .msh)");
-  command_->add_option("input", input_, "closed triangle surface (.obj .off .ply .stl)")->required();
+  command_->add_option("input", input_, "closed surface, triangles or quads (.obj .off .ply .stl)")->required();
   command_->add_option("output", output_, "volume mesh to write (.msh, Gmsh 4.1)")->required();
   command_->add_option("--size", size_, "target edge length h (default: bounding-box diagonal / 20)")
       ->check(CLI::PositiveNumber);

@@ -11,6 +11,7 @@
 #include "core/hex/closed_surface.h"
 #include "core/hex/hex_mesh.h"
 #include "core/hex/io_msh_volume.h"
+#include "core/hex/point_insertion.h"
 #include "core/hex/recombine.h"
 #include "core/hex/tetrahedralize.h"
 #include "core/hex/volume_mesh.h"
@@ -21,8 +22,9 @@ namespace {
 
 // Closed triangulated box [0, nx*h] x [0, ny*h] x [0, nz*h], a regular grid of n x n squares per
 // face (each split in 2), consistently oriented outward. Coordinates are i*h exactly, so that the
-// copies of a vertex on several faces are bit-identical (repair welds them).
-IndexedMesh grid_box(int nx, int ny, int nz, double h) {
+// copies of a vertex on several faces are bit-identical (repair welds them). With quads, each
+// square is one quad instead of two triangles.
+IndexedMesh grid_box(int nx, int ny, int nz, double h, bool quads = false) {
   IndexedMesh m;
   const int n[3] = {nx, ny, nz};
   auto quad_face = [&](int axis, bool top) {
@@ -40,7 +42,12 @@ IndexedMesh grid_box(int nx, int ny, int nz, double h) {
     for (int j = 0; j < n[v]; ++j)
       for (int i = 0; i < n[u]; ++i) {
         const std::uint32_t a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
-        if (top) {
+        if (quads) {
+          if (top)
+            m.add_face({a, b, c, d});
+          else
+            m.add_face({a, d, c, b});
+        } else if (top) {
           m.add_face({a, b, c});
           m.add_face({a, c, d});
         } else {
@@ -308,6 +315,10 @@ TEST(HexMesh, CubeWithADividingSizeIsAllHexahedra) {
   EXPECT_EQ(p.mesh.points.size(), 125u);
   EXPECT_EQ(p.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].count, 64u);
   EXPECT_EQ(p.mesh.elements.size(), 64u);
+  // The same cube given as quads (as `dcquad remesh` writes them): split into triangles first.
+  const HexMeshResult q = hex_dominant_mesh(grid_box(4, 4, 4, h, true), options);
+  EXPECT_EQ(q.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].count, 64u);
+  EXPECT_EQ(q.mesh.elements.size(), 64u);
   options.project_to_surface = false;
   // A non-cubic box too.
   options.size = 0.5;
@@ -436,14 +447,22 @@ TEST(Tetrahedralize, EdgeSamplingRefinesTheBoundaryConformingly) {
   const IndexedMesh surface = voxel_surface({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, Vec3(1, 1, 1));
   const ClosedSurface domain(surface);
   const auto tris = triangles_of(surface);
-  const double spacing = 0.7;  // the unit edges stay, the diagonals get their (exact) midpoint
-  std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
-  for (const auto& t : tris)
+  // Edges between two planar regions (here: the two triangles' normals differ) are sampled, the
+  // unit ones at their midpoint; edges inside a planar face (the diagonals, the unit edges
+  // between coplanar squares) are not: each face is retriangulated as a whole.
+  const double spacing = 0.45;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<Vec3>> normals;
+  for (const auto& t : tris) {
+    const Vec3 n = (surface.points[t[1]] - surface.points[t[0]]).cross(surface.points[t[2]] - surface.points[t[0]]).normalized();
     for (int k = 0; k < 3; ++k)
-      edges.insert(std::minmax(t[static_cast<std::size_t>(k)], t[static_cast<std::size_t>((k + 1) % 3)]));
+      normals[std::minmax(t[static_cast<std::size_t>(k)], t[static_cast<std::size_t>((k + 1) % 3)])].push_back(n);
+  }
   std::size_t expected = 0;
-  for (const auto& [a, b] : edges)
-    expected += static_cast<std::size_t>(std::round((surface.points[a] - surface.points[b]).norm() / spacing)) - 1;
+  for (const auto& [e, n] : normals) {
+    ASSERT_EQ(n.size(), 2u);
+    if (n[0].dot(n[1]) > 0.5) continue;
+    expected += static_cast<std::size_t>(std::round((surface.points[e.first] - surface.points[e.second]).norm() / spacing)) - 1;
+  }
   ASSERT_GT(expected, 0u);
   BoundedTetrahedralizationOptions options;
   options.boundary_edge_spacing = spacing;
@@ -497,6 +516,53 @@ TEST(HexMesh, ThinPlateGetsHexahedra) {
   options.project_to_surface = false;
   const HexMeshResult old = hex_dominant_mesh(surface, options);
   EXPECT_LT(old.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].volume, hex.volume);
+}
+
+// The lattice fitted to the planar faces: along each axis a step d / m (d a face distance) nearest
+// to h, so that every face lies on a lattice plane.
+TEST(LatticeFit, StepsPutEveryFaceOfABoxOnALatticePlane) {
+  const IndexedMesh box = voxel_surface({{0, 0, 0}}, Vec3(1.0, 1.0, 0.3));
+  const LatticeFit fit = fit_lattice_to_planes(box, Eigen::Matrix3d::Identity(), 0.17);
+  EXPECT_NEAR(fit.step.x(), 1.0 / 6, 1e-12);  // 1 / 6 is the d / m nearest to 0.17
+  EXPECT_NEAR(fit.step.y(), 1.0 / 6, 1e-12);
+  EXPECT_NEAR(fit.step.z(), 0.15, 1e-12);  // two layers: 0.3 / 1 is beyond the step ratio
+  EXPECT_NEAR(fit.fitted_area, fit.axis_area, 1e-12);
+  EXPECT_NEAR(fit.axis_area, 2 * (1.0 + 0.3 + 0.3), 1e-12);
+  // A step ratio of 1 allows h only: the faces at 0.3 and 1.0 are off the lattice through 0.
+  const LatticeFit rigid = fit_lattice_to_planes(box, Eigen::Matrix3d::Identity(), 0.17, 1.0);
+  EXPECT_NEAR(rigid.step.z(), 0.17, 1e-12);
+  EXPECT_LT(rigid.fitted_area, fit.axis_area);
+  EXPECT_THROW(fit_lattice_to_planes(box, Eigen::Matrix3d::Identity(), 0.0), Error);
+  EXPECT_THROW(fit_lattice_to_planes(box, Eigen::Matrix3d::Identity(), 0.17, 0.5), Error);
+}
+
+// A plate given by its 12 triangles: with a size that divides it, hexahedra only (the faces'
+// diagonals are not sampled, the lattice nodes on them are kept); with sides that are no multiple
+// of h, the fitted lattice (steps 9.2 / 9, 2.3 / 2, 9.2 / 9) still fills it with hexahedra (up to
+// rounding: the edge samples and lattice nodes differ in the last bits) where the lattice at step
+// h leaves prisms and tetrahedra along the faces.
+TEST(HexMesh, FittedLatticeMeshesAPlateWithHexahedra) {
+  HexMeshOptions options;
+  options.size = 1.0;
+  options.frame = VolumeFrameKind::kAxisAligned;
+  const HexMeshResult exact = hex_dominant_mesh(voxel_surface({{0, 0, 0}}, Vec3(9, 2, 9)), options);
+  EXPECT_EQ(exact.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].count, 9u * 2u * 9u);
+  EXPECT_EQ(exact.mesh.elements.size(), 9u * 2u * 9u);
+  EXPECT_NEAR(exact.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].min_scaled_jacobian, 1.0, 1e-9);
+
+  const IndexedMesh surface = voxel_surface({{0, 0, 0}}, Vec3(9.2, 2.3, 9.2));
+  const HexMeshResult r = hex_dominant_mesh(surface, options);
+  EXPECT_NEAR(r.lattice_step.x(), 9.2 / 9, 1e-12);
+  EXPECT_NEAR(r.lattice_step.y(), 1.15, 1e-12);
+  EXPECT_NEAR(r.fitted_plane_area, r.axis_plane_area, 1e-9);
+  const ElementTypeStats& hex = r.by_type[static_cast<std::size_t>(ElementType::kHexahedron)];
+  EXPECT_GT(hex.volume, 0.97 * r.enclosed_volume);
+  EXPECT_GT(hex.min_scaled_jacobian, 0.99);
+  EXPECT_LT(r.volume_error, 1e-9);
+  EXPECT_EQ(r.inverted.count, 0u);
+  options.fit_planes = false;
+  const HexMeshResult unfitted = hex_dominant_mesh(surface, options);
+  EXPECT_LT(unfitted.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].volume, 0.9 * hex.volume);
 }
 
 // A coarse CAD tessellation (t13_data: long thin triangles, concave edges) lost 21.8 % of its

@@ -21,6 +21,38 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// Triangles as they are; a quad split along its shorter diagonal (the surface pipeline's quads
+// become two right triangles each, the faces a hexahedron's boundary quad needs), a larger
+// polygon as a fan.
+IndexedMesh triangulated(const IndexedMesh& surface) {
+  bool all_triangles = true;
+  for (std::size_t f = 0; f < surface.num_faces() && all_triangles; ++f) all_triangles = surface.face_degree(f) == 3;
+  if (all_triangles) return surface;
+  IndexedMesh out;
+  out.points = surface.points;
+  for (std::size_t f = 0; f < surface.num_faces(); ++f) {
+    const std::uint32_t* v = surface.face_begin(f);
+    const std::uint32_t n = surface.face_degree(f);
+    if (n < 3) throw Error(ErrorKind::kInvalidInput, "hex mesh: face " + std::to_string(f) + " has fewer than 3 vertices");
+    for (std::uint32_t k = 0; k < n; ++k)
+      if (v[k] >= surface.points.size())
+        throw Error(ErrorKind::kInvalidInput, "hex mesh: vertex index out of range in face " + std::to_string(f));
+    if (n == 4) {
+      const auto d2 = [&](std::uint32_t a, std::uint32_t b) { return (surface.points[a] - surface.points[b]).squaredNorm(); };
+      if (d2(v[0], v[2]) <= d2(v[1], v[3])) {
+        out.add_face({v[0], v[1], v[2]});
+        out.add_face({v[0], v[2], v[3]});
+      } else {
+        out.add_face({v[0], v[1], v[3]});
+        out.add_face({v[1], v[2], v[3]});
+      }
+      continue;
+    }
+    for (std::uint32_t k = 1; k + 1 < n; ++k) out.add_face({v[0], v[k], v[k + 1]});
+  }
+  return out;
+}
+
 // Repairs `surface` and refuses what the mesher cannot take (see hex_mesh.h).
 IndexedMesh validated_surface(const IndexedMesh& surface) {
   RepairResult repaired = repair_mesh(surface);
@@ -72,7 +104,7 @@ HexMeshResult hex_dominant_mesh(const IndexedMesh& surface, const HexMeshOptions
   const auto start = Clock::now();
   HexMeshResult out;
   auto t0 = Clock::now();
-  const IndexedMesh boundary = validated_surface(surface);
+  const IndexedMesh boundary = validated_surface(triangulated(surface));
   const ClosedSurface domain(boundary);
   out.enclosed_volume = domain.enclosed_volume();
   if (!(out.enclosed_volume > 0))
@@ -96,11 +128,15 @@ HexMeshResult hex_dominant_mesh(const IndexedMesh& surface, const HexMeshOptions
   po.box_factor = options.box_factor;
   po.surface_factor = options.surface_factor;
   po.project_to_surface = options.project_to_surface;
+  po.fit_planes = options.fit_planes;
   po.max_points = options.max_points;
   PointInsertionResult points = insert_points_frontal(boundary, domain, bvh, out.frame, po);
   out.surface_vertices = points.surface_points;
   out.interior_points = points.interior_end - points.surface_points;
   out.boundary_points = points.points.size() - points.interior_end;
+  out.lattice_step = points.lattice_step;
+  out.axis_plane_area = points.axis_plane_area;
+  out.fitted_plane_area = points.fitted_plane_area;
   out.timings_ms.points = ms_since(t0);
   context.report("points", 1);
   context.throw_if_cancelled();
@@ -195,6 +231,8 @@ nlohmann::json hex_mesh_report_json(const HexMeshResult& r) {
   nlohmann::json j;
   j["vertices"] = r.mesh.points.size();
   j["size"] = r.size;
+  j["lattice"] = {{"step", {r.lattice_step.x(), r.lattice_step.y(), r.lattice_step.z()}},
+                  {"axis_plane_area", r.axis_plane_area}, {"fitted_plane_area", r.fitted_plane_area}};
   std::size_t total = 0;
   for (const ElementTypeStats& s : r.by_type) total += s.count;
   nlohmann::json elements;

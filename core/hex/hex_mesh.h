@@ -17,8 +17,9 @@
 //   5. recombine: hexahedra, then prisms, then pyramids (core/hex/recombine.h);
 //   6. check: inverted elements (core/hex/volume_mesh.h) and the meshed volume against the
 //      enclosed volume.
-// Limits: the boundary is the input triangulation, refined but not remeshed (no frontal L-inf
-// surface path), and the frame is global. If the recovery gives up (max rounds or Steiner
+// The surface may hold quads (e.g. the output of `dcquad remesh`): each is split along its
+// shorter diagonal (a boundary quad is then two faces of one element), larger polygons as fans.
+// Limits: the surface is refined, not remeshed, here, and the frame is global. If the recovery gives up (max rounds or Steiner
 // points), the tetrahedra are kept by their centroid and volume_error says what was lost.
 // \throw Error(kInvalidInput) (bad size, empty), Error(kTopology) (open, non-manifold,
 // non-orientable, or not enclosing a positive volume), Error(kResourceExhausted) (too many points),
@@ -46,6 +47,7 @@ struct HexMeshOptions {
   PointSeeding seeding = PointSeeding::kLattice;  // one lattice front, or every surface vertex
   double box_factor = 0.7;      // L-inf exclusion half-width of point insertion, units of h
   bool project_to_surface = true;  // the lattice's boundary pass (point_insertion.h); see README
+  bool fit_planes = true;  // the lattice's steps and origin fitted to the planar faces (point_insertion.h, LatticeFit)
   double surface_factor = 0.5;  // interior points keep this distance to the surface, units of h
   // Boundary edges longer than this x h (after the boundary pass) are split at their midpoints
   // before the tetrahedralisation (tetrahedralize.h; the surface is unchanged); unset: none.
@@ -70,6 +72,8 @@ struct ElementTypeStats {
 struct HexMeshResult {
   VolumeMesh mesh;
   double size = 0;                      // h used
+  Vec3 lattice_step = Vec3::Zero();     // the lattice's step per frame axis (h, or fitted)
+  double axis_plane_area = 0, fitted_plane_area = 0;  // faces facing a frame axis / on lattice planes
   Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();
   std::size_t surface_vertices = 0, interior_points = 0;
   std::size_t boundary_points = 0;      // lattice nodes moved onto the surface (point_insertion.h)

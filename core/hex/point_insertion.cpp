@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/error.h"
+#include "core/hex/tetrahedralize.h"
 
 namespace dcquad {
 namespace {
@@ -42,6 +43,78 @@ class LinfGrid {
 };
 
 }  // namespace
+
+LatticeFit fit_lattice_to_planes(const IndexedMesh& surface, const Eigen::Matrix3d& frame, double h,
+                                 double max_step_ratio) {
+  if (!(h > 0) || !std::isfinite(h)) throw Error(ErrorKind::kInvalidInput, "lattice fit: h must be positive and finite");
+  if (!(max_step_ratio >= 1)) throw Error(ErrorKind::kInvalidInput, "lattice fit: max_step_ratio must be >= 1");
+  LatticeFit fit;
+  fit.step = Vec3::Constant(h);
+  const double cos_tol = std::cos(1.0 * 3.14159265358979323846 / 180);
+  for (int a = 0; a < 3; ++a) {
+    const Vec3 axis = frame.col(a);
+    // Planes facing the axis: (offset along the axis, area), merged within 1e-6 h.
+    std::vector<std::pair<double, double>> planes;
+    for (std::size_t f = 0; f < surface.num_faces(); ++f) {
+      const std::uint32_t* v = surface.face_begin(f);
+      Vec3 area = Vec3::Zero();
+      for (std::uint32_t k = 1; k + 1 < surface.face_degree(f); ++k)
+        area += (surface.points[v[k]] - surface.points[v[0]]).cross(surface.points[v[k + 1]] - surface.points[v[0]]) / 2;
+      const double A = area.norm();
+      if (!(A > 0) || std::abs(area.dot(axis)) < cos_tol * A) continue;
+      planes.emplace_back(axis.dot(surface.points[v[0]]), A);
+    }
+    std::sort(planes.begin(), planes.end());
+    std::vector<std::pair<double, double>> merged;
+    for (const auto& [t, A] : planes) {
+      if (!merged.empty() && t - merged.back().first <= 1e-6 * h)
+        merged.back().second += A;
+      else
+        merged.emplace_back(t, A);
+    }
+    double total = 0;
+    for (const auto& pl : merged) total += pl.second;
+    fit.axis_area += total;
+    if (merged.empty()) continue;
+    // The origin on the largest plane (ties: the lowest offset); candidate steps: h, and d / m for
+    // the distance d to every other plane and m the layer counts that keep the step within
+    // [h / max_step_ratio, h * max_step_ratio].
+    std::size_t big = 0;
+    for (std::size_t i = 1; i < merged.size(); ++i)
+      if (merged[i].second > merged[big].second) big = i;
+    const double origin = merged[big].first;
+    std::vector<double> candidates{h};
+    for (const auto& [t, A] : merged) {
+      const double d = std::abs(t - origin);
+      if (!(d > 1e-6 * h)) continue;
+      const long m_lo = std::max(1L, static_cast<long>(std::ceil(d / (h * max_step_ratio) - 1e-12)));
+      const long m_hi = static_cast<long>(std::floor(d * max_step_ratio / h + 1e-12));
+      for (long m = m_lo; m <= m_hi && m - m_lo < 64; ++m) candidates.push_back(d / static_cast<double>(m));
+    }
+    double best_score = -1, best_step = h;
+    for (const double st : candidates) {
+      if (st < h / max_step_ratio * (1 - 1e-12) || st > h * max_step_ratio * (1 + 1e-12)) continue;
+      double score = 0;
+      for (const auto& [t, A] : merged) {
+        const double r = (t - origin) / st;
+        if (std::abs(r - std::round(r)) * st <= 1e-3 * h) score += A;
+      }
+      // More fitted area wins; then the step nearer to h (relative), then the smaller step.
+      const auto closeness = [&](double x) { return std::abs(std::log(x / h)); };
+      if (score > best_score * (1 + 1e-9) ||
+          (score >= best_score * (1 - 1e-9) &&
+           (closeness(st) < closeness(best_step) - 1e-12 ||
+            (std::abs(closeness(st) - closeness(best_step)) <= 1e-12 && st < best_step)))) {
+        best_score = score;
+        best_step = st;
+      }
+    }
+    fit.step[a] = best_step;
+    fit.origin[a] = origin;
+    fit.fitted_area += best_score;
+  }
+  return fit;
+}
 
 Eigen::Matrix3d compute_volume_frame(const IndexedMesh& surface, VolumeFrameKind kind) {
   if (kind == VolumeFrameKind::kAxisAligned) return Eigen::Matrix3d::Identity();
@@ -129,20 +202,35 @@ PointInsertionResult insert_points_frontal(const IndexedMesh& surface, const Clo
   };
   long lattice_n[3] = {0, 0, 0};
   Vec3 lattice_lo = Vec3::Zero();
+  Vec3 step = Vec3::Constant(h);
+  const auto node = [&](long i, long j, long k) -> Vec3 {
+    return frame * (lattice_lo + Vec3(step.x() * static_cast<double>(i), step.y() * static_cast<double>(j),
+                                      step.z() * static_cast<double>(k)));
+  };
   if (options.seeding == PointSeeding::kLattice && !out.points.empty()) {
     Vec3 lo = to_frame * out.points[0], hi = lo;
     for (const Vec3& p : out.points) {
       lo = lo.cwiseMin(to_frame * p);
       hi = hi.cwiseMax(to_frame * p);
     }
-    const Vec3 span = (hi - lo) / h;
-    if (span.maxCoeff() > 1e6) throw Error(ErrorKind::kResourceExhausted, "hex mesh: size too small for the domain");
-    for (int a = 0; a < 3; ++a) lattice_n[a] = static_cast<long>(std::floor(span[a])) + 1;
+    if (((hi - lo) / h).maxCoeff() > 1e6)
+      throw Error(ErrorKind::kResourceExhausted, "hex mesh: size too small for the domain");
     lattice_lo = lo;
+    if (options.fit_planes) {
+      const LatticeFit fit = fit_lattice_to_planes(surface, frame, h, options.max_step_ratio);
+      for (int a = 0; a < 3; ++a) {
+        step[a] = fit.step[a];
+        // The first node at or below lo on the lattice through the fitted plane.
+        lattice_lo[a] = fit.origin[a] - std::ceil((fit.origin[a] - lo[a]) / step[a]) * step[a];
+      }
+      out.fitted_plane_area = fit.fitted_area;
+      out.axis_plane_area = fit.axis_area;
+    }
+    for (int a = 0; a < 3; ++a) lattice_n[a] = static_cast<long>(std::floor((hi[a] - lattice_lo[a]) / step[a] + 1e-9)) + 1;
+    out.lattice_step = step;
     for (long k = 0; k < lattice_n[2]; ++k)
       for (long j = 0; j < lattice_n[1]; ++j)
-        for (long i = 0; i < lattice_n[0]; ++i)
-          propose(frame * (lo + h * Vec3(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k))));
+        for (long i = 0; i < lattice_n[0]; ++i) propose(node(i, j, k));
   }
   while (!queue.empty()) {
     const Vec3 p = out.points[queue.front()];
@@ -161,9 +249,11 @@ PointInsertionResult insert_points_frontal(const IndexedMesh& surface, const Clo
     LinfGrid on_surface(box);
     for (std::uint32_t i = 0; i < out.surface_points; ++i) on_surface.add(to_frame * out.points[i]);
     const double margin = options.edge_margin * h;
-    // Edges between coplanar triangles (the 4th point within 1e-6 of the longest edge from the
-    // plane): their triangles are retriangulated together later, so a point may come as close as
-    // 1e-3 h to them.
+    // Edges inside a planar region (tetrahedralize.h, planar_regions) vanish when the region is
+    // retriangulated, so a point may lie on them; the others keep edge_margin.
+    std::vector<std::array<std::uint32_t, 3>> tris(surface.num_faces());
+    for (std::size_t f = 0; f < surface.num_faces(); ++f) std::copy(surface.face_begin(f), surface.face_begin(f) + 3, tris[f].begin());
+    const std::vector<std::uint32_t> region = planar_regions(surface.points, tris);
     std::unordered_map<std::uint64_t, std::uint32_t> first_face;
     std::unordered_map<std::uint64_t, char> flat_edge;
     const auto edge_key = [](std::uint32_t a, std::uint32_t b) {
@@ -174,19 +264,13 @@ PointInsertionResult insert_points_frontal(const IndexedMesh& surface, const Clo
       for (int e = 0; e < 3; ++e) {
         const std::uint64_t key = edge_key(v[e], v[(e + 1) % 3]);
         const auto [it, fresh] = first_face.try_emplace(key, f);
-        if (fresh) continue;
-        const std::uint32_t* w = surface.face_begin(it->second);
-        const Vec3 &a = surface.points[w[0]], &b = surface.points[w[1]], &c = surface.points[w[2]];
-        const Vec3 n = (b - a).cross(c - a).normalized();
-        const Vec3& d = surface.points[v[(e + 2) % 3]];
-        const double l = std::max({(a - b).norm(), (b - c).norm(), (c - a).norm(), (d - a).norm()});
-        flat_edge[key] = std::abs(n.dot(d - a)) <= 1e-6 * l ? 1 : 0;
+        if (!fresh) flat_edge[key] = region[it->second] == region[f] ? 1 : 0;
       }
     }
     for (long k = 0; k < lattice_n[2]; ++k)
       for (long j = 0; j < lattice_n[1]; ++j)
         for (long i = 0; i < lattice_n[0]; ++i) {
-          const Vec3 c = frame * (lattice_lo + h * Vec3(static_cast<double>(i), static_cast<double>(j), static_cast<double>(k)));
+          const Vec3 c = node(i, j, k);
           const ClosestPoint cp = bvh.closest_point(c, hint);
           hint = cp.triangle;
           if (!(cp.squared_distance < near2)) continue;
@@ -197,8 +281,8 @@ PointInsertionResult insert_points_frontal(const IndexedMesh& surface, const Clo
             const Vec3 &a = surface.points[v[e]], &b = surface.points[v[(e + 1) % 3]];
             const double t = std::clamp((cp.point - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
             const auto flat = flat_edge.find(edge_key(v[e], v[(e + 1) % 3]));
-            const bool coplanar = flat != flat_edge.end() && flat->second;
-            near_edge = (cp.point - (a + t * (b - a))).norm() < (coplanar ? 1e-3 * h : margin);
+            if (flat != flat_edge.end() && flat->second) continue;
+            near_edge = (cp.point - (a + t * (b - a))).norm() < margin;
           }
           if (near_edge) {
             ++out.rejected_near_edge;

@@ -18,7 +18,8 @@
 // surface_factor * h (TriangleBVH). Kept points are pushed on the queue. Boundary pass (kLattice,
 // project_to_surface): every lattice node nearer to the surface than surface_factor * h (inside
 // or outside) is moved to its closest surface point, which is kept unless it is within
-// edge_margin * h of an edge of its surface triangle or rule (1) holds against the surface
+// edge_margin * h of an edge of its surface triangle (edges inside a planar region excepted:
+// tetrahedralize.h, planar_regions) or rule (1) holds against the surface
 // vertices and the boundary points kept before it: the lattice then ends on the surface (a thin
 // wall gets layers of hexahedra, a face aligned with the frame gets the lattice's quads). The
 // result is deterministic: sequential passes in a fixed order.
@@ -45,11 +46,29 @@ enum class VolumeFrameKind {
 Eigen::Matrix3d compute_volume_frame(const IndexedMesh& surface, VolumeFrameKind kind);
 
 enum class PointSeeding {
-  kLattice,          // one front for the whole volume: the frame's lattice anchored at the
-                     // bounding box corner (what a frontal pass from one seed per connected piece
-                     // produces with a global frame), filtered by rules (1)-(3)
+  kLattice,          // one front for the whole volume: the frame's lattice (what a frontal pass
+                     // from one seed per connected piece produces with a global frame), anchored
+                     // at the bounding box corner or fitted to the planar faces (fit_planes),
+                     // filtered by rules (1)-(3)
   kSurfaceVertices,  // the paper's front: every surface vertex seeds the queue
 };
+
+// The lattice fitted to the part's planar faces: along each frame axis, the faces whose normal is
+// within 1 degree of the axis form planes (offset along the axis, area); the lattice's origin on
+// that axis is the largest plane and its step the one in [h / max_step_ratio, h * max_step_ratio]
+// (h itself, or a plane distance divided by a layer count) that puts the largest area of planes
+// on lattice planes (within 1e-3 h); ties: the step nearest to h. A thin wall of thickness t
+// then gets round(t / step) whole layers, and the boundary pass finds its lattice nodes exactly on
+// its faces. Deterministic; O(faces + planes x candidates) per axis.
+struct LatticeFit {
+  Vec3 step = Vec3::Ones();     // per frame axis
+  Vec3 origin = Vec3::Zero();   // a lattice plane offset per frame axis (frame coordinates)
+  double axis_area = 0;         // area of the faces facing a frame axis (summed over the axes)
+  double fitted_area = 0;       // of which on lattice planes
+};
+// \throw Error(kInvalidInput) if h <= 0 or not finite, or max_step_ratio < 1.
+LatticeFit fit_lattice_to_planes(const IndexedMesh& surface, const Eigen::Matrix3d& frame, double h,
+                                 double max_step_ratio = 1.6);
 
 struct PointInsertionOptions {
   PointSeeding seeding = PointSeeding::kLattice;  // see above
@@ -59,6 +78,8 @@ struct PointInsertionOptions {
   std::size_t max_points = 5'000'000;  // limit on kept points (surface vertices included)
   bool project_to_surface = true;  // kLattice: the boundary pass (see above) on
   double edge_margin = 0.25;       // boundary pass: minimum distance to a surface edge, units of h
+  bool fit_planes = true;          // kLattice: steps and origin from fit_lattice_to_planes; else h from the bbox corner
+  double max_step_ratio = 1.6;     // fit_planes: each axis's step within [h / ratio, h * ratio]
 };
 
 struct PointInsertionResult {
@@ -73,6 +94,8 @@ struct PointInsertionResult {
   std::size_t rejected_box = 0;    // by rule (1)
   std::size_t rejected_outside = 0;  // by rule (2)
   std::size_t rejected_near_surface = 0;  // by rule (3)
+  Vec3 lattice_step = Vec3::Zero();       // kLattice: the step per frame axis
+  double axis_plane_area = 0, fitted_plane_area = 0;  // fit_planes: see LatticeFit
 };
 
 PointInsertionResult insert_points_frontal(const IndexedMesh& surface, const ClosedSurface& domain,

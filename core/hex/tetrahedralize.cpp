@@ -69,6 +69,10 @@ Tet canonical(const Delaunay::Cell_handle& c, const std::vector<Vec3>& points) {
           t[static_cast<std::size_t>(kRot[mn][2])], t[static_cast<std::size_t>(kRot[mn][3])]};
 }
 
+std::string describe(const Vec3& p) {
+  return "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) + ")";
+}
+
 Vec3 centroid(const Delaunay::Cell_handle& c, const std::vector<Vec3>& points) {
   Vec3 s = Vec3::Zero();
   for (int k = 0; k < 4; ++k) s += points[c->vertex(k)->info()];
@@ -134,9 +138,14 @@ class Boundary {
     return kNone;
   }
   bool has_edge(std::uint64_t e) const { return edges_.count(e) != 0; }
+  // True if edge e was split (by split()): a flip must not bring it back. On a flat part the
+  // midpoint lies on it; where the surface folds over itself (a degenerate input) a flip
+  // elsewhere could recreate it and its midpoint would be inserted twice.
+  bool was_split(std::uint64_t e) const { return split_.count(e) != 0; }
   // Splits edge (u, v) with the new vertex m.
   void split(std::uint32_t u, std::uint32_t v, std::uint32_t m) {
     const auto it = edges_.find(edge_key(u, v));
+    split_.insert(edge_key(u, v));
     const std::array<std::uint32_t, 2> ts = it->second;
     edges_.erase(it);
     for (const std::uint32_t t : ts) {
@@ -177,6 +186,7 @@ class Boundary {
   }
   std::vector<Tri> tris_;
   std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> edges_;
+  std::unordered_set<std::uint64_t> split_;  // edges split so far (was_split)
 };
 
 // Step 0: each triangle holding boundary points becomes the 2D Delaunay triangulation of its
@@ -230,19 +240,79 @@ void insert_boundary_points(const std::vector<Vec3>& points, std::vector<Tri>& t
 // with edge samples or boundary points becomes the constrained Delaunay triangulation of its
 // sampled sides (constraints) and its points, in its plane, oriented as the triangle. Returns the
 // number of edge samples.
+// The triangles in planar regions: triangles joined across edges whose two triangles are
+// coplanar with the region's first triangle (every vertex within 1e-6 x the region's first
+// triangle's longest edge of its plane, the normals agreeing). Region ids in order of their
+// first triangle.
+std::vector<std::uint32_t> regions_of(const std::vector<Vec3>& points, const std::vector<Tri>& tris,
+                                      std::size_t& count) {
+  std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> by_edge;
+  for (std::uint32_t t = 0; t < tris.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      auto [it, fresh] = by_edge.try_emplace(
+          edge_key(tris[t][static_cast<std::size_t>(k)], tris[t][static_cast<std::size_t>((k + 1) % 3)]),
+          std::array<std::uint32_t, 2>{t, kNone});
+      if (!fresh) it->second[1] = t;
+    }
+  std::vector<std::uint32_t> region(tris.size(), kNone);
+  count = 0;
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t seed = 0; seed < tris.size(); ++seed) {
+    if (region[seed] != kNone) continue;
+    const auto id = static_cast<std::uint32_t>(count++);
+    const Vec3& o = points[tris[seed][0]];
+    const Vec3 n = (points[tris[seed][1]] - o).cross(points[tris[seed][2]] - o);
+    const double scale = std::max({(points[tris[seed][1]] - o).norm(), (points[tris[seed][2]] - o).norm(),
+                                   (points[tris[seed][2]] - points[tris[seed][1]]).norm()});
+    region[seed] = id;
+    if (!(n.norm() > 0)) continue;  // a degenerate triangle stays alone
+    const Vec3 unit = n.normalized();
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const std::uint32_t t = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const auto& pair =
+            by_edge.at(edge_key(tris[t][static_cast<std::size_t>(k)], tris[t][static_cast<std::size_t>((k + 1) % 3)]));
+        const std::uint32_t g = pair[0] == t ? pair[1] : pair[0];
+        if (g == kNone || region[g] != kNone) continue;
+        const Vec3 m = (points[tris[g][1]] - points[tris[g][0]]).cross(points[tris[g][2]] - points[tris[g][0]]);
+        bool flat = m.dot(unit) > 0;
+        for (int i = 0; i < 3 && flat; ++i) flat = std::abs(unit.dot(points[tris[g][static_cast<std::size_t>(i)]] - o)) <= 1e-6 * scale;
+        if (!flat) continue;
+        region[g] = id;
+        stack.push_back(g);
+      }
+    }
+  }
+  return region;
+}
+
 std::size_t sample_and_insert(std::vector<Vec3>& points, std::vector<Tri>& tris,
                               const std::vector<BoundaryPoint>& extra, double spacing) {
   for (const BoundaryPoint& b : extra)
     if (b.point >= points.size() || b.triangle >= tris.size())
       throw Error(ErrorKind::kInvalidInput, "tetrahedralize: boundary point out of range");
+  std::size_t regions = 0;
+  const std::vector<std::uint32_t> region = regions_of(points, tris, regions);
+  // Edges between two regions (the feature edges and the region borders) are sampled; edges inside
+  // a planar region are not: the region is retriangulated as a whole.
+  std::unordered_map<std::uint64_t, std::uint32_t> first_triangle;
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> samples;  // from the smaller vertex
+  std::unordered_set<std::uint64_t> inner;
+  for (std::uint32_t t = 0; t < tris.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint64_t e = edge_key(tris[t][static_cast<std::size_t>(k)], tris[t][static_cast<std::size_t>((k + 1) % 3)]);
+      const auto [it, fresh] = first_triangle.try_emplace(e, t);
+      if (!fresh && region[it->second] == region[t]) inner.insert(e);
+    }
   std::size_t added = 0;
   for (const Tri& t : tris)
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t a = std::min(t[static_cast<std::size_t>(k)], t[static_cast<std::size_t>((k + 1) % 3)]);
       const std::uint32_t b = std::max(t[static_cast<std::size_t>(k)], t[static_cast<std::size_t>((k + 1) % 3)]);
       const auto [it, fresh] = samples.try_emplace(edge_key(a, b));
-      if (!fresh) continue;
+      if (!fresh || inner.count(edge_key(a, b))) continue;
       const double l = (points[b] - points[a]).norm();
       const auto n = static_cast<std::size_t>(std::max(1.0, std::round(l / spacing)));
       for (std::size_t i = 1; i < n; ++i) {
@@ -251,45 +321,56 @@ std::size_t sample_and_insert(std::vector<Vec3>& points, std::vector<Tri>& tris,
         ++added;
       }
     }
-  std::vector<BoundaryPoint> by_triangle = extra;
-  std::stable_sort(by_triangle.begin(), by_triangle.end(),
-                   [](const BoundaryPoint& x, const BoundaryPoint& y) { return x.triangle < y.triangle; });
-  const std::size_t original = tris.size();
-  std::size_t next = 0;
-  for (std::uint32_t ti = 0; ti < original; ++ti) {
-    const std::size_t first_point = next;
-    while (next < by_triangle.size() && by_triangle[next].triangle == ti) ++next;
-    const Tri corners = tris[ti];
-    std::vector<std::uint32_t> polygon;  // the sampled sides, in the triangle's order
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = corners[static_cast<std::size_t>(k)], b = corners[static_cast<std::size_t>((k + 1) % 3)];
-      polygon.push_back(a);
-      const std::vector<std::uint32_t>& on = samples.at(edge_key(a, b));
-      if (a < b) {
-        polygon.insert(polygon.end(), on.begin(), on.end());
-      } else {
-        polygon.insert(polygon.end(), on.rbegin(), on.rend());
+  std::vector<std::vector<std::uint32_t>> members(regions);
+  for (std::uint32_t t = 0; t < tris.size(); ++t) members[region[t]].push_back(t);
+  std::vector<std::vector<std::uint32_t>> free_points(regions);
+  for (const BoundaryPoint& b : extra) free_points[region[b.triangle]].push_back(b.point);
+  std::vector<Tri> out;
+  out.reserve(tris.size());
+  for (std::size_t r = 0; r < regions; ++r) {
+    const std::vector<std::uint32_t>& in = members[r];
+    // The region's border: its edges that are not inner, each with its samples, as constraints.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
+    std::vector<std::uint32_t> vertices;
+    for (const std::uint32_t t : in)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = tris[t][static_cast<std::size_t>(k)], b = tris[t][static_cast<std::size_t>((k + 1) % 3)];
+        vertices.push_back(a);
+        if (inner.count(edge_key(a, b))) continue;
+        const std::vector<std::uint32_t>& on = samples.at(edge_key(a, b));
+        std::uint32_t prev = a;
+        for (std::size_t i = 0; i < on.size(); ++i) {
+          const std::uint32_t q = a < b ? on[i] : on[on.size() - 1 - i];
+          segments.emplace_back(prev, q);
+          vertices.push_back(q);
+          prev = q;
+        }
+        segments.emplace_back(prev, b);
       }
+    if (in.size() == 1 && vertices.size() == 3 && free_points[r].empty()) {
+      out.push_back(tris[in[0]]);
+      continue;
     }
-    if (polygon.size() == 3 && first_point == next) continue;
-    const Vec3& o = points[corners[0]];
-    const Vec3 u = (points[corners[1]] - o).normalized();
-    const Vec3 n = (points[corners[1]] - o).cross(points[corners[2]] - o);
+    for (const std::uint32_t q : free_points[r]) vertices.push_back(q);
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    const Tri& seed = tris[in[0]];
+    const Vec3& o = points[seed[0]];
+    const Vec3 u = (points[seed[1]] - o).normalized();
+    const Vec3 n = (points[seed[1]] - o).cross(points[seed[2]] - o);
     const Vec3 v = n.normalized().cross(u);
     ConstrainedDelaunay2 cdt;
-    const auto add = [&](std::uint32_t id) {
+    std::unordered_map<std::uint32_t, ConstrainedDelaunay2::Vertex_handle> handle;
+    for (const std::uint32_t id : vertices) {
       const Vec3 d = points[id] - o;
       const auto vh = cdt.insert(Kernel::Point_2(d.dot(u), d.dot(v)));
       vh->info() = id;
-      return vh;
-    };
-    std::vector<ConstrainedDelaunay2::Vertex_handle> ring;
-    for (const std::uint32_t id : polygon) ring.push_back(add(id));
-    for (std::size_t k = first_point; k < next; ++k) add(by_triangle[k].point);
-    for (std::size_t k = 0; k < ring.size(); ++k) cdt.insert_constraint(ring[k], ring[(k + 1) % ring.size()]);
-    if (cdt.number_of_vertices() != polygon.size() + (next - first_point))
+      handle[id] = vh;
+    }
+    if (cdt.number_of_vertices() != vertices.size())
       throw Error(ErrorKind::kInternal, "tetrahedralize: two boundary points coincide");
-    // Inside the polygon: faces reached from the infinite face across an odd number of constraints.
+    for (const auto& [a, b] : segments) cdt.insert_constraint(handle.at(a), handle.at(b));
+    // Inside the region: faces reached from the infinite face across an odd number of constraints.
     for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
     std::deque<ConstrainedDelaunay2::Face_handle> queue{cdt.infinite_face()};
     cdt.infinite_face()->info() = 0;
@@ -303,24 +384,29 @@ std::size_t sample_and_insert(std::vector<Vec3>& points, std::vector<Tri>& tris,
         queue.push_back(g);
       }
     }
-    bool first = true;
-    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-      if (f->info() % 2 != 1) continue;
-      const Tri t{f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};  // counter-clockwise in (u, v)
-      if (first) {
-        tris[ti] = t;
-        first = false;
-      } else {
-        tris.push_back(t);
-      }
-    }
-    if (first) throw Error(ErrorKind::kInternal, "tetrahedralize: a boundary triangle vanished in its retriangulation");
+    const std::size_t before = out.size();
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+      if (f->info() % 2 == 1)  // counter-clockwise in (u, v)
+        out.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+    if (out.size() == before)
+      throw Error(ErrorKind::kInternal, "tetrahedralize: a boundary region vanished in its retriangulation");
   }
-  std::sort(tris.begin() + static_cast<std::ptrdiff_t>(original), tris.end());
+  tris = std::move(out);
   return added;
 }
 
 }  // namespace
+
+std::vector<std::uint32_t> planar_regions(const std::vector<Vec3>& points,
+                                          const std::vector<std::array<std::uint32_t, 3>>& triangles, std::size_t* count) {
+  for (const Tri& t : triangles)
+    for (const std::uint32_t v : t)
+      if (v >= points.size()) throw Error(ErrorKind::kInvalidInput, "planar_regions: vertex index out of range");
+  std::size_t n = 0;
+  std::vector<std::uint32_t> region = regions_of(points, triangles, n);
+  if (count) *count = n;
+  return region;
+}
 
 std::size_t split_long_edges(std::vector<Vec3>& points, std::vector<Tri>& triangles, double max_length) {
   if (!(max_length > 0)) throw Error(ErrorKind::kInvalidInput, "split_long_edges: max_length must be positive");
@@ -409,12 +495,15 @@ BoundedTetrahedralization tetrahedralize_bounded(std::vector<Vec3> points, std::
     const std::uint32_t a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)],
                         c = t[static_cast<std::size_t>((k + 2) % 3)];
     const std::uint32_t d = boundary.opposite(boundary.other(a, b, ti), a, b);
-    if (d == kNone || boundary.has_edge(edge_key(c, d))) return kNone;
+    if (d == kNone || boundary.has_edge(edge_key(c, d)) || boundary.was_split(edge_key(c, d))) return kNone;
     const Vec3 &pa = points[a], &pb = points[b], &pc = points[c], &pd = points[d];
     const double l = std::max({(pa - pb).norm(), (pa - pc).norm(), (pa - pd).norm(), (pc - pd).norm()});
     const Vec3 n = (pb - pa).cross(pc - pa);
     if (!(std::abs(n.normalized().dot(pd - pa)) <= 1e-6 * l)) return kNone;
-    if (!((pd - pa).cross(pc - pa).dot(n) > 0) || !((pb - pd).cross(pc - pd).dot(n) > 0)) return kNone;
+    // Strictly convex, by a margin: a point on the segment ab (a midpoint of an earlier split) is
+    // collinear up to rounding, and flipping there would bring back the split edge.
+    const double margin = 1e-9 * l * l * n.norm();
+    if (!((pd - pa).cross(pc - pa).dot(n) > margin) || !((pb - pd).cross(pc - pd).dot(n) > margin)) return kNone;
     return d;
   };
   // Lawson flips on the coplanar parts of the boundary: a planar region's triangles can only be
@@ -572,7 +661,10 @@ BoundedTetrahedralization tetrahedralize_bounded(std::vector<Vec3> points, std::
       const std::size_t before = dt.number_of_vertices();
       const Delaunay::Vertex_handle vh = dt.insert(to_cgal(points.back()), handle[u]->cell());
       if (dt.number_of_vertices() != before + 1)
-        throw Error(ErrorKind::kInternal, "tetrahedralize: a boundary midpoint coincides with a point");
+        throw Error(ErrorKind::kTopology, "tetrahedralize: the midpoint of boundary edge (" + std::to_string(u) + ", " +
+                                              std::to_string(v) + ") at " + describe(points.back()) +
+                                              " coincides with point " + std::to_string(vh->info()) +
+                                              ": the surface intersects itself there");
       vh->info() = m;
       handle.push_back(vh);
       out.removed.push_back(0);

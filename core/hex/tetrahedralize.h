@@ -55,12 +55,23 @@ struct BoundaryPoint {
   std::uint32_t triangle = 0;
 };
 
+// The planar regions of a closed triangle surface: triangles joined across edges whose two
+// triangles are coplanar with the region's first triangle (each vertex within 1e-6 x that
+// triangle's longest edge of its plane, the normals agreeing); ids in order of first triangle.
+// With boundary_edge_spacing each region is retriangulated as a whole: the edges inside a region
+// are not sampled. \pre every edge has at most two triangles. \throw Error(kInvalidInput) on an
+// index out of range.
+std::vector<std::uint32_t> planar_regions(const std::vector<Vec3>& points,
+                                          const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                                          std::size_t* count = nullptr);
+
 struct BoundedTetrahedralizationOptions {
   std::optional<double> max_boundary_edge;  // after step 0, longer boundary edges are split (split_long_edges)
-  // Step 0 with the surface sampled: every input boundary edge is cut into max(1, round(l / spacing))
-  // equal parts first, and each triangle with edge samples or boundary points becomes the constrained
-  // Delaunay triangulation of its sampled sides and points (boundary triangles at the point
-  // spacing, fewer recovery splits). Unset: only the boundary points are inserted.
+  // Step 0 with the surface sampled: every input edge between two planar regions (planar_regions)
+  // is cut into max(1, round(l / spacing)) equal parts first, and each region with edge samples,
+  // boundary points or more than one triangle becomes the constrained Delaunay triangulation of its
+  // sampled border and its points (boundary triangles at the point spacing, no samples on the
+  // diagonals of flat faces, fewer recovery splits). Unset: only the boundary points are inserted.
   std::optional<double> boundary_edge_spacing;
   std::size_t max_rounds = 64;             // recovery rounds before giving up
   double min_edge_length = 0;              // edges shorter than this are not split (near-degenerate cascades)
