@@ -1,4 +1,4 @@
-// build/bin/dcquad-incremental-bench [--threads T] [--target-quads N] [MESH...] — issue 13:
+// build/bin/dcquad-incremental-bench [--threads T] [--repeats R] [--target-quads N] [--markdown] [MESH...] — issue 13:
 // incremental re-meshing after a local edit ([--edit largest|median] [--out DIR] [--no-patches]
 // [--max-submesh-quads Q]: smaller submeshes, so that an edit re-meshes a smaller part). Per CAD mesh (default: the CAD meshes of
 // ../shared/data/meshes): a first full run fills a fresh result cache; the edit pushes a smooth
@@ -6,7 +6,9 @@
 // there (new geometry and connectivity); then the edited part is remeshed in full (no reuse) and
 // incrementally (--reuse of the first run's report). Prints both times, the speed-up, the
 // fraction of submeshes reused and the incremental run's stage times; checks both outputs are
-// closed all-quad meshes. Times are wall-clock medians of --repeats runs. A changed submesh that
+// closed all-quad meshes. Times are wall-clock medians of --repeats runs (default 3), with the
+// process CPU time (all threads) of the same runs, and the load average before and after each
+// mesh (the machine may be shared); --markdown prints the README table's rows as well. A changed submesh that
 // continues a previous one re-meshes only the patch around the edit ("patched",
 // core/pipeline/patch_remesh.h); the per-submesh reasons of the patched and wholly re-meshed ones follow.
 #include <algorithm>
@@ -19,7 +21,10 @@
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
 #include <unistd.h>
+
+#include <cstdlib>
 
 #include <nlohmann/json.hpp>
 
@@ -79,6 +84,20 @@ IndexedMesh bump(const IndexedMesh& in, const Vec3& centre, double radius, doubl
   return out;
 }
 
+// The process's CPU time so far (user + system, all threads), in ms.
+double cpu_ms() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto ms = [](const timeval& t) { return 1e3 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_usec); };
+  return ms(usage.ru_utime) + ms(usage.ru_stime);
+}
+
+// The 1-minute load average, or -1.
+double load_average() {
+  double load[1] = {-1};
+  return getloadavg(load, 1) == 1 ? load[0] : -1;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -98,6 +117,8 @@ int main(int argc, char** argv) {
   std::optional<double> max_submesh_quads;  // RemeshOptions::max_submesh_quads (a finer split: smaller submeshes)
   std::vector<std::string> meshes;
   std::optional<std::string> out_dir;
+  bool markdown = false;  // --markdown: also print each mesh's README table row
+  std::vector<std::string> rows;
   bool patches = true;  // --no-patches: RemeshOptions::reuse_patches off (changed submeshes re-meshed whole)
   bool edit_median = false;  // --edit median: bump the median-sized submesh instead of the largest  // writes NAME-edited.obj, NAME-full.obj, NAME-incremental.obj
   for (int i = 1; i < argc; ++i) {
@@ -107,6 +128,8 @@ int main(int argc, char** argv) {
       repeats = std::max(1, std::stoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--edit") && i + 1 < argc)
       edit_median = std::string(argv[++i]) == "median";
+    else if (!std::strcmp(argv[i], "--markdown"))
+      markdown = true;
     else if (!std::strcmp(argv[i], "--no-patches"))
       patches = false;
     else if (!std::strcmp(argv[i], "--out") && i + 1 < argc)
@@ -123,8 +146,9 @@ int main(int argc, char** argv) {
       meshes.push_back(std::string(DCQUAD_MESH_DIR) + "/" + name);
   std::printf("threads %u, median of %d runs, edit in the %s submesh; full = the edited part remeshed without reuse\n",
               threads, repeats, edit_median ? "median-sized" : "largest");
-  std::printf("%-22s %5s %9s %9s %7s %8s %7s %7s   incremental stages (ms): segment+fields stitch patch quad merge smooth quality\n",
-              "mesh", "subs", "full ms", "incr ms", "speedup", "reused", "patched", "valid");
+  std::printf("%-22s %5s %9s %9s %7s %8s %7s %7s %9s %9s %7s %11s   incremental stages (ms): segment+fields stitch patch quad merge smooth quality other\n",
+              "mesh", "subs", "full ms", "incr ms", "speedup", "reused", "patched", "valid", "full cpu", "incr cpu",
+              "cpu x", "load");
   int status = 0;
   for (const auto& path : meshes) {
     if (!std::filesystem::exists(path)) {
@@ -132,6 +156,7 @@ int main(int argc, char** argv) {
       continue;
     }
     try {
+      const double load_before = load_average();
       const IndexedMesh input = read_mesh(path);
       const auto cache_dir = std::filesystem::temp_directory_path() /
                              ("dcquad-incremental-bench-" + std::to_string(::getpid()));
@@ -175,7 +200,7 @@ int main(int argc, char** argv) {
       }
       if (edited_submesh < 0) throw Error(ErrorKind::kInternal, "no submesh can take the bump");
 
-      std::vector<double> full_ms, incremental_ms;
+      std::vector<double> full_ms, incremental_ms, full_cpu, incremental_cpu;
       RemeshResult full, incremental;
       RemeshOptions full_options = options;
       full_options.cache.reset();  // a plain full run
@@ -184,11 +209,15 @@ int main(int argc, char** argv) {
       incremental_options.reuse_patches = patches;
       for (int r = 0; r < repeats; ++r) {
         auto t0 = Clock::now();
+        double c0 = cpu_ms();
         full = remesh(edited, full_options);
         full_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        full_cpu.push_back(cpu_ms() - c0);
         t0 = Clock::now();
+        c0 = cpu_ms();
         incremental = remesh(edited, incremental_options);
         incremental_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        incremental_cpu.push_back(cpu_ms() - c0);
         // Each incremental run rewrites the re-meshed entries; the next one still reuses `previous`'s.
       }
       if (out_dir) {
@@ -199,13 +228,17 @@ int main(int argc, char** argv) {
       }
       const auto& rep = incremental.report;
       const double f = median(full_ms), i = median(incremental_ms);
+      const double fc = median(full_cpu), ic = median(incremental_cpu);
+      const double load_after = load_average();
       const bool ok = valid(full) && valid(incremental);
       if (!ok) status = 1;
       const auto& t = rep.timings_ms;
-      std::printf("%-22s %5zu %9.0f %9.0f %6.1fx %3zu/%-3zu %7zu %7s   %.0f %.0f %.0f %.0f %.0f %.0f %.0f\n",
+      // other: the rest of the run's total (classification, repeat detection, caching, the report)
+      const double other = t.total - (t.segment + t.fields + t.stitch + t.patch + t.quadrangulate + t.merge + t.smooth + t.quality);
+      std::printf("%-22s %5zu %9.0f %9.0f %6.1fx %3zu/%-3zu %7zu %7s %9.0f %9.0f %6.1fx %5.1f-%-5.1f   %.0f %.0f %.0f %.0f %.0f %.0f %.0f %.0f\n",
                   std::filesystem::path(path).filename().c_str(), rep.submeshes.size(), f, i, f / i, rep.reuse.reused,
-                  rep.submeshes.size(), rep.reuse.patched, ok ? "yes" : "NO", t.segment + t.fields, t.stitch, t.patch,
-                  t.quadrangulate, t.merge, t.smooth, t.quality);
+                  rep.submeshes.size(), rep.reuse.patched, ok ? "yes" : "NO", fc, ic, fc / ic, load_before, load_after,
+                  t.segment + t.fields, t.stitch, t.patch, t.quadrangulate, t.merge, t.smooth, t.quality, other);
       std::printf("%-22s full hausdorff %.5f, incremental (remeshed part + previous) %.5f; min SJ %.3f vs %.3f\n", "",
                   full.report.quality->hausdorff.value_or(-1), rep.quality->hausdorff.value_or(-1),
                   full.report.quality->scaled_jacobian.min, rep.quality->scaled_jacobian.min);
@@ -222,6 +255,16 @@ int main(int argc, char** argv) {
           "", 100.0 * static_cast<double>(remeshed_faces) / static_cast<double>(faces),
           100.0 * static_cast<double>(patched_faces) / static_cast<double>(faces), rep.reuse.segmentation.c_str(),
           rep.reuse.kept_submeshes, first.report.submeshes.size(), rep.reuse.changed_faces);
+      if (markdown) {
+        char row[512];
+        std::snprintf(row, sizeof row, "| %s | %zu | %s | %.1f %% / %.1f %% | %.0f | %.0f | %.1fx | %zu/%zu | %zu |",
+                      std::filesystem::path(path).filename().c_str(), rep.submeshes.size(),
+                      edit_median ? "median" : "largest",
+                      100.0 * static_cast<double>(remeshed_faces) / static_cast<double>(faces),
+                      100.0 * static_cast<double>(patched_faces) / static_cast<double>(faces), f, i, f / i,
+                      rep.reuse.reused, rep.submeshes.size(), rep.reuse.patched);
+        rows.push_back(row);
+      }
       for (const auto& sr : rep.submeshes)
         if (sr.reuse_reason.rfind("patch re-meshed", 0) == 0 || sr.reuse_reason.rfind("re-meshed whole", 0) == 0)
           std::printf("%-22s submesh %d (%zu faces): %s\n", "", sr.id, sr.faces, sr.reuse_reason.c_str());
@@ -243,5 +286,6 @@ int main(int argc, char** argv) {
       status = 1;
     }
   }
+  for (const auto& row : rows) std::printf("%s\n", row.c_str());
   return status;
 }

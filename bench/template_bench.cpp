@@ -1,4 +1,4 @@
-// build/bin/dcquad-template-bench [--repeats R] — issue 5: the template path
+// build/bin/dcquad-template-bench [--repeats R] [--only SUBSTRING] — issue 5: the template path
 // (quadrangulate_template, core/quad/template_quad.h) against the general full-quad path
 // (quadrangulate_submesh, core/quad/quadrangulate_submesh.h) on the same procedural submeshes
 // (square patch, curved rectangle, disc cap, open cylinder wall; several sizes): time per output
@@ -184,12 +184,16 @@ double median_ms(int repeats, F&& run, dcquad::SubmeshQuads& result) {
 
 int main(int argc, char** argv) {
   int repeats = 5;
-  for (int i = 1; i + 1 < argc; ++i)
+  std::string only;  // --only SUBSTRING: the cases whose name contains it
+  for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::max(1, std::atoi(argv[i + 1]));
+    if (std::strcmp(argv[i], "--only") == 0) only = argv[i + 1];
+  }
   std::printf("%-20s %7s %9s %9s %8s %8s %6s %6s | %7s %9s %9s %8s %6s\n", "case", "in_tri", "tmpl_ms", "tmpl_us/q",
               "quads", "min_sj", "irreg", "", "quads", "gen_ms", "gen_us/q", "min_sj", "irreg");
   double worst_ratio = 1e300;
   for (const Case& c : cases()) {
+    if (!only.empty() && c.name.find(only) == std::string::npos) continue;
     dcquad::SubmeshQuads tmpl, general;
     double t_ms = 0, g_ms = 0;
     try {

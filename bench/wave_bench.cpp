@@ -1,4 +1,5 @@
-// build/bin/dcquad-wave-bench [--threads T] [--target-quads N] MESH... | --synthetic — issue 6: the wave path vs
+// build/bin/dcquad-wave-bench [--threads T] [--target-quads N] [--pattern-smoothing K] [--no-pattern]
+//                            MESH... | --synthetic — issue 6: the wave path vs
 // the Blossom path on the same unmatched submeshes. Each mesh runs through remesh() (templates on,
 // so only unmatched submeshes become tasks); the submesh executor runs both quadrangulate_wave()
 // and the Blossom path on every task and records: whether the wave succeeded (and the refusal
@@ -6,6 +7,8 @@
 // of both results (core/metrics/quality.h definitions, per submesh). The pipeline itself carries
 // on with the Blossom result. Prints one line per submesh, then totals and the reasons.
 // --synthetic: the same comparison on procedural 4-sided patches (planar, sphere) instead.
+// --pattern-smoothing K: WavePatternOptions::smoothing_iterations; --no-pattern: the single-chart
+// slice only (WaveSingular::kRefuse), for comparison.
 
 #include <algorithm>
 #include <array>
@@ -124,16 +127,20 @@ int synthetic() {
 int main(int argc, char** argv) {
   unsigned threads = 1;
   std::optional<std::size_t> target_quads;
+  std::optional<int> pattern_smoothing;
+  bool pattern_off = false;
   std::vector<std::string> meshes;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--threads" && i + 1 < argc) threads = static_cast<unsigned>(std::atoi(argv[++i]));
     else if (a == "--target-quads" && i + 1 < argc) target_quads = static_cast<std::size_t>(std::atoll(argv[++i]));
+    else if (a == "--pattern-smoothing" && i + 1 < argc) pattern_smoothing = std::atoi(argv[++i]);
+    else if (a == "--no-pattern") pattern_off = true;
     else if (a == "--synthetic") return synthetic();
     else meshes.push_back(a);
   }
   if (meshes.empty()) {
-    std::fprintf(stderr, "usage: dcquad-wave-bench [--threads T] [--target-quads N] MESH...\n");
+    std::fprintf(stderr, "usage: dcquad-wave-bench [--threads T] [--target-quads N] [--pattern-smoothing K] [--no-pattern] MESH... | --synthetic\n");
     return 1;
   }
   std::size_t all = 0, ok = 0, b_sing = 0, w_sing = 0, b_quads = 0, w_quads = 0;
@@ -156,7 +163,10 @@ int main(int argc, char** argv) {
       row.blossom = shape_of(blossom, std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
       t0 = Clock::now();
       try {
-        const SubmeshQuads wave = quadrangulate_wave(task, quad_options.wave);
+        WaveOptions wave_options = quad_options.wave;
+        if (pattern_smoothing) wave_options.pattern.smoothing_iterations = *pattern_smoothing;
+        if (pattern_off) wave_options.singular = WaveSingular::kRefuse;
+        const SubmeshQuads wave = quadrangulate_wave(task, wave_options);
         row.wave = shape_of(wave, std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
         row.wave_ok = true;
       } catch (const Error& e) {

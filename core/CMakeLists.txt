@@ -35,6 +35,8 @@ add_library(dcquad_core STATIC
   quad/refine_to_quads.cpp
   quad/quadrangulate_submesh.cpp
   quad/wave_quad.cpp
+  quad/wave_boundary.cpp
+  quad/wave_pattern.cpp
   quad/boundary_sampling.cpp
   quad/template_quad.cpp
   quad/transfer.cpp

@@ -6,6 +6,8 @@
 # Blossom-Quad before the full-quad split, over all submeshes, as a fraction of the recombined
 # polygons (unmatched / (matched pairs + unmatched)) and of the coarse triangles (unmatched /
 # coarse triangles), the submeshes that kept the frontal placement, and the Hausdorff distance.
+# Then a summary: the meshes under 5 % triangles of the coarse triangles, per placement, and on
+# how many linf has fewer vertices, a lower angle RSD and fewer N_sp than isotropic.
 # Runs with --no-cache: the result cache would return results of an older build.
 # Usage: scripts/placement_table.sh [MESH_DIR] [-- extra dcquad remesh flags]
 #   DCQUAD=path/to/dcquad overrides build/bin/dcquad; TIMEOUT=seconds per run (default 600).
@@ -58,4 +60,30 @@ row += ["%d/%d" % (linf, len(subs)), str(q.get("vertices", "—")), str(q.get("q
 print("| " + " | ".join(row) + " |")
 PY
   done
-done
+done | tee "${tmp}/rows.md"
+
+# Summary over the meshes where both placements ran: how many stay under 5 % triangles of the
+# coarse triangles before the split, and where linf beats isotropic (issue 7's three criteria).
+/usr/bin/python3 - "${tmp}/rows.md" <<'PY'
+import sys
+rows = {}
+for line in open(sys.argv[1]):
+    cells = [c.strip() for c in line.strip().strip("|").split("|")]
+    if len(cells) == 14 and cells[2] == "ok":
+        rows.setdefault(cells[0], {})[cells[1]] = cells
+both = {m: r for m, r in rows.items() if len(r) == 2}
+if not both:
+    sys.exit(0)
+def num(placement, column):
+    return {m: float(r[placement][column]) for m, r in both.items()}
+n = len(both)
+print()
+for placement in ("isotropic", "linf"):
+    under = sum(1 for v in num(placement, 12).values() if v < 5.0)
+    print("%s: < 5 %% triangles of the coarse triangles on %d/%d meshes" % (placement, under, n))
+iso_v, linf_v = num("isotropic", 5), num("linf", 5)
+ratios = sorted(linf_v[m] / iso_v[m] for m in both)
+wins = lambda col: sum(1 for m in both if num("linf", col)[m] < num("isotropic", col)[m])
+print("linf vs isotropic: fewer vertices on %d/%d (ratio %.2f-%.2f; the slides predict 0.87), "
+      "lower angle RSD on %d/%d, fewer N_sp on %d/%d" % (wins(5), n, ratios[0], ratios[-1], wins(7), n, wins(8), n))
+PY

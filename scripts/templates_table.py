@@ -11,6 +11,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -64,6 +65,9 @@ def main():
         print(f"| {base} | {templated} / {matched} / {len(subs)} | {transferred} / {instances} | "
               f"{both('angle_rsd', '{:.4f}')} | {sj} | {both('singularities', '{}')} | {both('quads', '{}')} | "
               f"{both('hausdorff', '{:.4f}')} |")
+    # When and under what load: the quality figures are deterministic, the machine is shared.
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    print(f"\nmeasured {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, load average {load:.1f}")
     return 0
 
 

@@ -92,6 +92,17 @@ v1::SubmeshTaskRequest to_wire(const SubmeshTask& task, const SubmeshQuadOptions
   wave->set_max_faces(options.wave.max_faces);
   wave->set_clean_residual(options.wave.clean_residual);
   wave->set_min_scaled_jacobian(options.wave.min_scaled_jacobian);
+  wave->set_singular(options.wave.singular == WaveSingular::kRefuse ? v1::TASK_WAVE_SINGULAR_REFUSE
+                                                                     : v1::TASK_WAVE_SINGULAR_PATTERN);
+  v1::TaskWavePatternOptions* pattern = wave->mutable_pattern();
+  pattern->set_corner_angle_deg(options.wave.pattern.corner_angle_deg);
+  pattern->set_max_star_corners(options.wave.pattern.max_star_corners);
+  pattern->set_ring_inner_fraction(options.wave.pattern.ring_inner_fraction);
+  pattern->set_smoothing_iterations(options.wave.pattern.smoothing_iterations);
+  pattern->set_repair_rounds(options.wave.pattern.repair_rounds);
+  pattern->set_min_scaled_jacobian(options.wave.pattern.min_scaled_jacobian);
+  o->set_priority(options.blossom.priority == PairingPriority::kWeighted ? v1::TASK_PAIRING_WEIGHTED
+                                                                         : v1::TASK_PAIRING_PAIRS_FIRST);
   out.set_seed(seed);
   return out;
 }
@@ -171,6 +182,27 @@ WireTask from_wire(const v1::SubmeshTaskRequest& in) {
     out.options.wave.max_faces = static_cast<std::size_t>(o.wave().max_faces());
     out.options.wave.clean_residual = o.wave().clean_residual();
     out.options.wave.min_scaled_jacobian = o.wave().min_scaled_jacobian();
+    switch (o.wave().singular()) {
+      case v1::TASK_WAVE_SINGULAR_UNSPECIFIED:
+      case v1::TASK_WAVE_SINGULAR_PATTERN: out.options.wave.singular = WaveSingular::kPattern; break;
+      case v1::TASK_WAVE_SINGULAR_REFUSE: out.options.wave.singular = WaveSingular::kRefuse; break;
+      default: throw invalid("options.wave.singular is unknown");
+    }
+    if (o.wave().has_pattern()) {
+      const v1::TaskWavePatternOptions& p = o.wave().pattern();
+      out.options.wave.pattern.corner_angle_deg = p.corner_angle_deg();
+      out.options.wave.pattern.max_star_corners = p.max_star_corners();
+      out.options.wave.pattern.ring_inner_fraction = p.ring_inner_fraction();
+      out.options.wave.pattern.smoothing_iterations = p.smoothing_iterations();
+      out.options.wave.pattern.repair_rounds = p.repair_rounds();
+      out.options.wave.pattern.min_scaled_jacobian = p.min_scaled_jacobian();
+    }
+  }
+  switch (o.priority()) {
+    case v1::TASK_PAIRING_UNSPECIFIED:
+    case v1::TASK_PAIRING_PAIRS_FIRST: out.options.blossom.priority = PairingPriority::kPairsFirst; break;
+    case v1::TASK_PAIRING_WEIGHTED: out.options.blossom.priority = PairingPriority::kWeighted; break;
+    default: throw invalid("options.priority is unknown");
   }
   return out;
 }

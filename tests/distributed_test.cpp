@@ -297,6 +297,14 @@ TEST(TaskOnTheWire, MalformedRequestsAndResultsAreRefusedNamingTheField) {
   odd.wave.max_faces = 1234;
   odd.wave.clean_residual = 0.375;
   odd.wave.min_scaled_jacobian = 0.0625;
+  odd.blossom.priority = PairingPriority::kWeighted;
+  odd.wave.singular = WaveSingular::kRefuse;
+  odd.wave.pattern.corner_angle_deg = 33.5;
+  odd.wave.pattern.max_star_corners = 6;
+  odd.wave.pattern.ring_inner_fraction = 0.4375;
+  odd.wave.pattern.smoothing_iterations = 3;
+  odd.wave.pattern.repair_rounds = 7;
+  odd.wave.pattern.min_scaled_jacobian = 0.09375;
   const SubmeshQuadOptions back = server::from_wire(through_bytes(server::to_wire(task, odd, 9, "j"))).options;
   EXPECT_EQ(back.remesh_iterations, 17);
   EXPECT_EQ(back.blossom.pair_weight, 11);
@@ -311,6 +319,14 @@ TEST(TaskOnTheWire, MalformedRequestsAndResultsAreRefusedNamingTheField) {
   EXPECT_EQ(back.wave.max_faces, 1234u);
   EXPECT_EQ(back.wave.clean_residual, 0.375);
   EXPECT_EQ(back.wave.min_scaled_jacobian, 0.0625);
+  EXPECT_EQ(back.blossom.priority, PairingPriority::kWeighted);
+  EXPECT_EQ(back.wave.singular, WaveSingular::kRefuse);
+  EXPECT_EQ(back.wave.pattern.corner_angle_deg, 33.5);
+  EXPECT_EQ(back.wave.pattern.max_star_corners, 6);
+  EXPECT_EQ(back.wave.pattern.ring_inner_fraction, 0.4375);
+  EXPECT_EQ(back.wave.pattern.smoothing_iterations, 3);
+  EXPECT_EQ(back.wave.pattern.repair_rounds, 7);
+  EXPECT_EQ(back.wave.pattern.min_scaled_jacobian, 0.09375);
   bad = good;
   bad.mutable_options()->set_placement(v1::TASK_PLACEMENT_UNSPECIFIED);
   EXPECT_EQ(kind_of(bad, &message), ErrorKind::kInvalidInput);
@@ -332,12 +348,22 @@ TEST(TaskOnTheWire, MalformedRequestsAndResultsAreRefusedNamingTheField) {
 // and task_convert) must then carry the new member, or remote results would silently differ.
 struct MirrorBlossom {
   int a, b;
+  PairingPriority priority;
   double c, d;
+};
+struct MirrorPattern {
+  double a;
+  int b;
+  double c;
+  int d, e;
+  double f;
 };
 struct MirrorWave {
   double a;
   std::size_t b;
   double c, d;
+  WaveSingular singular;
+  MirrorPattern pattern;
 };
 struct MirrorQuadOptions {
   int remesh_iterations;

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "core/mesh/io.h"
@@ -307,6 +310,57 @@ TEST(IsotropicPlacement, DeviationRefinementKeepsTheCoarseMeshRecombinable) {
   const BlossomQuadResult quads = blossom_quad(r.mesh);
   const std::size_t parity = r.mesh.n_faces() % 2;
   EXPECT_LE(quads.triangles, parity + r.mesh.n_faces() / 20) << quads.triangles << " of " << r.mesh.n_faces();
+}
+
+// Regression (issue 7, tri % on 1002_tray_bottom, cheese, counter, flange): small CAD submeshes
+// left triangles beside their boundary, whose pairs made flat or reflex corners at boundary
+// vertices of two triangles. quadrangulate_submesh splits the interior edges next to them and
+// recombines again: never more triangles than recombining the coarse mesh alone, fewer in all,
+// and the result keeps two output edges per sample gap. Small plates: rectangles (which leave
+// none) and trapezoids (denser samples on the short side, which do).
+TEST(IsotropicPlacement, SplitsBesideTheBoundaryLeaveFewerTriangles) {
+  std::size_t direct = 0, with_splits = 0, tasks = 0;
+  for (const auto& [w, h] : std::vector<std::pair<std::size_t, std::size_t>>{
+           {6, 2}, {8, 2}, {10, 2}, {6, 4}, {8, 4}, {10, 4}, {12, 4}, {8, 6}, {12, 6}, {14, 2}}) {
+    for (const double taper : {0.0, 0.6}) {
+      // A rectangle, or a trapezoid whose top side is (1 - taper) as long (samples closer there).
+      IndexedMesh plate = testing::make_grid(w, h, /*triangles=*/true);
+      const double cx = 0.5 * static_cast<double>(w);
+      for (auto& p : plate.points)
+        p = Vec3(0.5 * (cx + (p.x() - cx) * (1 - taper * p.y() / static_cast<double>(h))), 0.5 * p.y(), 0);
+      const SubmeshTask task = task_from_disc(plate, 2);
+      SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + " taper " + std::to_string(taper));
+      const TriangleBVH surface(task.surface);
+      FixedBoundaryRemeshOptions remesh;
+      remesh.target_edge_length = 2 * task.edge_length;
+      remesh.max_deviation = task.max_deviation;
+      const SubmeshQuadOptions options;  // isotropic, as the coarse mesh above
+      remesh.iterations = options.remesh_iterations;
+      const std::size_t alone = blossom_quad(remesh_with_fixed_boundary(task, surface, remesh).mesh).triangles;
+      const SubmeshQuads q = quadrangulate_submesh(task, options);
+      EXPECT_LE(q.unmatched_triangles, alone);
+      EXPECT_EQ(q.unmatched_triangles % 2, q.coarse_triangles % 2);
+      // Two output edges per sample gap, every output edge in one or two quads.
+      std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+      for (const auto& quad : q.quads)
+        for (int k = 0; k < 4; ++k)
+          ++uses[{std::min(quad[k], quad[(k + 1) % 4]), std::max(quad[k], quad[(k + 1) % 4])}];
+      std::size_t boundary_edges = 0;
+      for (const auto& [edge, n] : uses) {
+        EXPECT_LE(n, 2);
+        if (n == 1) {
+          ++boundary_edges;
+          EXPECT_GE(q.global_id[edge.first], 0);
+          EXPECT_GE(q.global_id[edge.second], 0);
+        }
+      }
+      EXPECT_EQ(boundary_edges, 2 * task.loops[0].size());
+      direct += alone;
+      with_splits += q.unmatched_triangles;
+      ++tasks;
+    }
+  }
+  EXPECT_LT(with_splits, direct) << tasks << " plates";
 }
 
 }  // namespace

@@ -624,6 +624,145 @@ TEST(PatchRemesh, NothingNearTheChangedFacesIsRefused) {
   EXPECT_THROW(remesh_patch(previous, surface, {}, unit_patch_options()), Error);
 }
 
+// The previous quads a patch result replaced (by corner positions): those not among its kept quads.
+std::set<QuadCorners> replaced_quads(const CacheEntry& previous, const PatchRemeshResult& r) {
+  std::set<QuadCorners> kept, replaced;
+  for (std::size_t q = 0; q < r.kept_quads; ++q) kept.insert(corners_of(r.points, r.quads[q]));
+  for (const auto& q : previous.quads)
+    if (!kept.count(corners_of(previous.points, q))) replaced.insert(corners_of(previous.points, q));
+  return replaced;
+}
+
+// The smallest angle of a hole at a vertex of its boundary: at each point that is a corner of
+// both a kept and a replaced quad, the sum of the replaced quads' corner angles there (degrees).
+double smallest_hole_angle(const CacheEntry& previous, const PatchRemeshResult& r) {
+  const auto replaced = replaced_quads(previous, r);
+  std::map<std::array<double, 3>, double> angle;
+  std::set<std::array<double, 3>> on_kept;
+  for (const auto& q : previous.quads) {
+    const bool gone = replaced.count(corners_of(previous.points, q)) != 0;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3& p = previous.points[q[k]];
+      const std::array<double, 3> key{p.x(), p.y(), p.z()};
+      if (!gone) {
+        on_kept.insert(key);
+        continue;
+      }
+      const Vec3 a = previous.points[q[(k + 1) % 4]] - p, b = previous.points[q[(k + 3) % 4]] - p;
+      angle[key] += std::atan2(a.cross(b).norm(), a.dot(b)) * 180 / 3.14159265358979;
+    }
+  }
+  double smallest = 360;
+  for (const auto& [key, a] : angle)
+    if (on_kept.count(key)) smallest = std::min(smallest, a);
+  return smallest;
+}
+
+// Regression (t13_data, session 7): a hole whose boundary had a 6 degree corner (a sliver between
+// a kept quad and a curve) made the general path fold a quad there and the patch was refused.
+// On a sheared grid (quads with 40 degree corners) the hole has such corners unless the rule of
+// min_corner_angle takes their kept quads.
+TEST(PatchRemesh, AnAcuteCornerOfTheHoleLosesItsKeptQuads) {
+  const int n = 24;
+  const double shear = 1 / std::tan(40 * 3.14159265358979 / 180);
+  CacheEntry previous = grid_entry(n);
+  for (auto& p : previous.points) p.x() += shear * p.y();
+  std::vector<std::uint32_t> changed;
+  IndexedMesh surface = bumped_square(n, Vec3(12, 12, 0), 3, 0.3, changed);
+  for (auto& p : surface.points) p.x() += shear * p.y();
+  PatchRemeshOptions off = unit_patch_options();
+  off.min_corner_angle = 0;
+  const PatchRemeshResult sharp = remesh_patch(previous, surface, changed, off);
+  EXPECT_LT(smallest_hole_angle(previous, sharp), 45) << "the test needs a hole with an acute corner";
+  const PatchRemeshResult rounded = remesh_patch(previous, surface, changed, unit_patch_options());
+  expect_valid_splice(previous, rounded);
+  EXPECT_GE(smallest_hole_angle(previous, rounded), unit_patch_options().min_corner_angle - 1e-9);
+  EXPECT_GT(rounded.removed_quads, sharp.removed_quads);
+  const auto hole_sharp = replaced_quads(previous, sharp), hole_rounded = replaced_quads(previous, rounded);
+  EXPECT_TRUE(std::includes(hole_rounded.begin(), hole_rounded.end(), hole_sharp.begin(), hole_sharp.end()));
+}
+
+// Step 6 of remesh_patch: a first attempt refused (forced here) is retried on the hole grown by
+// one ring; the retry keeps every quad outside the grown hole byte for byte, still replaces a
+// union of discs spliced as before, grows away from the curves, and says which attempt it is.
+TEST(PatchRemesh, ARefusedPatchIsRetriedOnAGrownHole) {
+  const int n = 24;
+  const CacheEntry previous = grid_entry(n);
+  for (const Vec3& centre : {Vec3(12, 12, 0), Vec3(3, 12, 0)}) {  // inside; reaching the curves
+    SCOPED_TRACE(centre.transpose());
+    std::vector<std::uint32_t> changed;
+    const IndexedMesh surface = bumped_square(n, centre, 3, 0.3, changed);
+    const PatchRemeshResult first = remesh_patch(previous, surface, changed, unit_patch_options());
+    EXPECT_EQ(first.attempt, 1);
+    EXPECT_EQ(first.grown_rings, 0);
+    EXPECT_TRUE(first.first_refusal.empty());
+    PatchRemeshOptions forced = unit_patch_options();
+    forced.forced_refusals = 1;
+    const PatchRemeshResult retry = remesh_patch(previous, surface, changed, forced);
+    EXPECT_EQ(retry.attempt, 2);
+    EXPECT_EQ(retry.grown_rings, forced.retry_rings);
+    EXPECT_NE(retry.first_refusal.find("forced"), std::string::npos) << retry.first_refusal;
+    expect_valid_splice(previous, retry);
+    EXPECT_EQ(retry.kept_quads + retry.removed_quads, previous.quads.size());
+    EXPECT_GE(retry.min_scaled_jacobian, 0.05);
+    // Quads outside the grown hole: previous quads, byte for byte.
+    std::set<QuadCorners> before;
+    for (const auto& q : previous.quads) before.insert(corners_of(previous.points, q));
+    for (std::size_t q = 0; q < retry.kept_quads; ++q)
+      EXPECT_TRUE(before.count(corners_of(retry.points, retry.quads[q]))) << "kept quad " << q << " changed";
+    // The grown hole holds the first one, and more; the quads it added have no curve corner.
+    const auto hole1 = replaced_quads(previous, first), hole2 = replaced_quads(previous, retry);
+    EXPECT_EQ(hole1.size(), first.removed_quads);
+    EXPECT_EQ(hole2.size(), retry.removed_quads);
+    EXPECT_GT(hole2.size(), hole1.size());
+    EXPECT_TRUE(std::includes(hole2.begin(), hole2.end(), hole1.begin(), hole1.end()));
+    const auto on_curve = [n](const QuadCorners& q) {
+      for (int k = 0; k < 4; ++k) {
+        const double x = q[3 * k], y = q[3 * k + 1];
+        if (x == 0 || y == 0 || x == n || y == n) return true;
+      }
+      return false;
+    };
+    for (const auto& q : hole2) {
+      if (!hole1.count(q)) {
+        EXPECT_FALSE(on_curve(q)) << "the grown hole took a quad on the curves";
+      }
+    }
+    EXPECT_EQ(retry.touches_boundary, first.touches_boundary);
+    // The patch is on the new surface.
+    const TriangleBVH bvh(surface);
+    for (std::size_t q = retry.kept_quads; q < retry.quads.size(); ++q)
+      for (auto v : retry.quads[q]) {
+        if (retry.refs[v].curve < 0) {
+          EXPECT_LT(std::sqrt(bvh.closest_point(retry.points[v]).squared_distance), 1e-6) << "patch point off the surface";
+        }
+      }
+  }
+  // More forced refusals than retries: refused, naming the attempt and the first refusal.
+  std::vector<std::uint32_t> changed;
+  const IndexedMesh surface = bumped_square(n, Vec3(12, 12, 0), 3, 0.3, changed);
+  PatchRemeshOptions always = unit_patch_options();
+  always.forced_refusals = always.retries + 1;
+  try {
+    remesh_patch(previous, surface, changed, always);
+    FAIL() << "every attempt was to be refused";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kInternal);
+    EXPECT_NE(std::string(e.what()).find("attempt " + std::to_string(always.retries + 1)), std::string::npos) << e.what();
+  }
+  PatchRemeshOptions none = unit_patch_options();
+  none.retries = 0;
+  none.forced_refusals = 1;
+  EXPECT_THROW(remesh_patch(previous, surface, changed, none), Error);
+  none.retry_rings = 0;
+  try {
+    remesh_patch(previous, surface, changed, none);
+    FAIL() << "retry_rings 0 was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kInvalidInput);
+  }
+}
+
 // A full run, then the largest submesh bumped in its middle (radius 3h, height 0.3h): only a patch
 // of it is re-meshed; the rest of it, and every other submesh, come back byte for byte.
 TEST_F(Incremental, ABumpInsideALargeSubmeshReMeshesOnlyAPatch) {

@@ -558,5 +558,42 @@ TEST(RepeatedSubmeshes, PlateWithEqualHolesHasHoleWallsWithIdenticalConnectivity
   }
 }
 
+// Regression (issue 5, cheese: more singularities with templates on than off): the stitching gives
+// no "sum kappa = 0 mod 4" row to loops next to template or repeated-pair rows, so Blossom
+// submeshes there got loops of 2 mod 4 (an unpaired triangle each: 90 on cheese). remesh() now
+// solves those loops again with the tied curves fixed. Every Blossom submesh with a curve whose
+// count is free (no template, transfer or repeated instance on either side) has a loop of 0 mod 4.
+TEST(TemplatesOn, BlossomLoopsNextToTemplateRowsAreMultiplesOfFour) {
+  if (!testing::mesh_exists("cheese.off")) GTEST_SKIP() << "cheese.off is not in " << DCQUAD_MESH_DIR;
+  RemeshOptions options;
+  options.threads = 2;
+  const RemeshResult r = remesh(read_mesh(testing::mesh_path("cheese.off")), options);
+  expect_closed_all_quads(r);
+  const auto& subs = r.report.submeshes;
+  const auto tied = [&](int s) {
+    if (s < 0) return false;
+    const SubmeshReport& sr = subs[static_cast<std::size_t>(s)];
+    return sr.method.rfind("template-", 0) == 0 || sr.method == "transfer" || sr.representative.has_value();
+  };
+  std::vector<int> loop_sum(subs.size(), 0);
+  std::vector<bool> has_free(subs.size(), false);
+  std::size_t templated = 0;
+  for (const auto& c : r.report.curves)
+    for (int s : c.submeshes) {
+      if (s < 0) continue;
+      loop_sum[static_cast<std::size_t>(s)] += c.kappa;
+      if (!tied(c.submeshes[0]) && !tied(c.submeshes[1])) has_free[static_cast<std::size_t>(s)] = true;
+    }
+  std::size_t checked = 0;
+  for (std::size_t s = 0; s < subs.size(); ++s) {
+    templated += subs[s].method.rfind("template-", 0) == 0;
+    if (subs[s].method != "blossom" || !has_free[s]) continue;
+    ++checked;
+    EXPECT_EQ(loop_sum[s] % 4, 0) << "submesh " << s << ": its loop has " << loop_sum[s] << " edges";
+  }
+  EXPECT_GT(templated, 0u);
+  EXPECT_GT(checked, 0u);
+}
+
 }  // namespace
 }  // namespace dcquad

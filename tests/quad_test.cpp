@@ -162,6 +162,29 @@ TEST(BlossomQuad, TriangulationsWithInsertedVerticesRecombineAlmostCompletely) {
   EXPECT_LE(triangles * 15, faces) << triangles << " triangles left of " << faces;
 }
 
+// PairingPriority::kPairsFirst maximises the pairs before their quality: on the
+// same triangulations it leaves fewer triangles than weights under which the quality of a few
+// good quads outweighs a pair, and every result is a valid recombination.
+TEST(BlossomQuad, PairsFirstLeavesFewerTrianglesThanQualityFirstWeights) {
+  BlossomQuadOptions pairs_first;
+  pairs_first.priority = PairingPriority::kPairsFirst;
+  BlossomQuadOptions quality_first;
+  quality_first.priority = PairingPriority::kWeighted;
+  quality_first.pair_weight = 1;  // the quality term (up to 1000 per quad) dominates
+  std::size_t first = 0, weighted = 0;
+  for (std::uint32_t seed = 1; seed <= 40; ++seed) {
+    const TriMesh mesh = jittered_triangulation(seed);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto a = blossom_quad(mesh, pairs_first);
+    const auto b = blossom_quad(mesh, quality_first);
+    expect_valid_recombination(mesh, a);
+    expect_valid_recombination(mesh, b);
+    first += a.triangles;
+    weighted += b.triangles;
+  }
+  EXPECT_LT(first, weighted);
+}
+
 TEST(RefineToQuads, SplitsQuadsIntoFourAndTrianglesIntoThree) {
   IndexedMesh soup;
   soup.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};

@@ -452,5 +452,143 @@ TEST(WaveQuad, TheValidityCheckNamesEachProblem) {
   EXPECT_THROW(check_submesh_quads(fewer, q), Error);
 }
 
+
+// ---- the pattern layout (core/quad/wave_pattern.h): discs that need interior singularities ----
+
+// A planar regular c-gon of circumradius r, each of its c fan sectors split into n x n triangles
+// (interior vertices shared by position).
+IndexedMesh make_polygon_disc(int c, int n, double r) {
+  IndexedMesh m;
+  std::map<std::array<long long, 2>, std::uint32_t> id;
+  auto vertex = [&](const Vec3& p) {
+    const std::array<long long, 2> key{std::llround(p.x() * 1e9), std::llround(p.y() * 1e9)};
+    const auto [it, added] = id.emplace(key, static_cast<std::uint32_t>(m.points.size()));
+    if (added) m.points.push_back(p);
+    return it->second;
+  };
+  for (int i = 0; i < c; ++i) {
+    const double a0 = 2 * kPi * i / c, a1 = 2 * kPi * (i + 1) / c;
+    const Vec3 p0(r * std::cos(a0), r * std::sin(a0), 0), p1(r * std::cos(a1), r * std::sin(a1), 0);
+    auto at = [&](int a, int b) { return vertex((static_cast<double>(a) / n) * p0 + (static_cast<double>(b) / n) * p1); };
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; a + b < n; ++b) {
+        m.add_face({at(a, b), at(a + 1, b), at(a, b + 1)});
+        if (a + b + 1 < n) m.add_face({at(a + 1, b), at(a + 1, b + 1), at(a, b + 1)});
+      }
+  }
+  return m;
+}
+
+// The c-gon's task: one curve per side starting at its corners, `gaps` sample gaps each.
+SubmeshTask polygon_task(const IndexedMesh& disc, int c, double r, int gaps) {
+  std::vector<CurveStart> curves;
+  for (int i = 0; i < c; ++i)
+    curves.push_back({vertex_near(disc, Vec3(r * std::cos(2 * kPi * i / c), r * std::sin(2 * kPi * i / c), 0)), gaps});
+  const double side = 2 * r * std::sin(kPi / c);
+  return make_task(disc, curves, side / (2 * gaps), 0.01);
+}
+
+// Interior vertices by valence.
+std::map<int, int> interior_valences(const SubmeshQuads& q) {
+  std::vector<bool> on_boundary;
+  const std::vector<int> valence = valences(q, &on_boundary);
+  std::map<int, int> count;
+  for (std::size_t v = 0; v < q.points.size(); ++v)
+    if (!on_boundary[v]) ++count[valence[v]];
+  return count;
+}
+
+TEST(WavePattern, APentagonGetsOneValenceFiveSingularity) {
+  // Five corners: one chart cannot turn 5 quarter turns; the star-5 pattern has exactly one
+  // interior singularity, of valence 5, at its centre.
+  const IndexedMesh disc = make_polygon_disc(5, 8, 2.0);
+  const SubmeshTask task = polygon_task(disc, 5, 2.0, 3);
+  WaveOptions refuse;
+  refuse.singular = WaveSingular::kRefuse;
+  EXPECT_THROW(quadrangulate_wave(task, refuse), Error);  // the single chart alone refuses
+  const SubmeshQuads q = quadrangulate_wave(task);
+  EXPECT_EQ(q.method, "wave");
+  EXPECT_EQ(q.placement, "pattern:star-5");
+  EXPECT_NO_THROW(check_submesh_quads(task, q, WaveOptions{}.min_scaled_jacobian));
+  expect_exact_boundary(q, task);
+  const std::map<int, int> irregular = [&] {
+    std::map<int, int> m = interior_valences(q);
+    m.erase(4);
+    return m;
+  }();
+  EXPECT_EQ(irregular, (std::map<int, int>{{5, 1}}));
+  // Every boundary point is one of the task's (global id), every interior one lies on the plane.
+  for (std::size_t v = 0; v < q.points.size(); ++v)
+    if (q.global_id[v] < 0) {
+      EXPECT_NEAR(q.points[v].z(), 0.0, 1e-12);
+    }
+}
+
+TEST(WavePattern, ATriangleGetsOneValenceThreeSingularity) {
+  const IndexedMesh disc = make_polygon_disc(3, 10, 2.0);
+  const SubmeshTask task = polygon_task(disc, 3, 2.0, 3);
+  const SubmeshQuads q = quadrangulate_wave(task);
+  EXPECT_EQ(q.method, "wave");
+  EXPECT_EQ(q.placement, "pattern:star-3");
+  EXPECT_NO_THROW(check_submesh_quads(task, q, WaveOptions{}.min_scaled_jacobian));
+  expect_exact_boundary(q, task);
+  std::map<int, int> irregular = interior_valences(q);
+  irregular.erase(4);
+  EXPECT_EQ(irregular, (std::map<int, int>{{3, 1}}));
+  // Each side has 6 output edges = s + s: three 3 x 3 patches around the centre.
+  EXPECT_EQ(q.quads.size(), 3u * 3u * 3u);
+}
+
+TEST(WavePattern, ARoundDiscGetsTheRingWithFourValenceThreeSingularities) {
+  // A 24-gon is round at the output scale (turns of 15 degrees): no corner, the ring pattern.
+  const IndexedMesh disc = make_polygon_disc(24, 3, 2.0);
+  std::vector<CurveStart> curves;
+  for (int i = 0; i < 24; i += 6)
+    curves.push_back({vertex_near(disc, Vec3(2 * std::cos(2 * kPi * i / 24), 2 * std::sin(2 * kPi * i / 24), 0)), 4});
+  const SubmeshTask task = make_task(disc, curves, 2 * kPi * 2 / 32, 0.01);
+  const SubmeshQuads q = quadrangulate_wave(task);
+  EXPECT_EQ(q.method, "wave");
+  EXPECT_EQ(q.placement, "pattern:ring");
+  EXPECT_NO_THROW(check_submesh_quads(task, q, WaveOptions{}.min_scaled_jacobian));
+  expect_exact_boundary(q, task);
+  std::map<int, int> irregular = interior_valences(q);
+  irregular.erase(4);
+  EXPECT_EQ(irregular, (std::map<int, int>{{3, 4}}));
+}
+
+TEST(WavePattern, RectangleWithUnequalOppositeCountsGetsAValidPattern) {
+  // 4 corners with 5 / 3 gaps on opposite sides: no grid fits, a pattern with singularities does.
+  const IndexedMesh plate = make_plate(16, 8, 0.5, 0.5);  // 8 x 4
+  const SubmeshTask task = make_task(plate, corners(plate, 8, 4, {5, 2, 3, 2}), 1.0);
+  const SubmeshQuads q = quadrangulate_wave(task);
+  EXPECT_EQ(q.method, "wave");
+  EXPECT_EQ(q.placement.rfind("pattern:", 0), 0u) << q.placement;
+  EXPECT_NO_THROW(check_submesh_quads(task, q, WaveOptions{}.min_scaled_jacobian));
+  expect_exact_boundary(q, task);
+}
+
+TEST(WavePattern, ThePatternIsDeterministic) {
+  const IndexedMesh disc = make_polygon_disc(5, 8, 2.0);
+  const SubmeshTask task = polygon_task(disc, 5, 2.0, 3);
+  const SubmeshQuads a = quadrangulate_wave_pattern(task), b = quadrangulate_wave_pattern(task);
+  EXPECT_EQ(a.placement, b.placement);
+  EXPECT_EQ(a.quads, b.quads);
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t v = 0; v < a.points.size(); ++v) EXPECT_EQ(a.points[v], b.points[v]);
+}
+
+TEST(WavePattern, OptionsOutOfRangeAreInvalidInput) {
+  const IndexedMesh disc = make_polygon_disc(5, 4, 2.0);
+  const SubmeshTask task = polygon_task(disc, 5, 2.0, 2);
+  WavePatternOptions bad;
+  bad.max_star_corners = 2;
+  try {
+    (void)quadrangulate_wave_pattern(task, bad);
+    ADD_FAILURE() << "accepted max_star_corners = 2";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kInvalidInput);
+  }
+}
+
 }  // namespace
 }  // namespace dcquad

@@ -16,6 +16,7 @@ namespace dcquad {
 namespace {
 
 using Quad = std::array<std::uint32_t, 4>;
+constexpr double kDegree = 3.14159265358979323846 / 180;
 
 std::uint64_t undirected(std::uint32_t a, std::uint32_t b) {
   return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
@@ -23,6 +24,12 @@ std::uint64_t undirected(std::uint32_t a, std::uint32_t b) {
 std::uint64_t directed(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; }
 
 [[noreturn]] void refuse(const std::string& why) { throw Error(ErrorKind::kInternal, why); }
+
+// A refusal a grown hole may cure: the general path failed, or the patch's quality is too low.
+class QualityRefusal : public Error {
+ public:
+  explicit QualityRefusal(const std::string& why) : Error(ErrorKind::kInternal, why) {}
+};
 
 // The previous quads around each vertex and each edge.
 struct Adjacency {
@@ -80,11 +87,35 @@ std::set<std::uint64_t> open_edges(const std::vector<Quad>& quads) {
   return open;
 }
 
-// The removed set of step 1-2: near the edit (a corner within the margin of a moved vertex, or
-// off the new surface), grown to a disc that keeps off the boundary. (Corners only: the old
-// corners lie on the old surface, a quad's centre lies off any curved one.)
-std::vector<char> removed_disc(const CacheEntry& previous, const Adjacency& adj, const std::vector<Vec3>& moved,
-                               const TriangleBVH& whole, double keep_deviation, const PatchRemeshOptions& options) {
+// `rings` rings of quads sharing a corner with the removed ones; with `off_curves`, a quad with a
+// corner on the submesh's boundary curves is not added (a retry grows the hole away from them).
+// Returns whether a quad was added.
+bool grow_rings(const CacheEntry& previous, const Adjacency& adj, int rings, bool off_curves, std::vector<char>& removed) {
+  const auto& quads = previous.quads;
+  bool any = false;
+  for (int r = 0; r < rings; ++r) {
+    std::vector<char> grown = removed;
+    for (std::size_t q = 0; q < quads.size(); ++q)
+      if (removed[q])
+        for (auto v : quads[q])
+          for (auto o : adj.of_vertex[v]) {
+            if (grown[o]) continue;
+            bool on_curve = false;
+            for (auto w : quads[o]) on_curve = on_curve || previous.refs[w].curve >= 0;
+            if (off_curves && on_curve) continue;
+            grown[o] = 1;
+            any = true;
+          }
+    removed = std::move(grown);
+  }
+  return any;
+}
+
+// Step 1's seeds (a corner within the margin of a moved vertex, or off the new surface) and its
+// rings. (Corners only: the old corners lie on the old surface, a quad's centre lies off any
+// curved one.)
+std::vector<char> seed_quads(const CacheEntry& previous, const Adjacency& adj, const std::vector<Vec3>& moved,
+                             const TriangleBVH& whole, double keep_deviation, const PatchRemeshOptions& options) {
   const auto& quads = previous.quads;
   const auto& points = previous.points;
   const double reach2 = std::pow(options.margin * options.edge_length, 2);
@@ -105,14 +136,15 @@ std::vector<char> removed_disc(const CacheEntry& previous, const Adjacency& adj,
     }
   }
   if (!any) refuse("no previous quad lies near the changed faces or off the new surface");
-  for (int r = 0; r < options.rings; ++r) {
-    std::vector<char> grown = removed;
-    for (std::size_t q = 0; q < quads.size(); ++q)
-      if (removed[q])
-        for (auto v : quads[q])
-          for (auto o : adj.of_vertex[v]) grown[o] = 1;
-    removed = std::move(grown);
-  }
+  grow_rings(previous, adj, options.rings, false, removed);
+  return removed;
+}
+
+// The end of step 1 (notches) and step 2: the removed set made a union of discs, in place.
+void make_discs(const CacheEntry& previous, const Adjacency& adj, const PatchRemeshOptions& options,
+                std::vector<char>& removed) {
+  const auto& quads = previous.quads;
+  const auto& points = previous.points;
   const auto on_boundary = [&](std::uint32_t v) { return previous.refs[v].curve >= 0; };
   // Notches: a kept quad with two or more sides on the hole goes too (a rounder hole has fewer
   // reflex corners for the patch's coarse triangulation), unless it touches the boundary.
@@ -154,6 +186,29 @@ std::vector<char> removed_disc(const CacheEntry& previous, const Adjacency& adj,
         removed[q] = 1;
         grew = true;
       }
+    // Acute corners: a vertex of the hole's boundary where the removed quads' angles sum to less
+    // than min_corner_angle (a sliver of the hole between kept quads, or between a kept quad and
+    // a curve): the patch would need a quad of that angle there. Its kept quads go.
+    for (std::size_t v = 0; v < points.size(); ++v) {
+      double angle = 0;
+      bool kept = false;
+      for (auto q : adj.of_vertex[v]) {
+        if (!removed[q]) {
+          kept = true;
+          continue;
+        }
+        const auto& f = quads[q];
+        const int k = static_cast<int>(std::find(f.begin(), f.end(), static_cast<std::uint32_t>(v)) - f.begin());
+        const Vec3 a = points[f[(k + 1) % 4]] - points[v], b = points[f[(k + 3) % 4]] - points[v];
+        angle += std::atan2(a.cross(b).norm(), a.dot(b));
+      }
+      if (!kept || angle == 0 || angle >= options.min_corner_angle * kDegree) continue;
+      for (auto q : adj.of_vertex[v])
+        if (!removed[q]) {
+          removed[q] = 1;
+          grew = true;
+        }
+    }
     // Pinches: a vertex where the removed quads' boundary passes more than once; its quads go.
     for (std::size_t v = 0; v < points.size(); ++v) {
       std::size_t n_removed = 0, border = 0;
@@ -176,7 +231,6 @@ std::vector<char> removed_disc(const CacheEntry& previous, const Adjacency& adj,
     }
     if (!grew) break;
   }
-  return removed;
 }
 
 // One hole (the removed quads with in[q]): its boundary loop (returned in `loop`, previous point
@@ -268,57 +322,22 @@ SubmeshQuads fill_hole(const CacheEntry& previous, const Adjacency& adj, const s
     try {
       patch = quadrangulate_submesh(task, quad, whole);
     } catch (const Error& second) {
-      refuse(std::string("the general path failed on the patch: ") + second.what());
+      throw QualityRefusal(std::string("the general path failed on the patch: ") + second.what());
     }
   }
 
   return patch;
 }
 
-}  // namespace
-
-PatchRemeshResult remesh_patch(const CacheEntry& previous, const IndexedMesh& surface,
-                               const std::vector<std::uint32_t>& changed_faces, const PatchRemeshOptions& options) {
+// Steps 3-5 on one removed set: each edge-connected piece is one hole, filled by the general
+// path; the patches are spliced through the holes' loop points (the previous point indices),
+// checked, smoothed on their own points and measured. Throws QualityRefusal when a grown hole may
+// do better (the general path failed, the worst quad is too low; `forced`: always, for tests),
+// refuse() otherwise.
+PatchRemeshResult fill_and_splice(const CacheEntry& previous, const Adjacency& adj, const std::vector<char>& removed,
+                                  const TriangleBVH& whole, const PatchRemeshOptions& options, bool forced) {
   const auto& quads = previous.quads;
   const auto& points = previous.points;
-  if (!(options.edge_length > 0) || !(options.coarse_half_edge > 0))
-    throw Error(ErrorKind::kInvalidInput, "patch: the edge lengths must be positive");
-  if (previous.refs.size() != points.size()) throw Error(ErrorKind::kInvalidInput, "patch: one ref per point is needed");
-  for (const auto& q : quads)
-    for (auto v : q)
-      if (v >= points.size()) throw Error(ErrorKind::kInvalidInput, "patch: a quad indexes no point");
-  if (changed_faces.empty()) throw Error(ErrorKind::kInvalidInput, "patch: no changed face");
-  for (auto f : changed_faces)
-    if (f >= surface.num_faces() || surface.face_degree(f) != 3)
-      throw Error(ErrorKind::kInvalidInput, "patch: a changed face is not a triangle of the surface");
-  const double h = options.edge_length;
-  const TriangleBVH whole(surface);
-  const Adjacency adj(quads, points.size());
-  // Moved (or new) vertices: those whose every face changed.
-  std::vector<char> unchanged_vertex(surface.num_vertices(), 0), is_changed(surface.num_faces(), 0);
-  for (auto f : changed_faces) is_changed[f] = 1;
-  for (std::uint32_t f = 0; f < surface.num_faces(); ++f)
-    if (!is_changed[f])
-      for (std::uint32_t k = 0; k < surface.face_degree(f); ++k) unchanged_vertex[surface.face_begin(f)[k]] = 1;
-  std::vector<Vec3> moved;
-  std::vector<char> seen(surface.num_vertices(), 0);
-  for (auto f : changed_faces)
-    for (std::uint32_t k = 0; k < 3; ++k) {
-      const std::uint32_t v = surface.face_begin(f)[k];
-      if (!unchanged_vertex[v] && !seen[v]) moved.push_back(surface.points[v]);
-      seen[v] = 1;
-    }
-  const double keep_deviation =
-      options.max_deviation > 0 ? options.keep_deviation * options.max_deviation : 1e-5 * h;
-
-  // Steps 1-2: the removed disc.
-  const std::vector<char> removed = removed_disc(previous, adj, moved, whole, keep_deviation, options);
-  std::size_t n_removed = 0;
-  for (auto r : removed) n_removed += r != 0;
-  if (static_cast<double>(n_removed) > options.max_removed_fraction * static_cast<double>(quads.size()))
-    refuse("the patch would take " + std::to_string(n_removed) + " of " + std::to_string(quads.size()) + " quads");
-  // Steps 3-4: each edge-connected piece of the removed set is one hole, filled by the general
-  // path; the patches are spliced through the holes' loop points (the previous point indices).
   std::vector<std::int64_t> label;
   const std::size_t pieces = components(quads, adj, removed, 1, label);
   std::vector<Vec3> all_points = points;
@@ -396,25 +415,106 @@ PatchRemeshResult remesh_patch(const CacheEntry& previous, const IndexedMesh& su
     result.min_scaled_jacobian = std::min(result.min_scaled_jacobian, sj);
   }
   double replaced_min = 1;  // the worst of the quads the patch replaces
+  std::size_t n_removed = 0;
   for (std::size_t q = 0; q < quads.size(); ++q)
-    if (removed[q])
+    if (removed[q]) {
+      ++n_removed;
       replaced_min = std::min(replaced_min, quad_scaled_jacobian(points[quads[q][0]], points[quads[q][1]],
                                                                  points[quads[q][2]], points[quads[q][3]]));
+    }
   const double floor = std::min(options.min_scaled_jacobian, replaced_min);
   if (result.min_scaled_jacobian < floor)
-    refuse("a patch quad has scaled Jacobian " + std::to_string(result.min_scaled_jacobian) + " (below " +
-           std::to_string(floor) + ", the bound or the worst quad it replaces)");
+    throw QualityRefusal("a patch quad has scaled Jacobian " + std::to_string(result.min_scaled_jacobian) +
+                         " (below " + std::to_string(floor) + ", the bound or the worst quad it replaces)");
+  if (forced) throw QualityRefusal("refused by forced_refusals (a test of the retry)");
   result.kept_quads = kept;
   result.removed_quads = n_removed;
   result.loop_edges = loop_edges;
   for (auto v : loop_points) result.touches_boundary = result.touches_boundary || previous.refs[v].curve >= 0;
-  const double reach2 = std::pow(options.margin * h, 2);
+  return result;
+}
+
+}  // namespace
+
+PatchRemeshResult remesh_patch(const CacheEntry& previous, const IndexedMesh& surface,
+                               const std::vector<std::uint32_t>& changed_faces, const PatchRemeshOptions& options) {
+  const auto& quads = previous.quads;
+  const auto& points = previous.points;
+  if (!(options.edge_length > 0) || !(options.coarse_half_edge > 0))
+    throw Error(ErrorKind::kInvalidInput, "patch: the edge lengths must be positive");
+  if (options.retries < 0 || options.retry_rings < 1 || options.forced_refusals < 0)
+    throw Error(ErrorKind::kInvalidInput, "patch: retries and forced_refusals must be >= 0, retry_rings >= 1");
+  if (previous.refs.size() != points.size()) throw Error(ErrorKind::kInvalidInput, "patch: one ref per point is needed");
+  for (const auto& q : quads)
+    for (auto v : q)
+      if (v >= points.size()) throw Error(ErrorKind::kInvalidInput, "patch: a quad indexes no point");
+  if (changed_faces.empty()) throw Error(ErrorKind::kInvalidInput, "patch: no changed face");
+  for (auto f : changed_faces)
+    if (f >= surface.num_faces() || surface.face_degree(f) != 3)
+      throw Error(ErrorKind::kInvalidInput, "patch: a changed face is not a triangle of the surface");
+  const double h = options.edge_length;
+  const TriangleBVH whole(surface);
+  const Adjacency adj(quads, points.size());
+  // Moved (or new) vertices: those whose every face changed.
+  std::vector<char> unchanged_vertex(surface.num_vertices(), 0), is_changed(surface.num_faces(), 0);
+  for (auto f : changed_faces) is_changed[f] = 1;
+  for (std::uint32_t f = 0; f < surface.num_faces(); ++f)
+    if (!is_changed[f])
+      for (std::uint32_t k = 0; k < surface.face_degree(f); ++k) unchanged_vertex[surface.face_begin(f)[k]] = 1;
+  std::vector<Vec3> moved;
+  std::vector<char> seen(surface.num_vertices(), 0);
+  for (auto f : changed_faces)
+    for (std::uint32_t k = 0; k < 3; ++k) {
+      const std::uint32_t v = surface.face_begin(f)[k];
+      if (!unchanged_vertex[v] && !seen[v]) moved.push_back(surface.points[v]);
+      seen[v] = 1;
+    }
+  const double keep_deviation =
+      options.max_deviation > 0 ? options.keep_deviation * options.max_deviation : 1e-5 * h;
+
+  // Steps 1-2: the removed discs; then steps 3-5, retried on a grown hole after a quality refusal.
+  std::vector<char> removed = seed_quads(previous, adj, moved, whole, keep_deviation, options);
+  make_discs(previous, adj, options, removed);
+  PatchRemeshResult result;
+  std::string first_refusal;
+  for (int attempt = 1;; ++attempt) {
+    std::size_t n_removed = 0;
+    for (auto r : removed) n_removed += r != 0;
+    const std::string after = attempt == 1 ? "" : " (attempt " + std::to_string(attempt) + ", after: " + first_refusal + ")";
+    if (static_cast<double>(n_removed) > options.max_removed_fraction * static_cast<double>(quads.size()))
+      refuse("the patch would take " + std::to_string(n_removed) + " of " + std::to_string(quads.size()) + " quads" + after);
+    try {
+      result = fill_and_splice(previous, adj, removed, whole, options, attempt <= options.forced_refusals);
+      result.attempt = attempt;
+      result.grown_rings = (attempt - 1) * options.retry_rings;
+      if (attempt > 1) result.first_refusal = first_refusal;
+      break;
+    } catch (const QualityRefusal& e) {
+      if (attempt == 1) first_refusal = e.what();
+      if (attempt > options.retries) refuse(e.what() + after);
+    } catch (const Error& e) {
+      refuse(e.what() + after);
+    }
+    // Grow the hole away from the curves; a hole that cannot grow is refused.
+    if (!grow_rings(previous, adj, options.retry_rings, true, removed))
+      refuse(first_refusal + " (the hole cannot grow off the curves)");
+    make_discs(previous, adj, options, removed);
+  }
+  // The input under the patches: the changed faces, and those with a corner within h of a patch quad.
+  IndexedMesh patch_quads;
+  patch_quads.points = result.points;
+  for (std::size_t q = result.kept_quads; q < result.quads.size(); ++q) {
+    const auto& f = result.quads[q];
+    patch_quads.add_face({f[0], f[1], f[2], f[3]});
+  }
+  const TriangleBVH under(patch_quads);
+  std::vector<char> near_patch(surface.num_vertices(), 0);
+  for (std::uint32_t v = 0; v < surface.num_vertices(); ++v)
+    near_patch[v] = under.closest_point(surface.points[v]).squared_distance < h * h;
   for (std::uint32_t f = 0; f < surface.num_faces(); ++f) {
-    bool under = is_changed[f] != 0;
-    for (std::uint32_t k = 0; k < 3 && !under; ++k)
-      for (std::size_t m = 0; m < moved.size() && !under; ++m)
-        under = (surface.points[surface.face_begin(f)[k]] - moved[m]).squaredNorm() < reach2;
-    if (under) result.input_faces.push_back(f);
+    bool in = is_changed[f] != 0;
+    for (std::uint32_t k = 0; k < surface.face_degree(f) && !in; ++k) in = near_patch[surface.face_begin(f)[k]] != 0;
+    if (in) result.input_faces.push_back(f);
   }
   return result;
 }

@@ -12,7 +12,9 @@
 //      kept quads with two or more sides on the hole (fewer reflex corners for the patch);
 //   2. the removed set is made a union of discs: enclosed kept islands (no corner on the boundary)
 //      are removed too, and around a vertex where the hole's boundary passes more than once (a
-//      pinch) every quad goes, until neither is left (at most max_grow_rounds rounds). More than
+//      pinch) every quad goes, and so do the kept quads at a vertex where the hole's angle is
+//      below min_corner_angle (an acute corner: a sliver of the hole between kept quads or
+//      along a curve), until none is left (at most max_grow_rounds rounds). More than
 //      max_removed_fraction of the quads: refused. With keep_off_boundary, touching the submesh's
 //      boundary curves (a point with a curve ref) is refused; otherwise the curve points on the
 //      hole's boundary are fixed loop points like the others (the curves keep counts and points);
@@ -29,6 +31,11 @@
 //   5. only the patches' own points are smoothed (core/merge/smooth.h, on the new surface, the kept
 //      points fixed), and the patches' worst quad must reach min(min_scaled_jacobian, the worst
 //      quad they replace).
+//   6. a patch refused in step 3 or 5 for its quality (the general path failed on a hole, or a
+//      patch quad is below the bound) is retried up to `retries` times, each time on the hole
+//      grown by `retry_rings` rings of quads sharing a corner with it, none with a corner on the
+//      submesh's boundary curves (then step 2 again: still discs); the result says which
+//      attempt succeeded. Any other refusal, or the last attempt's, is final.
 // Every kept quad and point is the previous one byte for byte (kept corners lie within
 // keep_deviation x max_deviation of the new surface). When a step fails the patch is refused with
 // the reason, and the caller re-meshes the submesh whole.
@@ -36,6 +43,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/merge/smooth.h"
@@ -62,7 +70,13 @@ struct PatchRemeshOptions {
   // worst of the previous quads it replaces), or the patch is refused.
   double min_scaled_jacobian = 0.05;
   double max_removed_fraction = 0.5;  // a patch of more of the submesh's quads is refused
+  // A vertex of the hole's boundary where the hole's angle (the removed quads' corner angles
+  // there) is below this, in degrees, loses its kept quads (step 2; 0 disables).
+  double min_corner_angle = 45;
   int max_grow_rounds = 16;      // rounds of growth (holes, pinches) to make the removed set a disc
+  int retries = 2;               // step 6: attempts after a quality refusal, each on a grown hole (>= 0)
+  int retry_rings = 1;           // rings of quads added to the hole before each retry (>= 1)
+  int forced_refusals = 0;       // for tests only: the first N attempts are refused as if for quality
   std::uint32_t id = 0;          // the submesh's id (the patch task's)
   SubmeshQuadOptions quad;       // the patch's general path (isotropic Blossom is used whatever is set)
   SmoothOptions smooth;          // the smoothing of the patch's own points
@@ -79,8 +93,11 @@ struct PatchRemeshResult {
   std::size_t removed_quads = 0;  // previous quads replaced by the patch
   std::size_t loop_edges = 0;     // edges of the hole's boundary (even)
   bool touches_boundary = false;  // the hole's boundary runs through curve points
-  std::vector<std::uint32_t> input_faces;  // faces of `surface` under the patches (changed, or a corner within the margin of a moved vertex)
+  std::vector<std::uint32_t> input_faces;  // faces of `surface` under the patches (changed, or a corner within h of a patch quad)
   double min_scaled_jacobian = 0;          // over the patch's quads, after smoothing
+  int attempt = 1;                         // step 6: 1, or the retry that succeeded (2 = the first retry)
+  int grown_rings = 0;                     // rings added to the hole before that attempt
+  std::string first_refusal;               // attempt > 1: why the first attempt was refused
 };
 
 // \pre `surface` is the submesh's new input (triangles), `changed_faces` index it (non-empty),
@@ -88,7 +105,8 @@ struct PatchRemeshResult {
 // \throw Error(kInvalidInput) for sizes that do not fit, no changed face or non-positive lengths;
 //        Error(kInternal) naming why the patch is refused (nothing near the edit, too large, the
 //        edit reaches the boundary with keep_off_boundary, the removed set cannot be made discs,
-//        the general path failed, a check failed): re-mesh the submesh whole.
+//        the general path failed, a check failed; after the retries of step 6, the last
+//        attempt's reason, naming the first one's): re-mesh the submesh whole.
 PatchRemeshResult remesh_patch(const CacheEntry& previous, const IndexedMesh& surface,
                                const std::vector<std::uint32_t>& changed_faces, const PatchRemeshOptions& options);
 

@@ -550,8 +550,14 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   // Why a matched shape has no template (the report's fallback when it takes the general path).
   std::vector<std::string> no_template(partition.submeshes.size());
   for (std::size_t s = 0; s < partition.submeshes.size(); ++s)
-    if (shapes[s].kind == TemplateKind::kRectangle && !rectangle_rows_of[s])
-      no_template[s] = "no template: opposite sides' counts differ beyond the side-ratio limit (no stitching rows)";
+    if (shapes[s].kind == TemplateKind::kRectangle && !rectangle_rows_of[s]) {
+      RectangleRowsOptions unlimited;  // the side-ratio limits are one reason for no rows, not the only one
+      unlimited.max_side_ratio = unlimited.max_single_curve_ratio = std::numeric_limits<double>::infinity();
+      no_template[s] = rectangle_rows(shapes[s], stitch_input.curve_targets, unlimited)
+                           ? "no template: opposite sides' counts differ beyond the side-ratio limit (no stitching rows)"
+                           : "no template: its sides give no strip rows (a curve used twice on its boundary, or a "
+                             "side without a positive target)";
+    }
     else if (shapes[s].kind == TemplateKind::kCylinder && !cylinder_rows_of[s])
       no_template[s] = "no template: the two loops' counts differ beyond the loop-ratio limit (no stitching rows)";
   // Repeated submeshes (sec. 3.1, 4.4, 5): congruent submeshes (find_repeats) whose curves pair up
@@ -873,6 +879,116 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       }
     }
   }
+  // Loops next to a template or repeated-pair row get no sum kappa = 0 mod 4 row in the solve
+  // (stitching.h: it would join the parity rows to those rows' Cbc part), so a Blossom submesh
+  // there can get a loop of 2 mod 4, which leaves an unpaired triangle (3 singular quads): on
+  // cheese, 90 such loops with templates on, none off. Second pass: the tied curves keep the
+  // counts just solved (fixed; they meet the template and repeated-pair rows, which are left
+  // out), and the free curves are solved again with the mod-4 row on every Blossom-path loop (a
+  // parity part: a T-join). Kept when it leaves fewer such loops and drops no mod-4 row.
+  const auto repair_loop_parity = [&](const StitchingInput& in, StitchingResult& solved) {
+    if (in.submeshes.size() != n_sub) return;
+    std::vector<bool> demoted(n_sub, false), tied(n_curves, false);
+    for (const auto& d : solved.demoted) demoted[d.submesh] = true;
+    for (std::size_t s = 0; s < n_sub; ++s)
+      if (in.submeshes[s].kind == SubmeshClass::kMatched && !demoted[s])
+        for (const auto& mc : in.submeshes[s].matched_curves) tied[mc.curve] = true;
+    for (const auto& pair : in.repeated)
+      for (const auto& [a, b] : pair.curves) tied[a] = tied[b] = true;
+    const auto bad_loops = [&](const std::vector<int>& kappa, const StitchingInput& program) {
+      std::size_t bad = 0;
+      for (const auto& sub : program.submeshes)
+        if (sub.loop_parity == LoopParity::kMultipleOfFour && sub.kind == SubmeshClass::kUnmatched)
+          for (const auto& loop : sub.loops) {
+            int sum = 0;
+            for (auto c : loop.curves) sum += kappa[c];
+            bad += sum % 4 != 0;
+          }
+      return bad;
+    };
+    StitchingInput second = in;
+    for (std::size_t s = 0; s < n_sub; ++s) {
+      StitchingSubmesh& sub = second.submeshes[s];
+      if (sub.kind == SubmeshClass::kMatched && !demoted[s]) {  // a template: all its curves fixed, no loop rows
+        sub.loop_parity = LoopParity::kEven;
+        sub.loops.clear();
+      }
+      sub.kind = SubmeshClass::kUnmatched;
+      sub.n_strips = 0;
+      sub.matched_curves.clear();
+    }
+    const std::size_t before = bad_loops(solved.kappa, second);
+    if (before == 0) return;
+    second.repeated.clear();
+    if (second.fixed_kappa.empty()) second.fixed_kappa.assign(n_curves, std::nullopt);
+    for (std::size_t c = 0; c < n_curves; ++c)
+      if (tied[c] && !second.fixed_kappa[c]) second.fixed_kappa[c] = solved.kappa[c];
+    // Feasibility, part by part (one infeasible mod-4 row would drop them all): the mod-4 loops
+    // joined by free curves form parts; a part with a free curve to anything else (the open
+    // boundary, a loop without the row) can always be met; one without is met only when the
+    // fixed curves' halves sum to an even number over its loops. Otherwise its lowest submesh
+    // asks only an even loop.
+    {
+      std::vector<std::pair<std::size_t, std::size_t>> nodes;  // (submesh, loop) with the mod-4 row
+      std::vector<std::vector<std::size_t>> node_of_curve(n_curves);
+      std::vector<std::size_t> uses(n_curves, 0);
+      for (std::size_t s = 0; s < n_sub; ++s) {
+        const StitchingSubmesh& sub = second.submeshes[s];
+        for (std::size_t l = 0; l < sub.loops.size(); ++l) {
+          const bool row = sub.loop_parity == LoopParity::kMultipleOfFour;
+          for (auto c : sub.loops[l].curves) {
+            ++uses[c];
+            if (row) node_of_curve[c].push_back(nodes.size());
+          }
+          if (row) nodes.emplace_back(s, l);
+        }
+      }
+      std::vector<std::size_t> root(nodes.size());
+      for (std::size_t i = 0; i < root.size(); ++i) root[i] = i;
+      const auto find = [&](std::size_t i) {
+        while (root[i] != i) i = root[i] = root[root[i]];
+        return i;
+      };
+      std::vector<char> escape(nodes.size(), 0);
+      std::vector<int> halves(nodes.size(), 0);  // fixed curves' kappa / 2 over the loop, mod 2
+      for (std::size_t c = 0; c < n_curves; ++c) {
+        const auto& at = node_of_curve[c];
+        if (at.empty()) continue;
+        if (second.fixed_kappa[c]) {
+          for (auto i : at) halves[i] ^= (*second.fixed_kappa[c] / 2) & 1;
+          continue;
+        }
+        for (std::size_t j = 1; j < at.size(); ++j) root[find(at[j])] = find(at[0]);
+        if (uses[c] != 2 || at.size() != 2) escape[at[0]] = 1;  // open boundary or a loop without the row
+      }
+      std::vector<char> part_escape(nodes.size(), 0);
+      std::vector<int> part_halves(nodes.size(), 0);
+      for (std::size_t i = 0; i < nodes.size(); ++i) {
+        part_escape[find(i)] |= escape[i];
+        part_halves[find(i)] ^= halves[i];
+      }
+      std::vector<char> relaxed(nodes.size(), 0);
+      for (std::size_t i = 0; i < nodes.size(); ++i) {  // nodes are in submesh order: the first is the lowest
+        const std::size_t r = find(i);
+        if (part_escape[r] || part_halves[r] == 0 || relaxed[r]) continue;
+        relaxed[r] = 1;
+        second.submeshes[nodes[i].first].loop_parity = LoopParity::kEven;
+      }
+    }
+    StitchingResult again;
+    try {
+      again = solve_stitching(second);
+    } catch (const Error& e) {
+      context.message(LogLevel::kWarning, std::string("stitching: loop-parity pass failed, first solution kept: ") + e.what());
+      return;
+    }
+    if (again.mod4_dropped || bad_loops(again.kappa, second) >= before) return;
+    solved.kappa = std::move(again.kappa);
+    solved.curve_objective = std::move(again.curve_objective);
+    solved.objective = again.objective;
+    solved.solve_ms += again.solve_ms;
+  };
+  if (options.templates == TemplateMode::kOn) repair_loop_parity(stitch_input, stitching);
   report.stitching = {stitching.solver, stitching.n_integer_vars, stitching.objective, stitching.solve_ms,
                       stitching.demoted.size()};
   std::vector<std::optional<std::vector<Vec3>>> fixed_points(n_curves);
@@ -928,7 +1044,12 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
         sr.reuse_reason = "patch re-meshed: " + std::to_string(patches[s]->removed_quads) + " of " +
                           std::to_string(hits[s]->entry.quads.size()) + " quads replaced by " +
                           std::to_string(patches[s]->quads.size() - patches[s]->kept_quads) +
-                          (patches[s]->touches_boundary ? " (reaching its curves, their points kept)" : "");
+                          (patches[s]->touches_boundary ? " (reaching its curves, their points kept)" : "") +
+                          ", worst scaled Jacobian " + std::to_string(patches[s]->min_scaled_jacobian).substr(0, 6) +
+                          (patches[s]->attempt > 1 ? "; attempt " + std::to_string(patches[s]->attempt) +
+                                                         ", the hole grown by " + std::to_string(patches[s]->grown_rings) +
+                                                         " rings after: " + patches[s]->first_refusal
+                                                   : "");
         continue;
       }
       sr.reuse_reason = "re-meshed whole: " + refused[s];
@@ -1008,45 +1129,56 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   std::vector<char> transferred(n_sub, 0);
   for (std::size_t s = 0; s < n_sub; ++s)
     transferred[s] = repeat_plan[s] && !hits[s] && !hits[repeat_plan[s]->representative];
-  // Templates tried before the parallel loop: a template that would be refused (its own checks or
-  // check_template_result) while its rows tie curve counts is demoted, and the stitching re-solved
-  // without its rows, so that its curves (and its neighbours') get their natural counts; every
-  // task and spec then follows the new counts. Until no template with rows is refused, at most 3
-  // rounds. A refused disc has no rows: the parallel loop refuses it again and takes the general path.
-  for (int round = 0; round < 3 && options.templates == TemplateMode::kOn; ++round) {
-    std::vector<std::string> refusal(n_sub);
+  // Templates computed before the parallel loop, once: a template that is refused (its own checks
+  // or check_template_result) while its rows tie curve counts is demoted, and the stitching
+  // re-solved without its rows, so that its curves (and its neighbours') get their natural counts;
+  // every task and spec then follows the new counts and the templates are computed again. At most
+  // 3 re-solves. The last round's results (quads, or the refusal) are the ones the parallel loop
+  // takes. A refused disc has no rows: it takes the general path there.
+  std::vector<std::optional<SubmeshQuads>> template_quads(n_sub);
+  std::vector<std::string> template_refusal(n_sub);
+  for (int round = 0; options.templates == TemplateMode::kOn; ++round) {
+    std::fill(template_quads.begin(), template_quads.end(), std::nullopt);
+    std::fill(template_refusal.begin(), template_refusal.end(), std::string());
     arena.execute([&] {
       tbb::parallel_for(std::size_t{0}, n_sub, [&](std::size_t s) {
-        if (!specs[s] || transferred[s] || stitch_input.submeshes[s].kind != SubmeshClass::kMatched) return;
+        if (!specs[s] || transferred[s] || context.cancelled()) return;
         try {
-          check_template_result(quadrangulate_template(tasks[s], *specs[s]), tasks[s]);
+          SubmeshQuads q = quadrangulate_template(tasks[s], *specs[s]);
+          check_template_result(q, tasks[s]);
+          template_quads[s] = std::move(q);
         } catch (const Error& e) {
-          refusal[s] = e.what();
+          template_refusal[s] = e.what();
         }
       });
     });
+    check_cancelled(context);
+    if (round == 3) break;
     StitchingInput demoted_input = stitch_input;
+    std::vector<char> refused(n_sub, 0);
     bool any_refused = false;
     for (std::size_t s = 0; s < n_sub; ++s) {
-      if (refusal[s].empty()) continue;
+      if (template_refusal[s].empty() || stitch_input.submeshes[s].kind != SubmeshClass::kMatched) continue;
       StitchingSubmesh& sub = demoted_input.submeshes[s];
       sub.kind = SubmeshClass::kUnmatched;
       sub.n_strips = 0;
       sub.matched_curves.clear();
+      refused[s] = 1;
       any_refused = true;
     }
     if (!any_refused) break;
     StitchingResult resolved;
     try {
       resolved = solve_stitching(demoted_input);
+      repair_loop_parity(demoted_input, resolved);
     } catch (const Error& e) {  // keep the first solution: the refused templates take the general path
       context.message(LogLevel::kWarning, std::string("stitching re-solve after template refusals failed: ") + e.what());
       break;
     }
     stitch_input = std::move(demoted_input);
     for (std::size_t s = 0; s < n_sub; ++s)
-      if (!refusal[s].empty())
-        demoted_reason[s] = "its template was refused (" + refusal[s] + "): rows dropped, stitching re-solved";
+      if (refused[s])
+        demoted_reason[s] = "its template was refused (" + template_refusal[s] + "): rows dropped, stitching re-solved";
     stitching = std::move(resolved);
     report.stitching = {stitching.solver, stitching.n_integer_vars, stitching.objective, stitching.solve_ms,
                         stitching.demoted.size()};
@@ -1140,8 +1272,13 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
           general_path();
         } else {
           try {
-            parts[s] = quadrangulate_template(tasks[s], *specs[s]);
-            check_template_result(parts[s], tasks[s]);
+            if (!template_refusal[s].empty()) throw Error(ErrorKind::kSolver, template_refusal[s]);
+            if (template_quads[s]) {
+              parts[s] = std::move(*template_quads[s]);  // computed before the loop
+            } else {
+              parts[s] = quadrangulate_template(tasks[s], *specs[s]);
+              check_template_result(parts[s], tasks[s]);
+            }
           } catch (const Error& e) {
             sr.fallback = std::string("template refused, general path: ") + e.what();
             general_path();

@@ -126,8 +126,9 @@ CurveIdentity hash_curve(const std::vector<Vec3>& polyline, double tolerance) {
 std::string hash_submesh_options(const SubmeshResultOptions& o) {
   Hasher h;
   // v2: smoothing untangles; v3: Blossom-Quad flips and re-matches, templates on chained sides,
-  // repeated transfer (cached quads of older builds differ, so they must not be served).
-  h.add(std::string("submesh-options-v4"));
+  // repeated transfer (cached quads of older builds differ, so they must not be served); v5:
+  // Blossom-Quad pairs first and splits beside the boundary, wave pattern layouts.
+  h.add(std::string("submesh-options-v5"));
   h.add(static_cast<std::uint64_t>(o.quad.remesh_iterations));
   h.add(static_cast<std::uint64_t>(o.quad.blossom.pair_weight));
   h.add(static_cast<std::uint64_t>(o.quad.blossom.quality_weight));
@@ -141,6 +142,14 @@ std::string hash_submesh_options(const SubmeshResultOptions& o) {
   h.add(static_cast<std::uint64_t>(o.quad.wave.max_faces));
   h.add(o.quad.wave.clean_residual);
   h.add(o.quad.wave.min_scaled_jacobian);
+  h.add(static_cast<std::uint64_t>(o.quad.blossom.priority));
+  h.add(static_cast<std::uint64_t>(o.quad.wave.singular));
+  h.add(o.quad.wave.pattern.corner_angle_deg);
+  h.add(static_cast<std::uint64_t>(o.quad.wave.pattern.max_star_corners));
+  h.add(o.quad.wave.pattern.ring_inner_fraction);
+  h.add(static_cast<std::uint64_t>(o.quad.wave.pattern.smoothing_iterations));
+  h.add(static_cast<std::uint64_t>(o.quad.wave.pattern.repair_rounds));
+  h.add(o.quad.wave.pattern.min_scaled_jacobian);
   h.add(o.path);
   h.add(o.edge_length);
   h.add(o.max_deviation);

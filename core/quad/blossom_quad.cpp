@@ -13,10 +13,14 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 // Rounds of matching again without the pairs that starved a vertex (pair_triangles()).
 constexpr int kRematchRounds = 8;
-// The flip search's budget, in faces matched (sum over its trial matchings, per mesh).
+// The flip search's budget, in faces matched (sum over its trial matchings, per mesh), and at
+// most kFlipSearchTrials trial matchings (small meshes would otherwise spend thousands).
 constexpr std::size_t kFlipSearchWork = 200000;
+constexpr std::size_t kFlipSearchTrials = 200;
 constexpr double kMinFlipAngle = 10 * kPi / 180;
-constexpr double kFlipQuadQuality = 0.5;  // a kept flip search step makes no quad below this (or the worst before)  // flips that would make sharper triangles are refused
+// A kept flip search step makes no quad below this (or below the worst quad before it). 0.25
+// rather than 0.5: on the CAD meshes the stricter guard kept a third more triangles (issue 7).
+constexpr double kFlipQuadQuality = 0.25;
 
 using VH = OpenMesh::VertexHandle;
 using EH = OpenMesh::EdgeHandle;
@@ -174,12 +178,17 @@ Pairing pair_triangles(const TriMesh& mesh, const std::vector<int>& required, co
     std::vector<lemon::ListGraph::Node> node(mesh.n_faces());
     for (std::size_t f = 0; f < mesh.n_faces(); ++f) node[f] = graph.addNode();
     lemon::ListGraph::EdgeMap<long long> weight(graph);
+    // kPairsFirst: a pair outweighs the quality of all the quads a matching can have.
+    const long long per_pair = options.priority == PairingPriority::kPairsFirst
+                                   ? static_cast<long long>(std::max(options.quality_weight, 1)) *
+                                         static_cast<long long>(mesh.n_faces() / 2 + 1)
+                                   : static_cast<long long>(options.pair_weight);
     std::vector<int> edge_of;  // mesh edge by LEMON edge id
     for (auto e : mesh.edges()) {
       if (!candidate[e.idx()]) continue;
       const auto f0 = mesh.face_handle(mesh.halfedge_handle(e, 0)), f1 = mesh.face_handle(mesh.halfedge_handle(e, 1));
       const auto ge = graph.addEdge(node[f0.idx()], node[f1.idx()]);
-      weight[ge] = static_cast<long long>(options.pair_weight) + std::llround(options.quality_weight * out.eta[e.idx()]);
+      weight[ge] = per_pair + std::llround(options.quality_weight * out.eta[e.idx()]);
       if (static_cast<std::size_t>(graph.id(ge)) >= edge_of.size()) edge_of.resize(graph.id(ge) + 1);
       edge_of[graph.id(ge)] = e.idx();
     }
@@ -256,13 +265,14 @@ bool good_flip(const TriMesh& mesh, EH e, const std::vector<int>& required) {
 // Local re-triangulation where the matching leaves triangles: the interior edges of the unpaired
 // triangles and of their neighbours are flipped, one and then two at a time, and the flips are
 // kept when the recombination of the flipped mesh leaves fewer triangles (the count only: the
-// matching's weights still choose the quads). Bounded by kFlipSearchWork faces matched per mesh.
+// matching's weights still choose the quads). Bounded by kFlipSearchWork faces matched per mesh
+// and kFlipSearchTrials trial matchings.
 // Returns the flips kept.
 std::size_t flip_search(TriMesh& mesh, const std::vector<int>& required, const BlossomQuadOptions& options,
                         Pairing& best) {
   std::size_t kept = 0;
-  std::size_t budget = kFlipSearchWork;
   const std::size_t cost = std::max<std::size_t>(mesh.n_faces(), 1);
+  std::size_t budget = std::min(kFlipSearchWork, kFlipSearchTrials * cost);
   const std::size_t parity = mesh.n_faces() % 2;  // an odd count keeps one triangle
   for (bool improved = true; improved && best.triangles > parity && budget >= cost;) {
     improved = false;

@@ -2,11 +2,13 @@
 // Blossom-Quad recombination (Remacle et al., "Blossom-Quad: a non-uniform quadrilateral mesh
 // generator using a minimum-cost perfect-matching algorithm", IJNME 2012): triangles sharing an
 // interior edge are paired by a maximum-weight matching on the triangle adjacency graph (LEMON's
-// MaxWeightedMatching, exact). The weight of a pair favours pairing (a base term) and the quality
-// of the quad it makes: eta = max(0, 1 - (2/pi) max_k |pi/2 - alpha_k|), alpha_k its corner angles;
-// non-convex pairs, and pairs below min_quality, are not candidates. A pair that would leave an
-// interior vertex with only two polygons (a valence-2 vertex after refinement), or a boundary
-// vertex wider than min_corner_split_deg with only one, stops being a candidate and the matching
+// MaxWeightedMatching, exact). By default (PairingPriority::kPairsFirst) the matching has the most
+// pairs the candidates allow and, among those, the highest quality sum; kWeighted instead sums a
+// base term per pair and the quality of the quad it makes: eta = max(0, 1 - (2/pi) max_k
+// |pi/2 - alpha_k|), alpha_k its corner angles. Non-convex pairs, and pairs below min_quality,
+// are not candidates. A pair that would leave an interior vertex with only two polygons (a
+// valence-2 vertex after refinement), or a boundary vertex wider than min_corner_split_deg with
+// only one, stops being a candidate and the matching
 // runs again (bounded rounds); what is still left then is split back. Unpaired triangles are
 // returned as triangles. Towards Remacle's perfect matching, the triangulation's connectivity is
 // changed before and after the matching (vertex positions never):
@@ -26,9 +28,19 @@
 
 namespace dcquad {
 
+// What the matching maximises. kWeighted is the default: on t13_data kPairsFirst leaves 1.8 %
+// instead of 2.4 % of the coarse triangles but raises the final angle RSD from 0.255 to 0.270
+// (and templates then lose to no templates there); on cheese both leave 10.0 %.
+enum class PairingPriority {
+  kPairsFirst,  // the most pairs (fewest triangles), then the highest sum of quad quality
+  kWeighted,    // pair_weight per pair + quality_weight x eta, summed (a long augmenting path
+                // through good quads may then lose to leaving two triangles)
+};
+
 struct BlossomQuadOptions {
-  int pair_weight = 1000;     // weight of any pairing, so that more pairs win over fewer
+  int pair_weight = 1000;     // weight of any pairing (kWeighted), so that more pairs win over fewer
   int quality_weight = 1000;  // added weight x eta of the quad
+  PairingPriority priority = PairingPriority::kWeighted;
   double min_quality = 0.0;   // pairs whose quad has eta below this are not candidates, in [0, 1)
   double min_corner_split_deg = 150;  // boundary vertices with a wider angle keep 2+ polygons
 };

@@ -68,6 +68,91 @@ SubmeshQuads quad_dominant_result(const Coarse& coarse, const BlossomQuadResult&
   return out;
 }
 
+// The triangulation a recombination tiles (Blossom-Quad flips a copy of the coarse mesh): each
+// quad (u, y, w, x) is the pair of triangles beside its diagonal u-w. Same vertices, same order.
+TriMesh recombined_triangulation(const TriMesh& coarse, const BlossomQuadResult& recombined,
+                                 std::vector<OpenMesh::FaceHandle>& unpaired) {
+  TriMesh mesh;
+  for (auto v : coarse.vertices()) mesh.add_vertex(coarse.point(v));
+  auto vh = [](std::uint32_t i) { return OpenMesh::VertexHandle(static_cast<int>(i)); };
+  for (const auto& p : recombined.polygons) {
+    if (p.size() == 4) {
+      if (!mesh.add_face(vh(p[0]), vh(p[1]), vh(p[2])).is_valid() ||
+          !mesh.add_face(vh(p[0]), vh(p[2]), vh(p[3])).is_valid())
+        throw Error(ErrorKind::kInternal, "blossom-quad returned a non-manifold tiling");
+    } else {
+      const auto f = mesh.add_face(vh(p[0]), vh(p[1]), vh(p[2]));
+      if (!f.is_valid()) throw Error(ErrorKind::kInternal, "blossom-quad returned a non-manifold tiling");
+      unpaired.push_back(f);
+    }
+  }
+  if (mesh.n_faces() != coarse.n_faces())
+    throw Error(ErrorKind::kInternal, "blossom-quad returned a non-manifold tiling");
+  return mesh;
+}
+
+constexpr int kRelaxSweeps = 3;  // smoothing sweeps over the vertices split_beside_boundary adds
+
+// Room for the triangles that recombination leaves beside the boundary. Such a triangle T can
+// only pair with a neighbour N across an interior edge, and that quad is flat or reflex when an
+// end w of the shared edge is a boundary vertex whose two triangles are T and N (a straight
+// stretch of boundary, or a corner whose ear T is). Splitting N's edge opposite w (at its
+// midpoint, projected onto the surface) gives w a third triangle, so T can pair inside w's angle
+// and the split N pairs on (two more triangles: the parity is kept). Returns the edges split.
+std::size_t split_beside_boundary(TriMesh& mesh, std::vector<std::int64_t>& global_id,
+                                  const std::vector<OpenMesh::FaceHandle>& unpaired, const TriangleBVH& surface) {
+  std::vector<OpenMesh::EdgeHandle> split;
+  std::vector<char> marked(mesh.n_edges(), 0);
+  for (const auto t : unpaired) {
+    for (auto h : mesh.fh_range(t)) {
+      const auto e = mesh.edge_handle(h);
+      if (mesh.is_boundary(e)) continue;
+      const auto hn = mesh.opposite_halfedge_handle(h);  // in N
+      for (const auto w : {mesh.from_vertex_handle(h), mesh.to_vertex_handle(h)}) {
+        if (!mesh.is_boundary(w) || mesh.valence(w) > 3) continue;  // valence 3: two triangles
+        // N's edge opposite w (hn runs from h's to-vertex to its from-vertex): next(hn) is
+        // opposite hn's from-vertex, prev(hn) opposite its to-vertex.
+        const auto opposite =
+            w == mesh.to_vertex_handle(h) ? mesh.next_halfedge_handle(hn) : mesh.prev_halfedge_handle(hn);
+        const auto oe = mesh.edge_handle(opposite);
+        if (mesh.is_boundary(oe) || marked[oe.idx()]) continue;
+        marked[oe.idx()] = 1;
+        split.push_back(oe);
+      }
+    }
+  }
+  std::vector<OpenMesh::VertexHandle> added;
+  for (const auto e : split) {
+    const auto h = mesh.halfedge_handle(e, 0);
+    const Vec3 mid =
+        0.5 * (to_eigen(mesh.point(mesh.from_vertex_handle(h))) + to_eigen(mesh.point(mesh.to_vertex_handle(h))));
+    added.push_back(mesh.split(e, to_om(surface.closest_point(mid).point)));
+    global_id.push_back(-1);
+  }
+  // A midpoint makes straight angles (flat quads) with its edge's ends: each new vertex moves to
+  // the mean of its neighbours, projected, unless that folds one of its triangles.
+  for (int sweep = 0; sweep < kRelaxSweeps; ++sweep)
+    for (const auto v : added) {
+      Vec3 mean = Vec3::Zero();
+      for (auto w : mesh.vv_range(v)) mean += to_eigen(mesh.point(w));
+      mean /= static_cast<double>(mesh.valence(v));
+      std::vector<Vec3> before;
+      for (auto f : mesh.vf_range(v)) before.push_back(to_eigen(mesh.calc_face_normal(f)));
+      const auto old = mesh.point(v);
+      mesh.set_point(v, to_om(surface.closest_point(mean).point));
+      std::size_t k = 0;
+      for (auto f : mesh.vf_range(v))
+        if (!(to_eigen(mesh.calc_face_normal(f)).dot(before[k++]) > 0)) {
+          mesh.set_point(v, old);
+          break;
+        }
+    }
+  return split.size();
+}
+
+// Rounds of split_beside_boundary and recombination, each kept only if it leaves fewer triangles.
+constexpr int kBoundaryRoomRounds = 2;
+
 }  // namespace
 
 // Both overloads: projection null means task.surface.
@@ -90,7 +175,19 @@ static SubmeshQuads quadrangulate_on(const SubmeshTask& task, const SubmeshQuadO
   const TriangleBVH own_surface = projection ? TriangleBVH() : TriangleBVH(task.surface);
   const TriangleBVH& surface = projection ? *projection : own_surface;
   Coarse coarse = coarse_triangulation(task, surface, options);
-  const auto recombined = blossom_quad(coarse.mesh, options.blossom);
+  auto recombined = blossom_quad(coarse.mesh, options.blossom);
+  for (int round = 0; round < kBoundaryRoomRounds && recombined.triangles > coarse.mesh.n_faces() % 2; ++round) {
+    std::vector<OpenMesh::FaceHandle> unpaired;
+    TriMesh trial = recombined_triangulation(coarse.mesh, recombined, unpaired);
+    std::vector<std::int64_t> trial_id = coarse.vertex_global_id;
+    if (split_beside_boundary(trial, trial_id, unpaired, surface) == 0) break;
+    trial.garbage_collection();
+    auto again = blossom_quad(trial, options.blossom);
+    if (again.triangles >= recombined.triangles) break;
+    coarse.mesh = std::move(trial);
+    coarse.vertex_global_id = std::move(trial_id);
+    recombined = std::move(again);
+  }
 
   SubmeshQuads quads;
   if (options.quad_dominant) {

@@ -1,8 +1,11 @@
 #pragma once
 // Quadrangulation of one submesh by the foundation's full-quad path: a coarse triangulation at
 // twice the target size with the boundary fixed to the task's samples, Blossom-Quad
-// recombination, and full-quad refinement. The result has exactly two output edges per gap
-// between boundary samples. The coarse triangulation comes from one of two placements:
+// recombination, and full-quad refinement. Where recombination leaves triangles beside the
+// boundary (a boundary vertex of two triangles makes their pairs flat or reflex quads), interior
+// edges next to them are split at their projected midpoints (the new vertices relaxed) and the
+// mesh is recombined again, kept only with fewer triangles (two rounds at most). The result has
+// exactly two output edges per gap between boundary samples. The coarse triangulation comes from one of two placements:
 //  - kIsotropic: isotropic remeshing of the submesh (remesh_with_fixed_boundary);
 //  - kLinfFrontal: Remacle's frontal L-infinity point placement along the cross field in a
 //    parameterisation of the disc (place_frontal, core/quad/frontal_placement.h), whose right

@@ -21,6 +21,7 @@
 #include "core/geometry/quad_shape.h"
 #include "core/geometry/triangle_bvh.h"
 #include "core/param/harmonic_map.h"
+#include "core/quad/wave_boundary.h"
 
 namespace dcquad {
 namespace {
@@ -100,76 +101,8 @@ Work split_1_to_4(const Work& in) {
 
 // ---- the output boundary: where its vertices lie along the input loop -----------------------
 
-struct OutputBoundary {
-  std::vector<SharedPoint> points;  // samples and midpoints alternating, loop order
-  std::vector<double> arc;          // unwrapped arc position of each, increasing; arc.back() < arc[0] + L
-  double length = 0;                // loop length L
-  double mean_chord = 0;            // mean 3D length of the output boundary edges
-  // Fractional output index of an arc position: k + t between output vertices k and k + 1.
-  double index_of(double s) const {
-    if (s < arc[0]) s += length;
-    const std::size_t n = arc.size();
-    std::size_t k = static_cast<std::size_t>(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin());
-    k = k == 0 ? 0 : k - 1;
-    const double next = k + 1 < n ? arc[k + 1] : arc[0] + length;
-    return static_cast<double>(k) + std::clamp((s - arc[k]) / (next - arc[k]), 0.0, 1.0);
-  }
-};
+using OutputBoundary = WaveOutputBoundary;
 
-OutputBoundary output_boundary(const SubmeshTask& task, const std::vector<std::uint32_t>& loop,
-                               const std::vector<double>& vertex_arc, double length) {
-  OutputBoundary out;
-  out.length = length;
-  const auto& samples = task.loops[0];
-  const std::size_t n = loop.size();
-  std::unordered_map<std::uint32_t, std::size_t> position;
-  for (std::size_t i = 0; i < n; ++i) position[loop[i]] = i;
-  auto sample_arc = [&](const BoundarySample& s) {
-    const auto from = position.find(s.from), to = position.find(s.to);
-    if (from == position.end() || to == position.end() || loop[(from->second + 1) % n] != s.to)
-      invalid("sample " + std::to_string(s.point.global_id) + " is not on a boundary edge in loop order");
-    return vertex_arc[s.from] + s.t * (task.surface.points[s.to] - task.surface.points[s.from]).norm();
-  };
-  // The closest point of the loop to p between arc positions lo and hi (unwrapped), as an arc.
-  auto project = [&](const Vec3& p, double lo, double hi) {
-    double best = std::numeric_limits<double>::max(), best_arc = 0.5 * (lo + hi);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t a = loop[i], b = loop[(i + 1) % n];
-      const Vec3 ab = task.surface.points[b] - task.surface.points[a];
-      const double len = ab.norm();
-      if (len <= 0) continue;
-      const double t = std::clamp((p - task.surface.points[a]).dot(ab) / (len * len), 0.0, 1.0);
-      double s = vertex_arc[a] + t * len;
-      while (s < lo) s += length;
-      if (s > hi) continue;
-      const double d = (task.surface.points[a] + t * ab - p).squaredNorm();
-      if (d < best) best = d, best_arc = s;
-    }
-    return best_arc;
-  };
-  const std::size_t g = samples.size();
-  std::vector<double> sample_pos(g);
-  for (std::size_t k = 0; k < g; ++k) {
-    sample_pos[k] = sample_arc(samples[k]);
-    if (k > 0)
-      while (sample_pos[k] <= sample_pos[k - 1]) sample_pos[k] += length;
-  }
-  if (g > 1 && sample_pos[g - 1] >= sample_pos[0] + length) invalid("the samples do not run once around the loop");
-  for (std::size_t k = 0; k < g; ++k) {
-    const double next = k + 1 < g ? sample_pos[k + 1] : sample_pos[0] + length;
-    out.points.push_back(samples[k].point);
-    out.arc.push_back(sample_pos[k]);
-    out.points.push_back(task.midpoints[0][k]);
-    out.arc.push_back(project(task.midpoints[0][k].position, sample_pos[k], next));
-    if (!(out.arc.back() > sample_pos[k] && out.arc.back() < next))
-      invalid("midpoint " + std::to_string(task.midpoints[0][k].global_id) + " is not between its samples");
-  }
-  double chord = 0;
-  for (std::size_t k = 0; k < out.points.size(); ++k)
-    chord += (out.points[(k + 1) % out.points.size()].position - out.points[k].position).norm();
-  out.mean_chord = chord / static_cast<double>(out.points.size());
-  return out;
-}
 
 // ---- the combed cross field ------------------------------------------------------------------
 
@@ -632,7 +565,10 @@ SubmeshQuads extract(const IndexedMesh& mesh, const std::vector<Eigen::Vector2d>
 
 }  // namespace
 
-SubmeshQuads quadrangulate_wave(const SubmeshTask& task, const WaveOptions& options) {
+namespace {
+
+// The single chart (steps 1-7 of the header).
+SubmeshQuads quadrangulate_wave_chart(const SubmeshTask& task, const WaveOptions& options) {
   if (!(options.max_input_edge > 0) || options.max_faces < 1 ||
       !(options.clean_residual > 0 && options.clean_residual <= 1) ||
       !(options.min_scaled_jacobian >= -1 && options.min_scaled_jacobian < 1))
@@ -661,7 +597,7 @@ SubmeshQuads quadrangulate_wave(const SubmeshTask& task, const WaveOptions& opti
   }
   if (!(length > 0)) invalid("the boundary loop has zero length");
   work.loop_length = length;
-  const OutputBoundary out = output_boundary(task, loop, work.arc, length);
+  const OutputBoundary out = wave_output_boundary(task, loop, work.arc, length);
   if (!(out.mean_chord > 0)) invalid("the output boundary edges have zero length");
 
   // The combed cross field and the boundary layout, on the input triangles (the field's
@@ -719,6 +655,28 @@ SubmeshQuads quadrangulate_wave(const SubmeshTask& task, const WaveOptions& opti
   SubmeshQuads result = extract(mesh, uv, layout, out);
   check_submesh_quads(task, result, options.min_scaled_jacobian);
   return result;
+}
+
+}  // namespace
+
+SubmeshQuads quadrangulate_wave(const SubmeshTask& task, const WaveOptions& options) {
+  try {
+    return quadrangulate_wave_chart(task, options);
+  } catch (const Error& e) {
+    if (e.kind() == ErrorKind::kInvalidInput || options.singular == WaveSingular::kRefuse) throw;
+    std::string chart = e.what();
+    if (chart.rfind("wave: ", 0) == 0) chart.erase(0, 6);
+    try {
+      WavePatternOptions pattern = options.pattern;
+      pattern.min_scaled_jacobian = options.min_scaled_jacobian;
+      return quadrangulate_wave_pattern(task, pattern);
+    } catch (const Error& p) {
+      if (p.kind() == ErrorKind::kInvalidInput) throw;
+      std::string why = p.what();
+      if (why.rfind("wave: ", 0) == 0) why.erase(0, 6);
+      refuse("one chart: " + chart + "; patterns: " + why);
+    }
+  }
 }
 
 }  // namespace dcquad

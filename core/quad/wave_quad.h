@@ -6,7 +6,9 @@
 //  1. A boundary-aligned 4-RoSy cross field on the input triangles (task.face_direction, the
 //     global field restricted, or else compute_cross_field on the submesh), combed
 //     face by face. A field with an interior singularity does not comb over the disc (a
-//     mismatch remains): refused (this slice extracts one chart; the singular case is next).
+//     mismatch remains): this single chart refuses, and (options.singular == kPattern) the
+//     pattern layout of core/quad/wave_pattern.h meshes the disc instead (star-c or ring
+//     patterns: 1 or 4 interior singularities), after any refusal of steps 1-7.
 //  2. The boundary layout: every output boundary edge (2 per sample gap) gets the axis of the
 //     combed cross nearest to its chord, so the output boundary becomes a closed unit-step lattice
 //     polygon in (u, v) (phase / pi). This is eq. 15-16 with f(p0) fixed: along a curve the phase
@@ -30,21 +32,32 @@
 //     are lifted to the surface through the uv map; boundary lattice points are the task's samples
 //     and midpoints, with their global ids.
 //  7. check_submesh_quads() on the result.
-// Not done yet: interior singularities (cuts with integer transitions, or the Morse extraction of
-// the uncovered regions), the symmetry energy of sec. 5.2 (eq. 17), a per-vertex size field.
+// Not done yet: a seamless parameterisation with singularities placed by the wave (cuts with
+// integer transitions, or the Morse extraction of the uncovered regions; the pattern layout
+// stands in for it), the symmetry energy of sec. 5.2 (eq. 17), a per-vertex size field.
 // A pure, serial function of the task and options: deterministic, re-entrant, no global state.
 
 #include <cstddef>
 
 #include "core/quad/submesh_task.h"
+#include "core/quad/wave_pattern.h"
 
 namespace dcquad {
+
+// What the wave path does with a submesh that one chart cannot mesh (a field with interior
+// singularities, boundary counts that do not close into one chart, a folded chart).
+enum class WaveSingular {
+  kPattern,  // the pattern layout of core/quad/wave_pattern.h (star-c or ring, a few singularities)
+  kRefuse,   // refuse (Error kSolver): the first slice's behaviour
+};
 
 struct WaveOptions {
   double max_input_edge = 0.35;   // split input triangles until the mean edge is at most this x the output edge (> 0)
   std::size_t max_faces = 400000;  // no split beyond this many triangles (>= 1); still coarser: refused
   double clean_residual = 0.25;   // a vertex's wave is clean when sigma2 / sigma1 of F is below this (0..1)
   double min_scaled_jacobian = 0.05;  // the validity check's bound on every quad's scaled Jacobian (-1..1)
+  WaveSingular singular = WaveSingular::kPattern;  // when one chart refuses the submesh
+  WavePatternOptions pattern;  // the pattern layout's options (its min_scaled_jacobian is the one above)
 };
 
 // The validity check of a submesh result: every face a quad of 4 distinct in-range vertices; every
@@ -59,14 +72,15 @@ void check_submesh_quads(const SubmeshTask& task, const SubmeshQuads& quads, dou
 
 // \pre task.surface is an all-triangle disc with one boundary loop; task.loops[0] are its coarse
 //      samples and task.midpoints[0] the points between them (core/quad/submesh_task.h).
-// \return all quads, method "wave", placement "wave"; the boundary vertices are exactly the task's
-//         samples and midpoints (2 output edges per sample gap), the interior vertices lie on the
-//         input surface.
-// \throw Error(kInvalidInput) on a malformed task or options; Error(kSolver) when the method
-//        refuses the submesh (singular field, boundary counts that do not close, a folded
-//        parameterisation, an input too coarse) or a solve fails; Error(kInternal) when the
-//        result fails check_submesh_quads. The message names the reason; quadrangulate_submesh
-//        falls back to Blossom-Quad on any of them.
+// \return all quads, method "wave", placement "wave" (one chart) or "pattern:<name>"; the
+//         boundary vertices are exactly the task's samples and midpoints (2 output edges per
+//         sample gap), the interior vertices lie on the input surface.
+// \throw Error(kInvalidInput) on a malformed task or options. With singular == kPattern:
+//        Error(kSolver) when the single chart refuses (singular field, counts that do not close,
+//        a fold, an input too coarse, a result failing check_submesh_quads) and no pattern gives
+//        a valid mesh; the message names both reasons. With kRefuse: the chart's own
+//        Error(kSolver), or Error(kInternal) when its result fails check_submesh_quads.
+//        quadrangulate_submesh falls back to Blossom-Quad on any of them.
 SubmeshQuads quadrangulate_wave(const SubmeshTask& task, const WaveOptions& options = {});
 
 }  // namespace dcquad

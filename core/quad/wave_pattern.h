@@ -1,0 +1,54 @@
+#pragma once
+// Pattern layout of a disc submesh whose quad mesh needs interior singularities: the wave path's
+// extraction when the boundary-aligned cross field does not comb into one chart (a disc whose
+// corners are not 4 right angles, or counts with unequal opposite sides). After the patch
+// patterns of Takayama, Panozzo and Sorkine-Hornung, "Pattern-based quadrangulation for N-sided
+// patches" (SGP 2014), with the parameterisation-based placement of Zhang et al. sec. 5:
+//  1. Corners: the output boundary vertices (the task's samples and midpoints) where the boundary
+//     turns, on the surface, by more than corner_angle_deg (local maxima of the turn).
+//  2. Candidate patterns, each with exactly the task's boundary (2 output edges per sample gap):
+//     - star-c (3 <= c <= max_star_corners): c quad patches around one centre vertex of valence c
+//       (the only singularity; c = 4 is a plain grid, no singularity). Patch i spans corner i and
+//       is an s_i x s_{i-1} grid, so side i carries s_{i-1} + s_{i+1} output edges; the integers
+//       s_i >= 1 (sum = #sample gaps) are chosen to put the pattern's corners nearest the detected
+//       ones (a small exact local search).
+//     - ring: a rectangle of a x b quads inside a ring of depth t (the 5-patch disc; 4 valence-3
+//       singularities), for discs with fewer than 3 corners; always tried.
+//  3. The submesh is mapped onto a convex planar domain (the polygon of the pattern's corners
+//     inscribed in the unit circle at the output vertices' arc fractions, or the circle) by a
+//     harmonic map with mean-value weights (parameterize_disc: bijective), the pattern's grids are
+//     laid out in the domain by Coons interpolation of their sides and lifted to the surface.
+//  4. smoothing_iterations sweeps of Laplacian smoothing of the interior vertices, projected back
+//     onto the input surface, then up to repair_rounds rounds of local repair: every interior
+//     vertex of a quad near the validity bounds (scaled Jacobian, facing, deviation) moves, on the
+//     surface, to where the worst of its quads is best (a derivative-free pattern search). Kept
+//     only when the result is valid, else the lifted layout is checked as it is.
+//  5. Every candidate is checked by check_submesh_quads (core/quad/wave_quad.h); the valid one with
+//     the lowest angle RSD (std / mean of the quad corner angles) wins, ties to fewer singularities.
+// A pure, serial function of the task and options: deterministic, re-entrant, no global state.
+
+#include <string>
+
+#include "core/quad/submesh_task.h"
+
+namespace dcquad {
+
+struct WavePatternOptions {
+  double corner_angle_deg = 40;       // boundary turn at an output vertex that makes a corner candidate (degrees, 0..180)
+  int max_star_corners = 8;           // largest star pattern tried (>= 3)
+  double ring_inner_fraction = 0.55;  // ring: the inner rectangle's circumradius / the domain circle's (0..1)
+  int smoothing_iterations = 0;       // projected Laplacian sweeps of the interior vertices before the repair (>= 0)
+  int repair_rounds = 30;             // rounds of the local repair of quads near the validity bounds (>= 0)
+  double min_scaled_jacobian = 0.05;  // the validity check's bound on every quad's scaled Jacobian (-1..1)
+};
+
+// \pre task.surface is an all-triangle disc with one boundary loop; task.loops[0] (>= 2 samples)
+//      and task.midpoints[0] as in core/quad/submesh_task.h.
+// \return all quads, method "wave", placement "pattern:star-<c>" or "pattern:ring"; boundary
+//         vertices exactly the task's samples and midpoints (global ids), interior vertices on the
+//         input surface; it passed check_submesh_quads(task, result, min_scaled_jacobian).
+// \throw Error(kInvalidInput) on a malformed task or options; Error(kSolver) when no candidate
+//        pattern gives a valid mesh (the message names each candidate's reason).
+SubmeshQuads quadrangulate_wave_pattern(const SubmeshTask& task, const WavePatternOptions& options = {});
+
+}  // namespace dcquad
