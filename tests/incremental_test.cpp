@@ -413,6 +413,25 @@ IndexedMesh bump(const IndexedMesh& in, const Vec3& centre, double radius, doubl
   return out;
 }
 
+// The submesh with the most output quads, and the mean of the first corners of its output quads.
+int largest_submesh(const RemeshResult& result) {
+  const auto& subs = result.report.submeshes;
+  return static_cast<int>(
+      std::max_element(subs.begin(), subs.end(), [](const auto& a, const auto& b) { return a.quads < b.quads; }) -
+      subs.begin());
+}
+
+Vec3 output_middle(const RemeshResult& result, int submesh) {
+  Vec3 middle = Vec3::Zero();
+  std::size_t n = 0;
+  for (std::size_t f = 0; f < result.mesh.num_faces(); ++f)
+    if (result.face_submesh[f] == submesh) {
+      middle += result.mesh.points[result.mesh.face_begin(f)[0]];
+      ++n;
+    }
+  return middle / static_cast<double>(n);
+}
+
 TEST_F(Incremental, OneEditedFeatureReMeshesOnlyItAndItsNeighbours) {
   if (!testing::mesh_exists("fandisk.off")) GTEST_SKIP() << "fandisk.off is not in " << DCQUAD_MESH_DIR;
   const IndexedMesh input = read_mesh(testing::mesh_path("fandisk.off"));
@@ -421,17 +440,8 @@ TEST_F(Incremental, OneEditedFeatureReMeshesOnlyItAndItsNeighbours) {
   expect_valid(first.result);
   // The bump: centred on the input vertex nearest the middle of the largest submesh's output.
   const auto& subs0 = first.result.report.submeshes;
-  const int largest = static_cast<int>(std::max_element(subs0.begin(), subs0.end(), [](const auto& a, const auto& b) {
-                                          return a.quads < b.quads;
-                                        }) - subs0.begin());
-  Vec3 centre = Vec3::Zero();
-  std::size_t n = 0;
-  for (std::size_t f = 0; f < first.result.mesh.num_faces(); ++f)
-    if (first.result.face_submesh[f] == largest) {
-      centre += first.result.mesh.points[first.result.mesh.face_begin(f)[0]];
-      ++n;
-    }
-  centre /= static_cast<double>(n);
+  const int largest = largest_submesh(first.result);
+  Vec3 centre = output_middle(first.result, largest);
   const double h = first.result.report.target_edge_length;
   const IndexedMesh edited = bump(input, centre, 3 * h, 0.3 * h);
   ASSERT_NE(edited.num_faces(), input.num_faces());
@@ -772,17 +782,8 @@ TEST_F(Incremental, ABumpInsideALargeSubmeshReMeshesOnlyAPatch) {
   const RunOutput first = run(input, options_, std::nullopt);
   expect_valid(first.result);
   const auto& subs0 = first.result.report.submeshes;
-  const int largest = static_cast<int>(std::max_element(subs0.begin(), subs0.end(), [](const auto& a, const auto& b) {
-                                          return a.quads < b.quads;
-                                        }) - subs0.begin());
-  Vec3 middle = Vec3::Zero();
-  std::size_t n = 0;
-  for (std::size_t f = 0; f < first.result.mesh.num_faces(); ++f)
-    if (first.result.face_submesh[f] == largest) {
-      middle += first.result.mesh.points[first.result.mesh.face_begin(f)[0]];
-      ++n;
-    }
-  middle /= static_cast<double>(n);
+  const int largest = largest_submesh(first.result);
+  const Vec3 middle = output_middle(first.result, largest);
   Vec3 centre = input.points.front();  // the input vertex nearest the middle
   for (const auto& p : input.points)
     if ((p - middle).squaredNorm() < (centre - middle).squaredNorm()) centre = p;
@@ -858,10 +859,7 @@ TEST_F(Incremental, ABumpThatMovesTheBoundaryReMeshesTheSubmeshWhole) {
   const IndexedMesh input = read_mesh(testing::mesh_path("fandisk.off"));
   options_.target_quads = 4000;
   const RunOutput first = run(input, options_, std::nullopt);
-  const auto& subs0 = first.result.report.submeshes;
-  const int largest = static_cast<int>(std::max_element(subs0.begin(), subs0.end(), [](const auto& a, const auto& b) {
-                                          return a.quads < b.quads;
-                                        }) - subs0.begin());
+  const int largest = largest_submesh(first.result);
   // A curve point of the largest submesh (the middle of its longest curve), pushed with the bump.
   int curve = -1;
   for (const auto& c : first.result.report.curves)
