@@ -3,7 +3,7 @@
 //                 [--smooth-iterations K] [--feature-angle D] [--quiet]
 //                 [--placement linf|isotropic] [--linf-k K] [--templates on|off] [--unmatched blossom|wave]
 //                 [--size-field uniform|curvature|density] [--points-per-circle NP] [--size-ratio R]
-//                 [--density FILE] [--anisotropic]
+//                 [--density FILE] [--anisotropic] [--symmetry none|auto|A,B,C,D]
 //                 [--reuse PREVIOUS_REPORT.json] [--cache-dir DIR | --no-cache] [--cache-size-mb M]
 //   dcquad metrics MESH [--ref INPUT] [--json]
 //   dcquad segment IN --out SEG.ply [--report R.json] [--method auto|features|sdf] (client/segment_command.h)
@@ -149,6 +149,12 @@ int run_remesh(const std::string& in, const std::string& out, const dcquad::Reme
       std::cout << " (" << r.reuse.kept_submeshes << " submeshes kept, " << r.reuse.changed_faces << " faces changed)";
     std::cout << '\n';
   }
+  if (r.symmetry)
+    std::cout << "mirror:  plane " << r.symmetry->plane[0] << "," << r.symmetry->plane[1] << "," << r.symmetry->plane[2]
+              << "," << r.symmetry->plane[3] << " (" << r.symmetry->source << "); input to its reflection "
+              << 100 * r.symmetry->input_mean_distance << "% of the diagonal (mean), output "
+              << 100 * r.symmetry->output_hausdorff << "% (Hausdorff); " << r.symmetry->seam_edges
+              << " seam edges\n";
   std::cout << "output:  " << out << "\n";
   if (r.quality) std::cout << dcquad::quality_to_text(*r.quality);
   return 0;
@@ -189,6 +195,39 @@ int run_view(const std::string& path, const std::optional<std::string>& ref,
   dcquad::client::write_html_report(html_path, page);
   std::cout << "html:    " << html_path << "\n";
   return 0;
+}
+
+// --symmetry none|auto|a,b,c,d (the plane ax + by + cz = d).
+dcquad::SymmetryOptions parse_symmetry(const std::string& text) {
+  dcquad::SymmetryOptions symmetry;
+  if (text == "none") return symmetry;
+  if (text == "auto") {
+    symmetry.mode = dcquad::SymmetryMode::kAuto;
+    return symmetry;
+  }
+  double c[4];
+  std::size_t pos = 0;
+  for (int k = 0; k < 4; ++k) {
+    const std::size_t end = k < 3 ? text.find(',', pos) : text.size();
+    if (end == std::string::npos) break;
+    try {
+      std::size_t used = 0;
+      const std::string field = text.substr(pos, end - pos);
+      c[k] = std::stod(field, &used);
+      if (used != field.size()) break;
+    } catch (const std::exception&) {
+      break;
+    }
+    pos = end + 1;
+    if (k == 3) {
+      symmetry.mode = dcquad::SymmetryMode::kPlane;
+      symmetry.plane = dcquad::mirror_plane_from_coefficients(c[0], c[1], c[2], c[3]);
+      return symmetry;
+    }
+  }
+  throw dcquad::Error(dcquad::ErrorKind::kInvalidInput,
+                      "--symmetry: expected none, auto or four numbers a,b,c,d (the plane ax + by + cz = d), got '" +
+                          text + "'");
 }
 
 // The relative densities of --density FILE: whitespace-separated positive numbers.
@@ -284,6 +323,11 @@ int run_cli(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   remesh->add_flag("--anisotropic", options.anisotropic,
                    "anisotropic quad sizes (mu, eta) by curl minimisation of the cross field (Zhang et al. 2010)");
+  std::string symmetry_text = "none";
+  remesh->add_option("--symmetry", symmetry_text,
+                     "mirror-symmetric output: none (default), auto (a principal plane, if the input is symmetric "
+                     "about it) or a,b,c,d (the plane ax + by + cz = d): the positive half is remeshed and mirrored")
+      ->option_text("none|auto|A,B,C,D");
   remesh->add_option("--report", report_path, "write the job report (JSON) here");
   remesh->add_option("--html", html_path, "write the self-contained HTML report here");
   remesh->add_flag("--quiet", quiet, "only warnings and errors on stderr");
@@ -320,6 +364,7 @@ int run_cli(int argc, char** argv) {
   }
   try {
     if (*remesh && density_path) options.size.density = read_density(*density_path);
+    if (*remesh) options.symmetry = parse_symmetry(symmetry_text);
 #ifdef DCQUAD_REMOTE
     if (*remesh && remesh->get_option("--server")->count() > 0 &&
         options.size.mode == dcquad::SizeFieldMode::kDensity) {

@@ -20,6 +20,7 @@ add_library(dcquad_core STATIC
   mesh/repair.cpp
   geometry/triangle_bvh.cpp
   geometry/quad_shape.cpp
+  geometry/mirror.cpp
   metrics/quality.cpp
   fields/size_field.cpp
   fields/cross_field.cpp

@@ -85,6 +85,24 @@ RemeshOptions to_core_options(const v1::RemeshOptions& in, unsigned max_threads)
     out.size.max_ratio = in.size_ratio();
   }
   out.anisotropic = in.anisotropic();
+  if (in.has_symmetry()) {
+    const v1::Symmetry& sym = in.symmetry();
+    switch (sym.mode()) {
+      case v1::SYMMETRY_MODE_UNSPECIFIED:
+      case v1::SYMMETRY_MODE_NONE: break;
+      case v1::SYMMETRY_MODE_AUTO: out.symmetry.mode = SymmetryMode::kAuto; break;
+      case v1::SYMMETRY_MODE_PLANE:
+        out.symmetry.mode = SymmetryMode::kPlane;
+        try {
+          out.symmetry.plane = mirror_plane_from_coefficients(sym.a(), sym.b(), sym.c(), sym.d());
+        } catch (const Error& e) {
+          throw invalid(std::string("options.symmetry: ") + e.what());
+        }
+        break;
+      default:
+        throw invalid("options.symmetry.mode is unknown (" + std::to_string(static_cast<int>(sym.mode())) + ")");
+    }
+  }
   return out;
 }
 

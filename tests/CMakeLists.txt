@@ -40,6 +40,7 @@ if(DCQUAD_BUILD_SERVICE)  # issue 13: reuse_job_id through the server's JobStore
   target_compile_definitions(dcquad_incremental_test PRIVATE DCQUAD_INCREMENTAL_SERVICE_TEST=1)
 endif()
 dcquad_add_test(dcquad_wave_test SOURCES wave_test.cpp LIBS dcquad::pipeline)  # issue 6: core/quad/wave_quad
+dcquad_add_test(dcquad_symmetry_test SOURCES symmetry_test.cpp LIBS dcquad::pipeline)  # issue 6: --symmetry
 dcquad_add_test(dcquad_smooth_test SOURCES smooth_test.cpp LIBS dcquad::core)  # issue 9: smoothing, untangling, ear split
 if(DCQUAD_BUILD_SERVICE)
   dcquad_add_test(dcquad_service_test SOURCES service_test.cpp LIBS dcquad_server_lib dcquad::remote_client spdlog::spdlog)

@@ -529,6 +529,27 @@ TEST_F(ServiceTest, PlacementTemplatesAndSizeFieldOptionsReachTheJob) {
   EXPECT_FALSE(job.result.mesh == plain.str()) << "the options changed nothing: the test proves nothing";
 }
 
+// --symmetry travels in the job spec: the job's output is mirror-symmetric about the given plane.
+TEST_F(ServiceTest, SymmetryReachesTheJob) {
+  start();
+  const IndexedMesh input = read_mesh(testing::mesh_path("fandisk.off"));
+  Vec3 lo = input.points.front(), hi = lo;
+  for (const Vec3& p : input.points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  remote::JobRequest request = file_job("fandisk.off");
+  request.options.target_quads = 1500;
+  request.options.symmetry.mode = SymmetryMode::kPlane;
+  request.options.symmetry.plane = mirror_plane_from_coefficients(1, 0, 0, (lo.x() + hi.x()) / 2);
+  const FinishedJob job = run_to_done(*client_, request);
+  ASSERT_FALSE(job.result.mesh.empty());
+  ASSERT_TRUE(job.report.contains("symmetry")) << job.report.dump();
+  EXPECT_EQ(job.report["symmetry"]["source"], "plane");
+  EXPECT_LE(job.report["symmetry"]["output_hausdorff"].get<double>(), 1e-9);
+  EXPECT_EQ(job.report["quality"]["quad_fraction"].get<double>(), 1.0);
+}
+
 TEST(JobSpecOptions, OutOfRangeUnknownOrUncarriableOptionsAreRefusedByName) {
   const auto refusal = [](const v1::RemeshOptions& o) -> std::string {
     try {
@@ -557,6 +578,20 @@ TEST(JobSpecOptions, OutOfRangeUnknownOrUncarriableOptionsAreRefusedByName) {
   o.Clear();
   o.set_points_per_circle(std::numeric_limits<double>::quiet_NaN());
   EXPECT_NE(refusal(o).find("points_per_circle"), std::string::npos) << refusal(o);
+  o.Clear();
+  o.mutable_symmetry()->set_mode(v1::SYMMETRY_MODE_PLANE);  // a, b, c all zero
+  EXPECT_NE(refusal(o).find("options.symmetry"), std::string::npos) << refusal(o);
+  o.Clear();
+  o.mutable_symmetry()->set_mode(static_cast<v1::SymmetryMode>(8));
+  EXPECT_NE(refusal(o).find("symmetry.mode is unknown"), std::string::npos) << refusal(o);
+  o.Clear();
+  o.mutable_symmetry()->set_mode(v1::SYMMETRY_MODE_PLANE);
+  o.mutable_symmetry()->set_b(2);
+  o.mutable_symmetry()->set_d(1);
+  const RemeshOptions plane = server::to_core_options(o, 2);
+  EXPECT_EQ(plane.symmetry.mode, SymmetryMode::kPlane);
+  EXPECT_NEAR(plane.symmetry.plane.normal.y(), 1, 1e-15);
+  EXPECT_NEAR(plane.symmetry.plane.offset, 0.5, 1e-15);
   // Unset fields keep the library's defaults.
   o.Clear();
   const RemeshOptions d = server::to_core_options(o, 2);
@@ -567,6 +602,7 @@ TEST(JobSpecOptions, OutOfRangeUnknownOrUncarriableOptionsAreRefusedByName) {
   EXPECT_EQ(d.size.mode, lib.size.mode);
   EXPECT_EQ(d.anisotropic, lib.anisotropic);
   EXPECT_EQ(d.quad.linf_k, lib.quad.linf_k);
+  EXPECT_EQ(d.symmetry.mode, lib.symmetry.mode);
 }
 
 TEST_F(ServiceTest, ReuseJobIdOfTheSameInputReusesEverySubmeshAndGivesTheSameBytes) {

@@ -167,6 +167,14 @@ std::string RemoteClient::submit(const JobRequest& request) {
   o->set_points_per_circle(ro.size.points_per_circle);
   o->set_size_ratio(ro.size.max_ratio);
   o->set_anisotropic(ro.anisotropic);
+  if (ro.symmetry.mode != SymmetryMode::kNone) {
+    v1::Symmetry* sym = o->mutable_symmetry();
+    sym->set_mode(ro.symmetry.mode == SymmetryMode::kAuto ? v1::SYMMETRY_MODE_AUTO : v1::SYMMETRY_MODE_PLANE);
+    sym->set_a(ro.symmetry.plane.normal.x());
+    sym->set_b(ro.symmetry.plane.normal.y());
+    sym->set_c(ro.symmetry.plane.normal.z());
+    sym->set_d(ro.symmetry.plane.offset);
+  }
   if (request.timeout_seconds) spec->set_timeout_seconds(*request.timeout_seconds);
   spec->set_name(request.name);
   spec->set_reuse_job_id(request.reuse_job_id);

@@ -2,6 +2,7 @@
 # the TBB worker pool, times each stage and builds the job report. Used by the CLI and the server.
 add_library(dcquad_pipeline STATIC
   fields_stage.cpp
+  mirror_remesh.cpp
   patch_remesh.cpp
   remesh.cpp
   report_json.cpp

@@ -24,6 +24,7 @@
 #include "core/mesh/mesh_types.h"
 #include "core/mesh/partition.h"
 #include "core/pipeline/fields_stage.h"
+#include "core/pipeline/mirror_remesh.h"
 #include "core/pipeline/patch_remesh.h"
 #include "core/pipeline/submesh_hash.h"
 #include "core/stitching/curve_sampling.h"
@@ -363,6 +364,7 @@ SubmeshTask make_task(const TriMesh& mesh, const Partition& partition, const Cur
 }  // namespace
 
 RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, const RunContext& context) {
+  if (options.symmetry.mode != SymmetryMode::kNone) return remesh_mirrored(input, options, context);
   const auto t_total = Clock::now();
   RemeshResult result;
   RemeshReport& report = result.report;

@@ -15,6 +15,7 @@
 #include "core/fields/anisotropic_size.h"
 #include "core/fields/cross_field.h"
 #include "core/fields/size_field.h"
+#include "core/geometry/mirror.h"
 #include "core/merge/smooth.h"
 #include "core/mesh/indexed_mesh.h"
 #include "core/mesh/repair.h"
@@ -47,6 +48,25 @@ enum class ReuseQuality {
               // report.quality_distances says "remeshed"). When more than half of the input
               // area is re-meshed, the distances are sampled in full (as cheap, and exact)
   kFull,      // sampled over the whole output, as in a full run
+};
+
+// Mirror symmetry (issue 6, sec. 5.2 of the paper): the input is cut at the plane, the half on its
+// positive side is remeshed, and the result is glued to its reflection along the plane, so the
+// output is exactly mirror-symmetric (core/geometry/mirror.h; the report's `symmetry`). The whole
+// model is taken as the symmetric region: a part that is not symmetric gets its positive half's
+// reflection, and the report says how far the input is from its reflection.
+enum class SymmetryMode {
+  kNone,
+  kAuto,   // the best principal plane (detect_mirror_plane); refused if it is not a symmetry plane
+  kPlane,  // the plane given
+};
+
+struct SymmetryOptions {
+  SymmetryMode mode = SymmetryMode::kNone;
+  MirrorPlane plane;  // kPlane
+  // kAuto: the detected plane is accepted when the mean distance between the input and its
+  // reflection is at most this x the bounding-box diagonal.
+  double max_mean_distance = 0.005;
 };
 
 struct RemeshOptions {
@@ -93,6 +113,7 @@ struct RemeshOptions {
   // The report's reuse_reason says which ("patch re-meshed: ..." | "re-meshed whole: ..."), and
   // reuse.patched counts them. false: changed submeshes are always re-meshed whole.
   bool reuse_patches = true;
+  SymmetryOptions symmetry;  // mirror symmetry (above); kNone: none
 };
 
 struct RemeshResult {

@@ -89,6 +89,20 @@ struct StageTimings {
   double patch = 0;  // incremental: re-meshing the edited patches of changed submeshes (core/pipeline/patch_remesh.h)
 };
 
+// A mirror-symmetric run (RemeshOptions::symmetry): the half on the positive side of the plane was
+// remeshed (the submeshes, curves and stitching of this report are that half's) and glued to its
+// reflection.
+struct SymmetryReport {
+  std::string source;                 // "auto" (detected) | "plane" (given)
+  std::array<double, 4> plane{};      // a, b, c, d of ax + by + cz = d, (a, b, c) unit
+  double input_mean_distance = 0;     // the input against its reflection, x diagonal
+  double input_hausdorff = 0;         // ditto, the Hausdorff distance
+  double output_hausdorff = 0;        // the output against its reflection, measured, x diagonal
+  std::size_t half_faces = 0;         // triangles of the half that was remeshed
+  std::size_t seam_vertices = 0, seam_edges = 0;  // shared by both halves, on the plane
+  double cut_ms = 0, glue_ms = 0;
+};
+
 struct RemeshReport {
   std::size_t input_vertices = 0, input_faces = 0;
   // The bounding-box diagonal that scales tolerances and max_deviation (the previous run's in an
@@ -108,6 +122,7 @@ struct RemeshReport {
   // submeshes only, combined with the previous run's (RemeshOptions::reuse_quality).
   std::string quality_distances = "full";
   ReuseReport reuse;
+  std::optional<SymmetryReport> symmetry;  // set for a mirror-symmetric run
 };
 
 nlohmann::json report_to_json(const RemeshReport& report);

@@ -74,6 +74,18 @@ nlohmann::json report_to_json(const RemeshReport& r) {
                      {"patch", t.patch},
                      {"total", t.total}};
   j["threads"] = r.threads;
+  if (r.symmetry) {
+    const SymmetryReport& m = *r.symmetry;
+    j["symmetry"] = {{"source", m.source},
+                     {"plane", m.plane},
+                     {"input_mean_distance", m.input_mean_distance},
+                     {"input_hausdorff", m.input_hausdorff},
+                     {"output_hausdorff", m.output_hausdorff},
+                     {"half_faces", m.half_faces},
+                     {"seam_vertices", m.seam_vertices},
+                     {"seam_edges", m.seam_edges},
+                     {"timings_ms", {{"cut", m.cut_ms}, {"glue", m.glue_ms}}}};
+  }
   j["quality_distances"] = r.quality_distances;
   j["reuse"] = {{"requested", r.reuse.requested}, {"reused", r.reuse.reused}, {"remeshed", r.reuse.remeshed},
                 {"released", r.reuse.released}, {"cached", r.reuse.cached}};
