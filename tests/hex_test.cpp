@@ -327,6 +327,48 @@ TEST(HexMesh, CubeWithADividingSizeIsAllHexahedra) {
   EXPECT_EQ(b.mesh.elements.size(), 30u);
 }
 
+// Two boxes 1e-6 h apart (an assembly of parts that touch): each is meshed on its own, so the gap
+// costs nothing and both are all hexahedra; a box with a box-shaped cavity stays one solid.
+TEST(HexMesh, SeparateSolidsAreMeshedOneByOne) {
+  const double h = 0.25;
+  IndexedMesh two = grid_box(4, 4, 4, h);
+  const IndexedMesh other = grid_box(2, 4, 4, h);
+  const auto offset = static_cast<std::uint32_t>(two.points.size());
+  for (const Vec3& p : other.points) two.points.push_back(p + Vec3(1 + 1e-6 * h, 0, 0));
+  for (std::size_t f = 0; f < other.num_faces(); ++f) {
+    std::vector<std::uint32_t> face(other.face_begin(f), other.face_begin(f) + other.face_degree(f));
+    for (std::uint32_t& v : face) v += offset;
+    two.add_face(face.begin(), face.end());
+  }
+  HexMeshOptions options;
+  options.size = h;
+  const HexMeshResult r = hex_dominant_mesh(two, options);
+  EXPECT_EQ(r.bodies, 2u);
+  EXPECT_EQ(r.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].count, 64u + 32u);
+  EXPECT_EQ(r.mesh.elements.size(), 96u);
+  EXPECT_EQ(r.inverted.count, 0u);
+  EXPECT_LT(r.volume_error, 1e-9);
+  EXPECT_NEAR(r.enclosed_volume, 1.5, 1e-9);
+  EXPECT_EQ(r.steiner_points, 0u);
+  // A 1 x 1 x 1 box with a 0.5 x 0.5 x 0.5 cavity (the inner surface reversed): one solid.
+  IndexedMesh hollow = grid_box(4, 4, 4, h);
+  const IndexedMesh inner = grid_box(2, 2, 2, h);
+  const auto base = static_cast<std::uint32_t>(hollow.points.size());
+  for (const Vec3& p : inner.points) hollow.points.push_back(p + Vec3(h, h, h));
+  for (std::size_t f = 0; f < inner.num_faces(); ++f) {
+    std::vector<std::uint32_t> face(inner.face_begin(f), inner.face_begin(f) + inner.face_degree(f));
+    std::reverse(face.begin(), face.end());
+    for (std::uint32_t& v : face) v += base;
+    hollow.add_face(face.begin(), face.end());
+  }
+  const HexMeshResult c = hex_dominant_mesh(hollow, options);
+  EXPECT_EQ(c.bodies, 1u);
+  EXPECT_NEAR(c.enclosed_volume, 1 - 0.125, 1e-9);
+  EXPECT_LT(c.volume_error, 1e-9);
+  EXPECT_EQ(c.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].count, 64u - 8u);
+  EXPECT_EQ(c.inverted.count, 0u);
+}
+
 TEST(HexMesh, SameResultForAnyThreadCount) {
   const IndexedMesh mesh = read_mesh(std::string(DCQUAD_MESH_DIR) + "/fandisk.off");
   HexMeshOptions options;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <tuple>
 #include <utility>
 
@@ -98,21 +99,195 @@ IndexedMesh validated_surface(const IndexedMesh& surface) {
   return std::move(repaired.mesh);
 }
 
+double signed_volume(const IndexedMesh& m) {
+  double v = 0;
+  for (std::size_t f = 0; f < m.num_faces(); ++f) {
+    const std::uint32_t* t = m.face_begin(f);
+    v += m.points[t[0]].dot(m.points[t[1]].cross(m.points[t[2]])) / 6;
+  }
+  return v;
+}
+
+// The separate solids of a closed, oriented triangle surface: its connected components, each
+// solid (a component inside an even number of others) oriented outward with the cavities (inside
+// an odd number) whose smallest container it is oriented inward, largest solid first. A single
+// component is returned as it is.
+std::vector<IndexedMesh> split_into_bodies(const IndexedMesh& boundary) {
+  std::vector<std::uint32_t> parent(boundary.points.size());
+  for (std::uint32_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  const auto find = [&](std::uint32_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (std::size_t f = 0; f < boundary.num_faces(); ++f) {
+    const std::uint32_t* t = boundary.face_begin(f);
+    for (int k = 1; k < 3; ++k) parent[find(t[k])] = find(t[0]);
+  }
+  std::map<std::uint32_t, std::size_t> component_of_root;  // in order of first face
+  std::vector<std::size_t> face_component(boundary.num_faces());
+  for (std::size_t f = 0; f < boundary.num_faces(); ++f) {
+    const auto [it, fresh] = component_of_root.try_emplace(find(boundary.face_begin(f)[0]), component_of_root.size());
+    face_component[f] = it->second;
+  }
+  if (component_of_root.size() == 1) return {boundary};
+  std::vector<IndexedMesh> parts(component_of_root.size());
+  std::vector<std::uint32_t> local(boundary.points.size(), UINT32_MAX);
+  for (std::size_t f = 0; f < boundary.num_faces(); ++f) {
+    IndexedMesh& part = parts[face_component[f]];
+    const std::uint32_t* t = boundary.face_begin(f);
+    std::array<std::uint32_t, 3> tri{};
+    for (int k = 0; k < 3; ++k) {
+      if (local[t[k]] == UINT32_MAX) {
+        local[t[k]] = static_cast<std::uint32_t>(part.points.size());
+        part.points.push_back(boundary.points[t[k]]);
+      }
+      tri[static_cast<std::size_t>(k)] = local[t[k]];
+    }
+    part.add_face(tri.begin(), tri.end());
+  }
+  // Nesting: a component inside an odd number of others bounds a cavity (oriented inward, whatever
+  // orientation repair_mesh gave it), the others bound solids (oriented outward).
+  std::vector<std::unique_ptr<ClosedSurface>> shells;
+  std::vector<double> volume(parts.size());
+  for (std::size_t c = 0; c < parts.size(); ++c) {
+    shells.push_back(std::make_unique<ClosedSurface>(parts[c]));
+    volume[c] = std::abs(shells.back()->enclosed_volume());
+  }
+  std::vector<std::size_t> depth(parts.size(), 0), container(parts.size(), parts.size());
+  for (std::size_t c = 0; c < parts.size(); ++c)
+    for (std::size_t o = 0; o < parts.size(); ++o) {
+      if (o == c || !(volume[o] > volume[c]) || !shells[o]->inside(parts[c].points.front())) continue;
+      ++depth[c];
+      if (container[c] == parts.size() || volume[o] < volume[container[c]]) container[c] = o;  // the smallest
+    }
+  const auto orient = [](IndexedMesh& m, bool outward) {
+    if ((signed_volume(m) > 0) == outward) return;
+    for (std::size_t f = 0; f < m.num_faces(); ++f)
+      std::swap(m.face_vertices[m.face_offsets[f] + 1], m.face_vertices[m.face_offsets[f] + 2]);
+  };
+  std::vector<std::size_t> solids;
+  for (std::size_t c = 0; c < parts.size(); ++c) {
+    orient(parts[c], depth[c] % 2 == 0);
+    if (depth[c] % 2 == 0) solids.push_back(c);
+  }
+  std::stable_sort(solids.begin(), solids.end(), [&](std::size_t a, std::size_t b) { return volume[a] > volume[b]; });
+  std::vector<IndexedMesh> bodies;
+  std::vector<std::size_t> body_of(parts.size(), parts.size());
+  for (const std::size_t c : solids) {
+    body_of[c] = bodies.size();
+    bodies.push_back(parts[c]);
+  }
+  for (std::size_t c = 0; c < parts.size(); ++c) {
+    if (depth[c] % 2 == 0) continue;
+    IndexedMesh& b = bodies[body_of[container[c]]];  // a cavity's smallest container is a solid
+    const auto offset = static_cast<std::uint32_t>(b.points.size());
+    b.points.insert(b.points.end(), parts[c].points.begin(), parts[c].points.end());
+    for (std::size_t f = 0; f < parts[c].num_faces(); ++f) {
+      const std::uint32_t* t = parts[c].face_begin(f);
+      b.add_face({t[0] + offset, t[1] + offset, t[2] + offset});
+    }
+  }
+  return bodies;
+}
+
+// The stages 2-6 of hex_dominant_mesh on one solid (a validated boundary) at size h.
+HexMeshResult mesh_one_body(const IndexedMesh& boundary, double h, const HexMeshOptions& options,
+                            const RunContext& context);
+
+// Adds a solid's result to the whole's: elements appended, counts and volumes summed, the worst
+// Jacobian per type kept, stages' times summed; the frame and lattice are the first solid's.
+void append_body(HexMeshResult& all, HexMeshResult&& body) {
+  const auto offset = static_cast<std::uint32_t>(all.mesh.points.size());
+  all.mesh.points.insert(all.mesh.points.end(), body.mesh.points.begin(), body.mesh.points.end());
+  for (VolumeElement e : body.mesh.elements) {
+    for (int k = 0; k < corner_count(e.type); ++k) e.v[static_cast<std::size_t>(k)] += offset;
+    all.mesh.elements.push_back(e);
+  }
+  if (all.bodies == 0) {
+    all.frame = body.frame;
+    all.lattice_step = body.lattice_step;
+  }
+  ++all.bodies;
+  for (std::size_t t = 0; t < all.by_type.size(); ++t) {
+    ElementTypeStats &a = all.by_type[t], &b = body.by_type[t];
+    if (b.count == 0) continue;
+    a.min_scaled_jacobian = a.count == 0 ? b.min_scaled_jacobian : std::min(a.min_scaled_jacobian, b.min_scaled_jacobian);
+    a.count += b.count;
+    a.volume += b.volume;
+  }
+  all.axis_plane_area += body.axis_plane_area;
+  all.fitted_plane_area += body.fitted_plane_area;
+  all.surface_vertices += body.surface_vertices;
+  all.interior_points += body.interior_points;
+  all.boundary_points += body.boundary_points;
+  all.tetrahedra += body.tetrahedra;
+  all.flat_boundary_tets += body.flat_boundary_tets;
+  all.split_input_edges += body.split_input_edges;
+  all.steiner_points += body.steiner_points;
+  all.removed_points += body.removed_points;
+  all.recovery_rounds = std::max(all.recovery_rounds, body.recovery_rounds);
+  all.missing_boundary_triangles += body.missing_boundary_triangles;
+  all.enclosed_volume += body.enclosed_volume;
+  all.meshed_volume += body.meshed_volume;
+  all.nonconforming_quad_faces += body.nonconforming_quad_faces;
+  all.hex_candidates += body.hex_candidates;
+  all.prism_candidates += body.prism_candidates;
+  all.pyramid_candidates += body.pyramid_candidates;
+  auto &a = all.timings_ms, &b = body.timings_ms;
+  a.frame += b.frame;
+  a.points += b.points;
+  a.tetrahedralize += b.tetrahedralize;
+  a.recombine += b.recombine;
+  a.hexahedra += b.hexahedra;
+  a.prisms += b.prisms;
+  a.pyramids += b.pyramids;
+  a.check += b.check;
+}
+
 }  // namespace
 
 HexMeshResult hex_dominant_mesh(const IndexedMesh& surface, const HexMeshOptions& options, const RunContext& context) {
   const auto start = Clock::now();
+  auto t0 = Clock::now();
+  const IndexedMesh whole = validated_surface(triangulated(surface));
+  Vec3 lo = whole.points.front(), hi = lo;
+  for (const Vec3& p : whole.points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double h = options.size.value_or((hi - lo).norm() / 20);
+  if (!(h > 0) || !std::isfinite(h)) throw Error(ErrorKind::kInvalidInput, "hex mesh: the size must be positive and finite");
+  std::vector<IndexedMesh> bodies = split_into_bodies(whole);
+  const double validate_ms = ms_since(t0);
+  context.throw_if_cancelled();
+  HexMeshResult out;
+  if (bodies.size() == 1) {
+    out = mesh_one_body(bodies.front(), h, options, context);
+  } else {
+    // Separate solids (an assembly: parts that touch or nearly touch each other) are meshed one by
+    // one: no tetrahedron spans two of them, so a gap far thinner than h between them costs nothing.
+    out.bodies = 0;
+    out.size = h;
+    for (const IndexedMesh& body : bodies) append_body(out, mesh_one_body(body, h, options, context));
+    out.volume_error = std::abs(out.meshed_volume - out.enclosed_volume) / out.enclosed_volume;
+    out.inverted = find_inverted_elements(out.mesh);
+  }
+  out.timings_ms.validate += validate_ms;
+  out.timings_ms.total = ms_since(start);
+  return out;
+}
+
+namespace {
+
+HexMeshResult mesh_one_body(const IndexedMesh& boundary, double h, const HexMeshOptions& options,
+                            const RunContext& context) {
   HexMeshResult out;
   auto t0 = Clock::now();
-  const IndexedMesh boundary = validated_surface(triangulated(surface));
   const ClosedSurface domain(boundary);
   out.enclosed_volume = domain.enclosed_volume();
   if (!(out.enclosed_volume > 0))
     throw Error(ErrorKind::kTopology, "hex mesh: the surface encloses no positive volume");
-  const double diagonal = (domain.hi() - domain.lo()).norm();
-  out.size = options.size.value_or(diagonal / 20);
-  if (!(out.size > 0) || !std::isfinite(out.size))
-    throw Error(ErrorKind::kInvalidInput, "hex mesh: the size must be positive and finite");
+  out.size = h;
   out.timings_ms.validate = ms_since(t0);
   context.throw_if_cancelled();
 
@@ -223,14 +398,16 @@ HexMeshResult hex_dominant_mesh(const IndexedMesh& surface, const HexMeshOptions
   out.volume_error = std::abs(out.meshed_volume - out.enclosed_volume) / out.enclosed_volume;
   out.inverted = find_inverted_elements(out.mesh);
   out.timings_ms.check = ms_since(t0);
-  out.timings_ms.total = ms_since(start);
   return out;
 }
+
+}  // namespace
 
 nlohmann::json hex_mesh_report_json(const HexMeshResult& r) {
   nlohmann::json j;
   j["vertices"] = r.mesh.points.size();
   j["size"] = r.size;
+  j["bodies"] = r.bodies;
   j["lattice"] = {{"step", {r.lattice_step.x(), r.lattice_step.y(), r.lattice_step.z()}},
                   {"axis_plane_area", r.axis_plane_area}, {"fitted_plane_area", r.fitted_plane_area}};
   std::size_t total = 0;

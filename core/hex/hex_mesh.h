@@ -19,7 +19,10 @@
 //      enclosed volume.
 // The surface may hold quads (e.g. the output of `dcquad remesh`): each is split along its
 // shorter diagonal (a boundary quad is then two faces of one element), larger polygons as fans.
-// Limits: the surface is refined, not remeshed, here, and the frame is global. If the recovery gives up (max rounds or Steiner
+// Separate solids (connected components enclosing a positive volume, each with the cavities inside
+// it: an assembly of parts that may touch) are meshed one by one at the same h, each with its own
+// frame and lattice, and the results appended (`bodies`); a gap between them is never meshed.
+// Limits: the surface is refined, not remeshed, here, and the frame is global per solid. If the recovery gives up (max rounds or Steiner
 // points), the tetrahedra are kept by their centroid and volume_error says what was lost.
 // \throw Error(kInvalidInput) (bad size, empty), Error(kTopology) (open, non-manifold,
 // non-orientable, or not enclosing a positive volume), Error(kResourceExhausted) (too many points),
@@ -72,6 +75,7 @@ struct ElementTypeStats {
 struct HexMeshResult {
   VolumeMesh mesh;
   double size = 0;                      // h used
+  std::size_t bodies = 1;               // separate solids, meshed one by one (hex_mesh.cpp)
   Vec3 lattice_step = Vec3::Zero();     // the lattice's step per frame axis (h, or fitted)
   double axis_plane_area = 0, fitted_plane_area = 0;  // faces facing a frame axis / on lattice planes
   Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();
