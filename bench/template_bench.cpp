@@ -1,4 +1,4 @@
-// build/bin/dcquad-template-bench [--repeats R] [--only SUBSTRING] — issue 5: the template path
+// build/bin/dcquad-template-bench [--repeats R] [--only SUBSTRING] [--cpu-time] [--template-only] — issue 5: the template path
 // (quadrangulate_template, core/quad/template_quad.h) against the general full-quad path
 // (quadrangulate_submesh, core/quad/quadrangulate_submesh.h) on the same procedural submeshes
 // (square patch, curved rectangle, disc cap, open cylinder wall; several sizes): time per output
@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <map>
 #include <string>
@@ -167,14 +168,25 @@ Quality quality(const dcquad::SubmeshQuads& q) {
   return out;
 }
 
-// Median wall time (ms) of `repeats` runs, and the last result.
+// This thread's CPU time in ms (the machine is shared: CPU time is the fairer comparison).
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+bool g_cpu_time = false;  // --cpu-time: thread CPU time instead of wall time
+
+// Median time (ms; wall, or CPU with --cpu-time) of `repeats` runs, and the last result.
 template <class F>
 double median_ms(int repeats, F&& run, dcquad::SubmeshQuads& result) {
   std::vector<double> ms;
   for (int r = 0; r < repeats; ++r) {
+    const double c0 = thread_cpu_ms();
     const auto t0 = std::chrono::steady_clock::now();
     result = run();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(g_cpu_time ? thread_cpu_ms() - c0
+                            : std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(ms.begin(), ms.end());
   return ms[ms.size() / 2];
@@ -184,8 +196,12 @@ double median_ms(int repeats, F&& run, dcquad::SubmeshQuads& result) {
 
 int main(int argc, char** argv) {
   int repeats = 5;
-  std::string only;  // --only SUBSTRING: the cases whose name contains it
-  for (int i = 1; i + 1 < argc; ++i) {
+  std::string only;             // --only SUBSTRING: the cases whose name contains it
+  bool template_only = false;   // --template-only: skip the general path (for profiling the template path)
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--template-only") == 0) template_only = true;
+    if (std::strcmp(argv[i], "--cpu-time") == 0) g_cpu_time = true;
+    if (i + 1 >= argc) continue;
     if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::max(1, std::atoi(argv[i + 1]));
     if (std::strcmp(argv[i], "--only") == 0) only = argv[i + 1];
   }
@@ -198,6 +214,12 @@ int main(int argc, char** argv) {
     double t_ms = 0, g_ms = 0;
     try {
       t_ms = median_ms(repeats, [&] { return dcquad::quadrangulate_template(c.task, c.spec); }, tmpl);
+      if (template_only) {
+        std::printf("%-20s %7zu %9.2f %9.2f %8zu %8.3f %6zu\n", c.name.c_str(), c.task.surface.num_faces(), t_ms,
+                    1e3 * t_ms / static_cast<double>(tmpl.quads.size()), tmpl.quads.size(), quality(tmpl).min_sj,
+                    quality(tmpl).irregular);
+        continue;
+      }
       g_ms = median_ms(repeats, [&] { return dcquad::quadrangulate_submesh(c.task); }, general);
     } catch (const dcquad::Error& e) {
       std::printf("%-20s failed: %s\n", c.name.c_str(), e.what());
@@ -211,6 +233,6 @@ int main(int argc, char** argv) {
                 c.task.surface.num_faces(), t_ms, tpq, tmpl.quads.size(), qt.min_sj, qt.irregular, "", general.quads.size(),
                 g_ms, gpq, qg.min_sj, qg.irregular, gpq / tpq);
   }
-  std::printf("smallest speed-up per quad (general / template): x%.1f\n", worst_ratio);
+  if (!template_only) std::printf("smallest speed-up per quad (general / template): x%.1f\n", worst_ratio);
   return 0;
 }

@@ -1,7 +1,8 @@
 // dcquad — command-line client.
 //   dcquad remesh IN OUT [--target-quads N] [--threads T] [--seed S] [--report R.json]
 //                 [--smooth-iterations K] [--feature-angle D] [--quiet]
-//                 [--placement linf|isotropic] [--linf-k K] [--templates on|off] [--unmatched blossom|wave]
+//                 [--placement linf|isotropic] [--linf-k K] [--quad-dominant] [--templates on|off]
+//                 [--unmatched blossom|wave]
 //                 [--size-field uniform|curvature|density] [--points-per-circle NP] [--size-ratio R]
 //                 [--density FILE] [--anisotropic] [--symmetry none|auto|A,B,C,D]
 //                 [--reuse PREVIOUS_REPORT.json] [--cache-dir DIR | --no-cache] [--cache-size-mb M]
@@ -288,6 +289,9 @@ int run_cli(int argc, char** argv) {
   remesh->add_option("--linf-k", options.quad.linf_k, "L-infinity exclusion box of --placement linf, x the coarse size")
       ->check(CLI::Range(0.3, 1.0))
       ->capture_default_str();
+  remesh->add_flag("--quad-dominant", options.quad.quad_dominant,
+                   "skip the full-quad split: the recombined coarse mesh, quads and the unpaired triangles "
+                   "(every submesh on the blossom path: templates, repeats and the result cache off)");
   const std::map<std::string, dcquad::TemplateMode> template_modes{{"on", dcquad::TemplateMode::kOn},
                                                                    {"off", dcquad::TemplateMode::kOff}};
   remesh->add_option("--templates", options.templates,

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -773,6 +774,74 @@ TEST(PatchRemesh, ARefusedPatchIsRetriedOnAGrownHole) {
   }
 }
 
+// Regression (t13_data's largest edit, refused after three attempts): previous corners far from
+// the edit that lie off the surface (the smoothing's untangling may leave it, within its bound)
+// were taken for a moved surface and made far holes of their own, one in a 6-degree sliver
+// along a curve where no patch reaches the quality bound. Off-surface seeds count only near the
+// changed faces: those corners and their quads stay, byte for byte, and the patch is accepted.
+TEST(PatchRemesh, CornersOffTheSurfaceFarFromTheEditStay) {
+  const int n = 24;
+  CacheEntry previous = grid_entry(n);
+  const Vec3 centre(12, 12, 0);
+  PatchRemeshOptions options = unit_patch_options();
+  options.smooth.max_deviation = 0.5 * options.max_deviation;  // as remesh() sets it
+  // Lifted by 40 % of the allowed deviation: 8 x keep_deviation x max_deviation, within the
+  // smoothing's bound (half the deviation). One more corner, far too, is lifted beyond that
+  // bound: no previous run left it there, so the surface under it moved and its quads go.
+  const double lift = 0.4 * options.max_deviation;
+  std::set<std::size_t> lifted;
+  std::size_t beyond = previous.points.size();
+  for (std::size_t v = 0; v < previous.points.size(); ++v) {
+    const Vec3& p = previous.points[v];
+    if (p.x() == 5 && p.y() == 5) {
+      previous.points[v].z() += 3 * lift;
+      beyond = v;
+    }
+    const bool far_corner = (p.x() == 20 && p.y() == 20) || (p.x() == 4 && p.y() == 19) || (p.x() == 21 && p.y() == 1);
+    if (!far_corner) continue;
+    previous.points[v].z() += lift;
+    lifted.insert(v);
+  }
+  ASSERT_EQ(lifted.size(), 3u);
+  ASSERT_LT(beyond, previous.points.size());
+  std::vector<std::uint32_t> changed;
+  const IndexedMesh surface = bumped_square(n, centre, 3, 0.3, changed);
+  const PatchRemeshResult r = remesh_patch(previous, surface, changed, options);
+  expect_valid_splice(previous, r);
+  EXPECT_EQ(r.attempt, 1) << r.first_refusal;
+  EXPECT_GE(r.min_scaled_jacobian, options.min_scaled_jacobian);
+  // Every quad at a lifted corner is kept, byte for byte (the lifted position included).
+  std::set<QuadCorners> kept;
+  for (std::size_t q = 0; q < r.kept_quads; ++q) kept.insert(corners_of(r.points, r.quads[q]));
+  std::size_t at_lifted = 0;
+  for (const auto& q : previous.quads)
+    if (std::any_of(q.begin(), q.end(), [&](std::uint32_t v) { return lifted.count(v) > 0; })) {
+      ++at_lifted;
+      EXPECT_TRUE(kept.count(corners_of(previous.points, q))) << "a quad at a far off-surface corner was replaced";
+    }
+  EXPECT_GT(at_lifted, 0u);
+  // What is replaced is the hole around the edit and the one around the corner beyond the
+  // bound: every replaced quad has a corner within radius + margin + rings + notches of the
+  // bump's centre, or rings + notches of that corner; the corner's quads are replaced.
+  const Vec3 corner = previous.points[beyond];
+  const double slack = options.rings + options.notch_rounds + 1;
+  const double reach = 3 + options.margin * options.edge_length + slack;
+  const auto replaced = replaced_quads(previous, r);
+  EXPECT_EQ(replaced.size(), r.removed_quads);
+  std::size_t at_corner = 0;
+  for (const auto& q : replaced) {
+    double to_bump = std::numeric_limits<double>::infinity(), to_corner = to_bump;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 p(q[3 * k], q[3 * k + 1], q[3 * k + 2]);
+      to_bump = std::min(to_bump, (p - centre).norm());
+      to_corner = std::min(to_corner, (p - corner).norm());
+    }
+    at_corner += to_corner == 0;
+    EXPECT_TRUE(to_bump < reach || to_corner < slack) << "a replaced quad far from the edit and the lifted corner";
+  }
+  EXPECT_EQ(at_corner, 4u) << "the quads at the corner beyond the smoothing's bound were kept";
+}
+
 // A full run, then the largest submesh bumped in its middle (radius 3h, height 0.3h): only a patch
 // of it is re-meshed; the rest of it, and every other submesh, come back byte for byte.
 TEST_F(Incremental, ABumpInsideALargeSubmeshReMeshesOnlyAPatch) {
@@ -850,6 +919,66 @@ TEST_F(Incremental, ABumpInsideALargeSubmeshReMeshesOnlyAPatch) {
   EXPECT_EQ(third.result.report.reuse.patched, 0u);
   EXPECT_EQ(third.result.mesh.points, second.result.mesh.points);
   EXPECT_EQ(third.result.mesh.face_vertices, second.result.mesh.face_vertices);
+}
+
+// Regression (issue 13, t13_data at 1.9x / 2.4x): the benchmark's edits of t13_data (a bump of
+// radius 3h, height 0.3h, at the middle of the largest and of the median-sized submesh, as
+// bench/incremental_bench.cpp makes them) are patched, not re-meshed whole: far previous corners
+// off the surface no longer make holes of their own. Away from the bump the quads are the first
+// run's, byte for byte.
+TEST_F(Incremental, TheT13EditsArePatched) {
+  if (!testing::mesh_exists("t13_data.stl")) GTEST_SKIP() << "t13_data.stl is not in " << DCQUAD_MESH_DIR;
+  const IndexedMesh input = read_mesh(testing::mesh_path("t13_data.stl"));
+  options_.target_quads = 2000;  // the benchmark's (remesh()'s default for this part)
+  const RunOutput first = run(input, options_, std::nullopt);
+  expect_valid(first.result);
+  const auto& subs = first.result.report.submeshes;
+  std::vector<int> by_size(subs.size());
+  for (std::size_t k = 0; k < subs.size(); ++k) by_size[k] = static_cast<int>(k);
+  std::stable_sort(by_size.begin(), by_size.end(), [&](int a, int b) { return subs[a].quads < subs[b].quads; });
+  const double h = first.result.report.target_edge_length;
+  for (const bool median : {false, true}) {
+    SCOPED_TRACE(median ? "median-sized submesh" : "largest submesh");
+    // From the chosen submesh on, the first whose bump moves a vertex (as the benchmark does).
+    IndexedMesh edited;
+    Vec3 centre = Vec3::Zero();
+    for (std::size_t rank = 0; rank < by_size.size() && edited.num_faces() == 0; ++rank) {
+      const std::size_t at = median ? (by_size.size() / 2 + rank) % by_size.size() : by_size.size() - 1 - rank;
+      const Vec3 middle = output_middle(first.result, by_size[at]);
+      centre = input.points.front();
+      for (const auto& p : input.points)
+        if ((p - middle).squaredNorm() < (centre - middle).squaredNorm()) centre = p;
+      IndexedMesh bumped = bump(input, centre, 3 * h, 0.3 * h);
+      if (bumped.num_faces() != input.num_faces() || bumped.points != input.points) edited = std::move(bumped);
+    }
+    ASSERT_GT(edited.num_faces(), 0u) << "no submesh takes the bump";
+    const RunOutput second = run(edited, options_, first.previous);
+    expect_valid(second.result);
+    const auto& rep = second.result.report;
+    EXPECT_EQ(rep.reuse.remeshed, 0u);
+    ASSERT_EQ(rep.reuse.patched, 1u);
+    EXPECT_EQ(rep.reuse.reused + 1, rep.submeshes.size());
+    for (const auto& s : rep.submeshes)
+      if (!s.reused) {
+        EXPECT_EQ(s.reuse_reason.rfind("patch re-meshed: ", 0), 0u) << s.reuse_reason;
+      }
+    // Far from the bump, the output is the first run's, byte for byte.
+    std::set<std::array<double, 12>> before;
+    for (std::size_t f = 0; f < first.result.mesh.num_faces(); ++f)
+      before.insert(corners_of(first.result.mesh.points, {first.result.mesh.face_begin(f)[0], first.result.mesh.face_begin(f)[1],
+                                                          first.result.mesh.face_begin(f)[2], first.result.mesh.face_begin(f)[3]}));
+    std::size_t far_quads = 0;
+    for (std::size_t f = 0; f < second.result.mesh.num_faces(); ++f) {
+      const auto* v = second.result.mesh.face_begin(f);
+      const auto q = corners_of(second.result.mesh.points, {v[0], v[1], v[2], v[3]});
+      bool far = true;
+      for (int k = 0; k < 4; ++k) far = far && (second.result.mesh.points[v[k]] - centre).norm() > 10 * h;
+      if (!far) continue;
+      ++far_quads;
+      EXPECT_TRUE(before.count(q)) << "output quad " << f << " far from the bump is not the first run's";
+    }
+    EXPECT_GT(2 * far_quads, second.result.mesh.num_faces());
+  }
 }
 
 // The same edit with patches turned off re-meshes the submesh whole; an edit that moves the

@@ -595,5 +595,99 @@ TEST(TemplatesOn, BlossomLoopsNextToTemplateRowsAreMultiplesOfFour) {
   EXPECT_GT(checked, 0u);
 }
 
+// The re-solve after template refusals (issue 5): on the tray at 1500 quads several templates are
+// refused after the first solve; the re-solve frees only the curves around them (the whole
+// program ran into Cbc's time limit there) and the result is still closed, all quads, every
+// curve even, and every demoted submesh meshed by the general path.
+TEST(TemplatesOn, RefusedTemplatesAreReSolvedAndTheOutputStaysConforming) {
+  if (!testing::mesh_exists("1002_tray_bottom.STL")) GTEST_SKIP() << "the tray is not in " << DCQUAD_MESH_DIR;
+  RemeshOptions options;
+  options.threads = 2;
+  options.target_quads = 1500;
+  const RemeshResult r = remesh(read_mesh(testing::mesh_path("1002_tray_bottom.STL")), options);
+  expect_closed_all_quads(r);
+  std::size_t demoted = 0;
+  for (const auto& s : r.report.submeshes) {
+    if (!s.fallback || s.fallback->find("stitching re-solved") == std::string::npos) continue;
+    ++demoted;
+    EXPECT_EQ(s.method.rfind("template-", 0), std::string::npos) << "submesh " << s.id << " kept its template";
+  }
+  EXPECT_GT(demoted, 0u) << "no template was refused after the solve: the test no longer covers the re-solve";
+  for (const auto& c : r.report.curves) {
+    EXPECT_EQ(c.kappa % 2, 0) << "curve " << c.id;
+    EXPECT_GE(c.kappa, 2) << "curve " << c.id;
+  }
+}
+
+// --quad-dominant (issue 7): the recombined coarse meshes without the full-quad split, on one CAD
+// and one organic mesh. Every submesh takes the Blossom path, every curve has kappa / 2 edges
+// (one per sample gap, on both sides), and the output is conforming, closed where the input is,
+// coarser than the full-quad output and mostly quads.
+class QuadDominant : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(QuadDominant, OutputIsConformingClosedAndMostlyQuads) {
+  const std::string name = GetParam();
+  if (!testing::mesh_exists(name)) GTEST_SKIP() << name << " is not in " << DCQUAD_MESH_DIR;
+  const IndexedMesh input = read_mesh(testing::mesh_path(name));
+  const QualityReport in_q = compute_quality(repair_mesh(input).mesh);
+  RemeshOptions options;
+  options.threads = 2;
+  const RemeshResult full = remesh(input, options);
+  options.quad.quad_dominant = true;
+  const RemeshResult dominant = remesh(input, options);
+  ASSERT_TRUE(full.report.quality.has_value());
+  ASSERT_TRUE(dominant.report.quality.has_value());
+  const QualityReport& q = *dominant.report.quality;
+  EXPECT_EQ(q.other_polygons, 0u);
+  EXPECT_EQ(q.quads + q.triangles, q.faces);
+  EXPECT_GT(static_cast<double>(q.quads), 0.95 * static_cast<double>(q.faces)) << q.triangles << " triangles";
+  EXPECT_LT(q.faces, full.report.quality->faces);
+  EXPECT_EQ(q.non_manifold_edges, 0u);
+  EXPECT_EQ(q.non_manifold_vertices, 0u);
+  EXPECT_TRUE(q.orientation_consistent);
+  EXPECT_EQ(q.components, in_q.components);
+  if (in_q.boundary_edges == 0) {
+    EXPECT_EQ(q.boundary_edges, 0u) << "closed input, open output";
+    EXPECT_EQ(q.euler_characteristic, in_q.euler_characteristic) << "genus changed";
+  } else {
+    EXPECT_EQ(q.boundary_loops, in_q.boundary_loops);
+  }
+  ASSERT_TRUE(q.hausdorff.has_value());
+  EXPECT_LE(*q.hausdorff, 0.02);
+  ASSERT_EQ(dominant.face_submesh.size(), dominant.mesh.num_faces());
+  ASSERT_FALSE(dominant.report.curves.empty());
+  for (const auto& c : dominant.report.curves) EXPECT_EQ(2 * c.output_edges, static_cast<std::size_t>(c.kappa)) << "curve " << c.id;
+  for (const auto& s : dominant.report.submeshes) {
+    EXPECT_EQ(s.method, "blossom") << "submesh " << s.id;
+    EXPECT_FALSE(s.reused);
+  }
+  EXPECT_GT(q.scaled_jacobian.min, 0.0) << "a folded quad";
+}
+
+INSTANTIATE_TEST_SUITE_P(CadAndOrganic, QuadDominant, ::testing::Values("fandisk.off", "bunny.off"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (auto& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+TEST(Cli, QuadDominantWritesMixedFacesToObj) {
+  const std::string out = temp_path("fandisk_dominant.obj");
+  const auto r = run("remesh " + testing::mesh_path("fandisk.off") + " " + out + " --threads 2 --quad-dominant --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const IndexedMesh back = read_mesh(out);
+  std::size_t quads = 0, triangles = 0;
+  for (std::size_t f = 0; f < back.num_faces(); ++f) {
+    quads += back.face_degree(f) == 4;
+    triangles += back.face_degree(f) == 3;
+  }
+  EXPECT_EQ(quads + triangles, back.num_faces());
+  EXPECT_GT(quads, 0u);
+  const QualityReport q = compute_quality(back);
+  EXPECT_EQ(q.boundary_edges, 0u);
+  EXPECT_EQ(q.non_manifold_edges, 0u);
+}
+
 }  // namespace
 }  // namespace dcquad

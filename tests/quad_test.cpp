@@ -318,6 +318,73 @@ TEST(Merge, SharedPointsMakeOneConformingMesh) {
   EXPECT_THROW(merge_submeshes(shared, {left, left}), Error);
 }
 
+// Quad-dominant parts (issue 7): their unpaired triangles are merged as triangles.
+TEST(Merge, QuadDominantPartsKeepTheirTriangles) {
+  const std::vector<Vec3> shared{{1, 0, 0}, {1, 1, 0}};
+  SubmeshQuads left, right;
+  left.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  left.global_id = {-1, 0, 1, -1};
+  left.quads = {{0, 1, 2, 3}};
+  right.points = {{1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}};
+  right.global_id = {0, -1, -1, 1};
+  right.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const auto merged = merge_submeshes(shared, {left, right});
+  EXPECT_EQ(merged.mesh.num_vertices(), 6u);
+  ASSERT_EQ(merged.mesh.num_faces(), 3u);
+  EXPECT_EQ(merged.mesh.face_degree(0), 4u);
+  EXPECT_EQ(merged.mesh.face_degree(1), 3u);
+  EXPECT_EQ(merged.mesh.face_degree(2), 3u);
+  SubmeshQuads flipped = right;  // the shared edge the same way as the left quad: refused
+  flipped.triangles = {{0, 2, 1}, {0, 3, 2}};
+  EXPECT_THROW(merge_submeshes(shared, {left, flipped}), Error);
+}
+
+// A mixed mesh (the grid with the quads around the centre split into triangles by diagonals
+// that miss the centre) smooths like the all-quad grid: the displaced centre goes back, the
+// fixed vertices stay, and no triangle or quad folds. A pentagon is refused.
+TEST(Smooth, MixedQuadsAndTrianglesRelaxWithoutFolding) {
+  const IndexedMesh grid = testing::make_grid(4, 4);
+  const std::uint32_t centre = 2 * 5 + 2;
+  IndexedMesh mixed;
+  mixed.points = grid.points;
+  std::size_t split = 0;
+  for (std::size_t f = 0; f < grid.num_faces(); ++f) {
+    const auto* v = grid.face_begin(f);
+    const auto at = std::find(v, v + 4, centre);
+    if (at == v + 4 || split == 2) {
+      mixed.add_face({v[0], v[1], v[2], v[3]});
+      continue;
+    }
+    const auto k = static_cast<std::size_t>(at - v);
+    mixed.add_face({v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4]});
+    mixed.add_face({v[(k + 3) % 4], v[k], v[(k + 1) % 4]});
+    ++split;
+  }
+  ASSERT_EQ(split, 2u);
+  mixed.points[centre] += Vec3(0.3, 0.2, 0);
+  const TriangleBVH plane(testing::make_grid(4, 4, true));
+  std::vector<int> owner(mixed.num_vertices(), -1);
+  for (int j = 1; j < 4; ++j)
+    for (int i = 1; i < 4; ++i) owner[j * 5 + i] = 0;
+  const auto r = smooth_quad_mesh(mixed, owner, {&plane}, {});
+  EXPECT_LT((r.mesh.points[centre] - Vec3(2, 2, 0)).norm(), 0.1);
+  for (std::size_t v = 0; v < mixed.num_vertices(); ++v)
+    if (owner[v] < 0) {
+      EXPECT_EQ(r.mesh.points[v], mixed.points[v]);
+    }
+  EXPECT_GT(r.moves, 0u);
+  ASSERT_EQ(r.mesh.num_faces(), mixed.num_faces());
+  for (std::size_t f = 0; f < r.mesh.num_faces(); ++f) {
+    const auto* v = r.mesh.face_begin(f);
+    const auto& p = r.mesh.points;
+    EXPECT_GT((p[v[1]] - p[v[0]]).cross(p[v[2]] - p[v[0]]).z(), 0) << "face " << f << " folded";
+  }
+  IndexedMesh pentagon;
+  pentagon.points = {{0, 0, 0}, {1, 0, 0}, {1.5, 1, 0}, {0.5, 1.5, 0}, {-0.5, 1, 0}};
+  pentagon.add_face({0, 1, 2, 3, 4});
+  EXPECT_THROW(smooth_quad_mesh(pentagon, std::vector<int>(5, -1), {}, {}), Error);
+}
+
 TEST(Smooth, RelaxesInteriorVerticesAndKeepsFixedOnes) {
   IndexedMesh grid = testing::make_grid(4, 4);
   const std::size_t centre = 2 * 5 + 2;

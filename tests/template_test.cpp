@@ -221,6 +221,31 @@ TEST(TemplateQuad, CurvedRectangleLiesOnTheSurface) {
   }
 }
 
+// The lift walks the parameterised triangles from the last located face or a cell hint, and the
+// boundary lookups are binary searches in flat arrays: the quads must not depend on the order of
+// the input's faces (the walks then start elsewhere and the edge rows are filled in another order).
+TEST(TemplateQuad, ResultDoesNotDependOnTheInputFaceOrder) {
+  const IndexedMesh m = make_patch(32, 12, true);
+  SharedIds ids;
+  const Vec3 end(std::cos(0.5 * kPi), std::sin(0.5 * kPi), 0);
+  const auto s = sample(m, rectangle_curves(m, {Vec3(1, 0, 0), end, end + Vec3(0, 0, 1), Vec3(1, 0, 1)}, 5, 3), ids, 0.2);
+  SubmeshTask reversed = s.task;
+  reversed.surface = IndexedMesh();
+  reversed.surface.points = s.task.surface.points;
+  for (std::size_t f = s.task.surface.num_faces(); f-- > 0;) {
+    const std::uint32_t* v = s.task.surface.face_begin(f);
+    reversed.surface.add_face({v[1], v[2], v[0]});  // also another first corner
+  }
+  const SubmeshQuads a = quadrangulate_template(s.task, rectangle_spec(s));
+  const SubmeshQuads b = quadrangulate_template(reversed, rectangle_spec(s));
+  ASSERT_EQ(a.quads, b.quads);
+  ASSERT_EQ(a.points.size(), b.points.size());
+  ASSERT_EQ(a.global_id, b.global_id);
+  for (std::size_t i = 0; i < a.points.size(); ++i) EXPECT_LT((a.points[i] - b.points[i]).norm(), 1e-9) << "vertex " << i;
+  const TriangleBVH surface(m);
+  for (const auto& p : b.points) EXPECT_LT(surface.closest_point(p).squared_distance, 1e-20);
+}
+
 // The cube's 6 faces, each a submesh in local ids with its 4 corners.
 struct CubeFace {
   IndexedMesh surface;

@@ -30,6 +30,7 @@ MergedMesh merge_submeshes(const std::vector<Vec3>& shared_points, const std::ve
       }
     }
     for (const auto& q : part.quads) out.mesh.add_face({index[q[0]], index[q[1]], index[q[2]], index[q[3]]});
+    for (const auto& t : part.triangles) out.mesh.add_face({index[t[0]], index[t[1]], index[t[2]]});
   }
   const auto unused = std::count(shared_used.begin(), shared_used.end(), 0);
   if (unused > 0)

@@ -19,7 +19,8 @@ struct MergedMesh {
   std::vector<int> vertex_owner;  // #V: submesh index owning the vertex, or -1 for shared points
 };
 
-// `shared_points[g]` is the position of global id g; parts in submesh order.
+// `shared_points[g]` is the position of global id g; parts in submesh order. Faces come in part
+// order, each part's quads then its triangles (quad-dominant parts), so a mixed mesh results.
 // \throw Error(kInternal) if a part names an unknown global id or the result does not conform.
 MergedMesh merge_submeshes(const std::vector<Vec3>& shared_points, const std::vector<SubmeshQuads>& parts);
 

@@ -1,6 +1,7 @@
 #include "core/merge/smooth.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "core/error.h"
@@ -32,6 +33,61 @@ std::pair<Vec3, std::size_t> closest_on_polyline(const std::vector<Vec3>& line, 
   return {best, best_seg};
 }
 
+// The triangles' counterpart of the quad scaled Jacobian: the minimum over the corners of
+// ((e_next x e_prev) . n) / (|e_next| |e_prev|), scaled by 2/sqrt(3) so that an equilateral
+// triangle gives 1; n is a fixed reference normal (the triangle's before smoothing), so that a
+// folded triangle gives a negative value. A zero-length edge counts 0.
+double triangle_scaled_jacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n) {
+  const Vec3* p[3] = {&a, &b, &c};
+  double worst = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 e_next = *p[(i + 1) % 3] - *p[i], e_prev = *p[(i + 2) % 3] - *p[i];
+    const double len = e_next.norm() * e_prev.norm();
+    worst = std::min(worst, len > 0 ? e_next.cross(e_prev).dot(n) / len : 0.0);
+  }
+  return worst * 2 / std::sqrt(3.0);
+}
+
+// For the untangling, which moves quad vertices only: the quads alone (same vertices), vertices
+// of triangles pinned (owner -1), and each sliding curve cut at its pinned points (a pinned
+// point becomes a curve end, which never moves).
+struct QuadPart {
+  IndexedMesh quads;
+  std::vector<int> owner;
+  std::vector<SlidingCurve> curves;
+};
+
+QuadPart quads_only(const IndexedMesh& mesh, const std::vector<int>& vertex_owner,
+                    const std::vector<SlidingCurve>& curves) {
+  QuadPart part;
+  part.quads.points = mesh.points;
+  part.owner = vertex_owner;
+  std::vector<char> pinned(mesh.num_vertices(), 0);
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const auto* v = mesh.face_begin(f);
+    if (mesh.face_degree(f) == 4) {
+      part.quads.add_face({v[0], v[1], v[2], v[3]});
+    } else {
+      for (std::uint32_t k = 0; k < mesh.face_degree(f); ++k) pinned[v[k]] = 1;
+    }
+  }
+  for (std::size_t v = 0; v < pinned.size(); ++v)
+    if (pinned[v]) part.owner[v] = -1;
+  for (const auto& curve : curves) {
+    SlidingCurve piece;
+    piece.polyline = curve.polyline;
+    for (std::size_t k = 0; k < curve.vertices.size(); ++k) {
+      piece.vertices.push_back(curve.vertices[k]);
+      if (k + 1 < curve.vertices.size() && k > 0 && pinned[curve.vertices[k]]) {
+        part.curves.push_back(piece);
+        piece.vertices = {curve.vertices[k]};
+      }
+    }
+    if (piece.vertices.size() >= 2) part.curves.push_back(std::move(piece));
+  }
+  return part;
+}
+
 }  // namespace
 
 SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& vertex_owner,
@@ -45,19 +101,33 @@ SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& v
   const std::size_t nv = mesh.num_vertices(), nf = mesh.num_faces();
   // Vertex -> incident faces and neighbours (CSR).
   std::vector<std::uint32_t> vf_off(nv + 1, 0), vf;
+  bool mixed = false;
   for (std::size_t f = 0; f < nf; ++f) {
-    if (mesh.face_degree(f) != 4) throw Error(ErrorKind::kInvalidInput, "smooth: the mesh must be all-quad");
-    for (int k = 0; k < 4; ++k) ++vf_off[mesh.face_begin(f)[k] + 1];
+    const std::uint32_t d = mesh.face_degree(f);
+    if (d != 4 && d != 3) throw Error(ErrorKind::kInvalidInput, "smooth: the mesh must have quads and triangles only");
+    mixed = mixed || d == 3;
+    for (std::uint32_t k = 0; k < d; ++k) ++vf_off[mesh.face_begin(f)[k] + 1];
   }
   for (std::size_t v = 0; v < nv; ++v) vf_off[v + 1] += vf_off[v];
   vf.resize(vf_off[nv]);
   {
     std::vector<std::uint32_t> fill(vf_off.begin(), vf_off.end() - 1);
     for (std::size_t f = 0; f < nf; ++f)
-      for (int k = 0; k < 4; ++k) vf[fill[mesh.face_begin(f)[k]]++] = static_cast<std::uint32_t>(f);
+      for (std::uint32_t k = 0; k < mesh.face_degree(f); ++k)
+        vf[fill[mesh.face_begin(f)[k]]++] = static_cast<std::uint32_t>(f);
+  }
+  // Triangles (quad-dominant meshes) are judged against their normal before smoothing.
+  std::vector<Vec3> reference_normal(mixed ? nf : 0, Vec3::Zero());
+  for (std::size_t f = 0; mixed && f < nf; ++f) {
+    const auto* t = mesh.face_begin(f);
+    if (mesh.face_degree(f) != 3) continue;
+    const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+    if (n.norm() > 0) reference_normal[f] = n.normalized();
   }
   auto face_sj = [&](std::uint32_t f) {
     const auto* q = result.mesh.face_begin(f);
+    if (result.mesh.face_degree(f) == 3)
+      return triangle_scaled_jacobian(pts[q[0]], pts[q[1]], pts[q[2]], reference_normal[f]);
     return quad_scaled_jacobian(pts[q[0]], pts[q[1]], pts[q[2]], pts[q[3]]);
   };
   auto min_sj_around = [&](std::size_t v) {
@@ -79,12 +149,13 @@ SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& v
     return true;
   };
   const std::vector<Vec3> original = mesh.points;
-  // Distance from the vertex's original position to its incident quads (two triangles each).
+  // Distance from the vertex's original position to its incident faces (a quad is two triangles).
   auto original_distance = [&](std::size_t v) {
     double best = std::numeric_limits<double>::infinity();
     for (auto i = vf_off[v]; i < vf_off[v + 1]; ++i) {
       const auto* q = result.mesh.face_begin(vf[i]);
-      for (int t = 0; t < 2; ++t) {
+      const int fans = static_cast<int>(result.mesh.face_degree(vf[i])) - 2;
+      for (int t = 0; t < fans; ++t) {
         const auto c = closest_point_on_triangle(original[v], pts[q[0]], pts[q[1 + t]], pts[q[2 + t]]);
         best = std::min(best, c.squared_distance);
       }
@@ -158,14 +229,15 @@ SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& v
     for (std::size_t v = 0; v < nv; ++v) {
       const int owner = vertex_owner[v];
       if (owner < 0 || vf_off[v] == vf_off[v + 1]) continue;
-      // Centroid of the edge neighbours (each appears in two incident quads).
+      // Centroid of the edge neighbours (each appears in two incident faces).
       Vec3 c = Vec3::Zero();
       int count = 0;
       for (auto i = vf_off[v]; i < vf_off[v + 1]; ++i) {
         const auto* q = result.mesh.face_begin(vf[i]);
-        for (int k = 0; k < 4; ++k)
+        const std::uint32_t d = result.mesh.face_degree(vf[i]);
+        for (std::uint32_t k = 0; k < d; ++k)
           if (q[k] == v) {
-            c += pts[q[(k + 1) % 4]] + pts[q[(k + 3) % 4]];
+            c += pts[q[(k + 1) % d]] + pts[q[(k + d - 1) % d]];
             count += 2;
           }
       }
@@ -201,8 +273,16 @@ SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& v
   untangle.max_rounds = options.untangle_rounds;
   untangle.max_deviation = options.max_deviation;
   untangle.max_curve_sag = options.max_curve_sag;
-  UntangleResult untangled = untangle_quad_mesh(result.mesh, original, vertex_owner, surfaces, curves, untangle);
-  result.mesh = std::move(untangled.mesh);
+  if (!mixed) {
+    UntangleResult untangled = untangle_quad_mesh(result.mesh, original, vertex_owner, surfaces, curves, untangle);
+    result.mesh = std::move(untangled.mesh);
+    result.untangled += untangled.moves;
+    result.curve_moves += untangled.curve_moves;
+    return result;
+  }
+  const QuadPart part = quads_only(result.mesh, vertex_owner, curves);
+  UntangleResult untangled = untangle_quad_mesh(part.quads, original, part.owner, surfaces, part.curves, untangle);
+  result.mesh.points = std::move(untangled.mesh.points);
   result.untangled += untangled.moves;
   result.curve_moves += untangled.curve_moves;
   return result;

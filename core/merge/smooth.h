@@ -51,7 +51,12 @@ struct SlidingCurve {
 
 // `vertex_owner[v]` indexes `surfaces` (the submesh's input surface) or is -1 (a curve point: it
 // slides along its curve if `curves` names it, otherwise it stays fixed).
-// \pre mesh is all-quad.
+// The mesh may mix quads and triangles (quad-dominant output): a triangle's guard is its scaled
+// Jacobian (min over corners of sin(angle) against its normal before smoothing, x 2/sqrt(3)), it
+// counts in the neighbour centroids like a quad, and the untangling leaves the vertices of
+// triangles where the sweeps put them (it moves quad vertices only).
+// \pre every face is a quad or a triangle. \throw Error(kInvalidInput) otherwise, or if
+// vertex_owner does not have one entry per vertex.
 SmoothResult smooth_quad_mesh(const IndexedMesh& mesh, const std::vector<int>& vertex_owner,
                               const std::vector<const TriangleBVH*>& surfaces, const SmoothOptions& options = {},
                               const std::vector<SlidingCurve>& curves = {});

@@ -115,15 +115,22 @@ bool grow_rings(const CacheEntry& previous, const Adjacency& adj, int rings, boo
 // rings. (Corners only: the old corners lie on the old surface, a quad's centre lies off any
 // curved one.)
 std::vector<char> seed_quads(const CacheEntry& previous, const Adjacency& adj, const std::vector<Vec3>& moved,
-                             const TriangleBVH& whole, double keep_deviation, const PatchRemeshOptions& options) {
+                             const TriangleBVH& whole, const TriangleBVH& changed, double keep_deviation,
+                             const PatchRemeshOptions& options) {
   const auto& quads = previous.quads;
   const auto& points = previous.points;
   const double reach2 = std::pow(options.margin * options.edge_length, 2);
   const double keep2 = keep_deviation * keep_deviation;
+  const double smoothing2 = options.smooth.max_deviation * options.smooth.max_deviation;
   std::vector<char> near(points.size(), 0);
   for (std::size_t v = 0; v < points.size(); ++v) {
     if (adj.of_vertex[v].empty()) continue;
-    near[v] = whole.closest_point(points[v]).squared_distance > keep2;
+    // Off the new surface: beyond the smoothing's bound anywhere; within it, only near the
+    // changed faces (elsewhere the surface is the previous one, and a previous corner off it,
+    // left there by the untangling, was so already; such corners made far holes, e.g. in a
+    // 6-degree sliver along a curve of t13_data, where no patch reaches the bound).
+    const double d2 = whole.closest_point(points[v]).squared_distance;
+    near[v] = d2 > keep2 && (d2 > smoothing2 || changed.closest_point(points[v]).squared_distance < reach2);
     for (std::size_t m = 0; m < moved.size() && !near[v]; ++m) near[v] = (points[v] - moved[m]).squaredNorm() < reach2;
   }
   std::vector<char> removed(quads.size(), 0);
@@ -473,7 +480,11 @@ PatchRemeshResult remesh_patch(const CacheEntry& previous, const IndexedMesh& su
       options.max_deviation > 0 ? options.keep_deviation * options.max_deviation : 1e-5 * h;
 
   // Steps 1-2: the removed discs; then steps 3-5, retried on a grown hole after a quality refusal.
-  std::vector<char> removed = seed_quads(previous, adj, moved, whole, keep_deviation, options);
+  std::vector<std::uint32_t> changed_triangles;
+  for (auto f : changed_faces)
+    for (std::uint32_t k = 0; k < 3; ++k) changed_triangles.push_back(surface.face_begin(f)[k]);
+  const TriangleBVH changed(surface.points, changed_triangles);
+  std::vector<char> removed = seed_quads(previous, adj, moved, whole, changed, keep_deviation, options);
   make_discs(previous, adj, options, removed);
   PatchRemeshResult result;
   std::string first_refusal;

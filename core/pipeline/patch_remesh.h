@@ -6,9 +6,12 @@
 // edit and only the disc(s) around the edit are quadrangulated again:
 //   1. seeds: the previous quads with a corner closer than `margin` x h to a moved vertex (a vertex
 //      of the new input all of whose faces changed: moved or new), or farther than
-//      keep_deviation x max_deviation from the new surface (the previous corners lie on the
-//      previous surface, so this finds where the surface itself moved, e.g. along a long CAD
-//      triangle of a moved vertex); then `rings` rings of quads; then `notch_rounds` rounds adding
+//      keep_deviation x max_deviation from the new surface, and either farther than the
+//      smoothing's bound (smooth.max_deviation; 0: none) or closer than `margin` x h to a changed face
+//      (this finds where the surface itself moved, e.g. along a long CAD triangle of a moved
+//      vertex; away from the changed faces the surface is the previous one, and a previous corner
+//      off it within the smoothing's bound, left there by its untangling, was so already: stays);
+//      then `rings` rings of quads; then `notch_rounds` rounds adding
 //      kept quads with two or more sides on the hole (fewer reflex corners for the patch);
 //   2. the removed set is made a union of discs: enclosed kept islands (no corner on the boundary)
 //      are removed too, and around a vertex where the hole's boundary passes more than once (a
@@ -37,7 +40,8 @@
 //      submesh's boundary curves (then step 2 again: still discs); the result says which
 //      attempt succeeded. Any other refusal, or the last attempt's, is final.
 // Every kept quad and point is the previous one byte for byte (kept corners lie within
-// keep_deviation x max_deviation of the new surface). When a step fails the patch is refused with
+// keep_deviation x max_deviation of the new surface near the changed faces, within the
+// smoothing's bound elsewhere, as in a full run). When a step fails the patch is refused with
 // the reason, and the caller re-meshes the submesh whole.
 // Deterministic (single-threaded, fixed traversal orders); re-entrant; no global state.
 
@@ -59,7 +63,8 @@ struct PatchRemeshOptions {
   double max_deviation = 0;      // the patch task's allowed deviation from the surface (input units)
   double margin = 2;             // quads with a corner closer than margin x h to a moved vertex go
   double keep_deviation = 0.05;  // and those with a corner farther than this x max_deviation
-                                 // from the new surface (max_deviation 0: 1e-5 h)
+                                 // from the new surface, near a changed face or beyond
+                                 // smooth.max_deviation (step 1; max_deviation 0: 1e-5 h)
   int rings = 1;                 // then this many rings of quads (sharing a corner) around them
   int notch_rounds = 2;          // then rounds adding kept quads with 2 or more sides on the hole
   // true: a removed set that touches the submesh's boundary curves is refused; false: it may

@@ -140,6 +140,126 @@ CurveNetwork discretise_curves(const TriMesh& mesh, const Partition& partition, 
   return net;
 }
 
+// Quad-dominant parts (no full-quad split) use only the sample points of every curve, its even
+// points (the odd ones are the split's gap midpoints): the midpoints leave the network, the
+// other points are renumbered in order and the parts' global ids follow, so that every curve has
+// kappa / 2 edges and shared points still come first, by global id, in the merged mesh.
+// \throw Error(kInternal) if a part uses a gap midpoint (a part that was split).
+void drop_gap_midpoints(CurveNetwork& net, std::vector<SubmeshQuads>& parts) {
+  std::vector<std::int64_t> new_id(net.shared_points.size(), -1);
+  for (const auto& pts : net.points)
+    for (std::size_t k = 0; k < pts.size(); k += 2) new_id[pts[k].global_id] = 0;
+  std::vector<Vec3> kept;
+  for (std::size_t g = 0; g < new_id.size(); ++g)
+    if (new_id[g] == 0) {
+      new_id[g] = static_cast<std::int64_t>(kept.size());
+      kept.push_back(net.shared_points[g]);
+    }
+  for (auto& pts : net.points) {
+    std::vector<CurvePoint> samples;
+    for (std::size_t k = 0; k < pts.size(); k += 2) {
+      samples.push_back(pts[k]);
+      samples.back().global_id = static_cast<std::uint32_t>(new_id[pts[k].global_id]);
+    }
+    pts = std::move(samples);
+  }
+  net.shared_points = std::move(kept);
+  for (auto& part : parts)
+    for (auto& g : part.global_id) {
+      if (g < 0) continue;
+      if (static_cast<std::size_t>(g) >= new_id.size() || new_id[static_cast<std::size_t>(g)] < 0)
+        throw Error(ErrorKind::kInternal, "quad-dominant merge: a submesh uses a curve's gap midpoint (it was split)");
+      g = new_id[static_cast<std::size_t>(g)];
+    }
+}
+
+// Quad-dominant parts keep their coarse edges, so an interior edge of one part between two curve
+// points (a chord) can be, in the merged mesh, an edge of another part between the same points
+// (its boundary, or its own chord): more than two faces on one edge. Each such chord is split in
+// the parts where it is interior (all of them if a boundary uses it, else all but the first): a
+// point of the part's own at its midpoint (smoothing puts it on the surface), a triangle beside
+// it becomes a quad, a quad a quad and a triangle. Global ids as in `parts` (after
+// drop_gap_midpoints). Returns the chords split.
+std::size_t split_shared_chords(std::vector<SubmeshQuads>& parts) {
+  struct Use {
+    std::size_t part;
+    int faces;
+  };
+  const auto key = [](std::int64_t a, std::int64_t b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<Use>> uses;
+  for (std::size_t s = 0; s < parts.size(); ++s) {
+    std::map<std::pair<std::int64_t, std::int64_t>, int> faces;
+    const auto& g = parts[s].global_id;
+    const auto count = [&](const std::uint32_t* v, std::size_t n) {
+      for (std::size_t k = 0; k < n; ++k)
+        if (g[v[k]] >= 0 && g[v[(k + 1) % n]] >= 0) ++faces[key(g[v[k]], g[v[(k + 1) % n]])];
+    };
+    for (const auto& q : parts[s].quads) count(q.data(), 4);
+    for (const auto& t : parts[s].triangles) count(t.data(), 3);
+    for (const auto& [e, n] : faces) uses[e].push_back({s, n});
+  }
+  std::size_t split = 0;
+  for (const auto& [e, list] : uses) {
+    int total = 0;
+    bool boundary = false;
+    for (const auto& u : list) {
+      total += u.faces;
+      boundary = boundary || u.faces == 1;
+    }
+    if (total <= 2) continue;
+    bool kept = boundary;
+    for (const auto& u : list) {
+      if (u.faces != 2) continue;
+      if (!kept) {
+        kept = true;
+        continue;
+      }
+      SubmeshQuads& part = parts[u.part];
+      std::int64_t a = -1, b = -1;  // local ids of the chord's ends
+      for (std::size_t i = 0; i < part.global_id.size(); ++i) {
+        if (part.global_id[i] == e.first) a = static_cast<std::int64_t>(i);
+        if (part.global_id[i] == e.second) b = static_cast<std::int64_t>(i);
+      }
+      const auto m = static_cast<std::uint32_t>(part.points.size());
+      const Vec3 mid = 0.5 * (part.points[static_cast<std::size_t>(a)] + part.points[static_cast<std::size_t>(b)]);
+      part.points.push_back(mid);
+      part.global_id.push_back(-1);
+      std::vector<std::array<std::uint32_t, 4>> quads;
+      std::vector<std::array<std::uint32_t, 3>> triangles;
+      // The polygon with m inserted after position k (its edge k, k+1 is the chord), from m on.
+      const auto around = [&](const std::uint32_t* v, std::size_t n) -> std::optional<std::vector<std::uint32_t>> {
+        for (std::size_t k = 0; k < n; ++k) {
+          const std::int64_t x = v[k], y = v[(k + 1) % n];
+          if ((x == a && y == b) || (x == b && y == a)) {
+            std::vector<std::uint32_t> out{m};
+            for (std::size_t i = 1; i <= n; ++i) out.push_back(v[(k + i) % n]);
+            return out;
+          }
+        }
+        return std::nullopt;
+      };
+      for (const auto& q : part.quads) {
+        const auto p = around(q.data(), 4);
+        if (!p) {
+          quads.push_back(q);
+          continue;
+        }
+        quads.push_back({(*p)[0], (*p)[1], (*p)[2], (*p)[3]});  // m, y, and two more
+        triangles.push_back({(*p)[0], (*p)[3], (*p)[4]});       // m, the last, x
+      }
+      for (const auto& t : part.triangles) {
+        const auto p = around(t.data(), 3);
+        if (p) quads.push_back({(*p)[0], (*p)[1], (*p)[2], (*p)[3]});
+        else triangles.push_back(t);
+      }
+      part.quads = std::move(quads);
+      part.triangles = std::move(triangles);
+      ++split;
+    }
+  }
+  return split;
+}
+
 // A template result must be a patch whose only open edges are the task's boundary (2 per sample
 // gap, between shared points) and that stays within the task's deviation from the surface.
 // \throw Error(kInternal) naming what is wrong (the caller falls back to the general path).
@@ -365,6 +485,17 @@ SubmeshTask make_task(const TriMesh& mesh, const Partition& partition, const Cur
 
 RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, const RunContext& context) {
   if (options.symmetry.mode != SymmetryMode::kNone) return remesh_mirrored(input, options, context);
+  // Quad-dominant output (no full-quad split) has one edge per sample gap on every curve, so both
+  // sides of every curve must skip the split: every submesh takes the Blossom path (templates,
+  // repeats and transfer off), and nothing is cached or reused (cached results are all-quad).
+  if (options.quad.quad_dominant && (options.templates != TemplateMode::kOff || options.cache || options.reuse)) {
+    RemeshOptions all_blossom = options;
+    all_blossom.templates = TemplateMode::kOff;
+    all_blossom.cache = nullptr;
+    all_blossom.reuse = std::nullopt;
+    context.message(LogLevel::kInfo, "quad-dominant: templates, repeated-submesh transfer, the result cache and reuse are off");
+    return remesh(input, all_blossom, context);
+  }
   const auto t_total = Clock::now();
   RemeshResult result;
   RemeshReport& report = result.report;
@@ -531,6 +662,29 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     const int cap = std::max(1, static_cast<int>(c.vertices.size()));
     stitch_input.min_segments.push_back(min_segments_within(curve_polyline(mesh, c), options.max_deviation * diagonal, cap));
   }
+  // Quad-dominant output has kappa / 2 edges per curve: an open curve of one edge would be the
+  // same edge as a chord, between the same two curve ends, of any other submesh that has both
+  // ends on its boundary (or as a second such curve, a hole cut in two); such curves get two.
+  if (options.quad.quad_dominant) {
+    std::vector<std::set<std::uint32_t>> ends_on(partition.submeshes.size());
+    for (std::size_t s = 0; s < partition.submeshes.size(); ++s)
+      for (const auto& loop : partition.submeshes[s].loops)
+        for (const auto& use : loop) {
+          ends_on[s].insert(partition.curves[use.curve].vertices.front());
+          ends_on[s].insert(partition.curves[use.curve].vertices.back());
+        }
+    for (std::size_t c = 0; c < partition.curves.size(); ++c) {
+      const Curve& curve = partition.curves[c];
+      if (curve.closed) continue;
+      for (std::size_t s = 0; s < partition.submeshes.size(); ++s) {
+        if (static_cast<int>(s) == curve.submeshes[0] || static_cast<int>(s) == curve.submeshes[1]) continue;
+        if (ends_on[s].count(curve.vertices.front()) && ends_on[s].count(curve.vertices.back())) {
+          stitch_input.min_segments[c] = std::max(stitch_input.min_segments[c], 2);
+          break;
+        }
+      }
+    }
+  }
   // Classification (sec. 3.1): a rectangle (4 sides, each a chain of curves) is matched to the
   // one-quad template, so the sums of its opposite sides' counts are equal (eq. 5, rows from
   // rectangle_rows(): quad strips between the chains' nodes); a disc needs only an even loop of at
@@ -624,7 +778,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     // mod 4 per loop: their coarse mesh has kappa/2 edges per curve, an odd sum leaves a triangle.
     // A rectangle template ignores it unless the stitching demotes it to the Blossom path.
     const bool disc_template = options.templates == TemplateMode::kOn && shapes[s].kind == TemplateKind::kDisc;
-    if (!disc_template && options.quad.unmatched == UnmatchedMethod::kBlossom)
+    if (!disc_template && (options.quad.unmatched == UnmatchedMethod::kBlossom || options.quad.quad_dominant))
       sub.loop_parity = LoopParity::kMultipleOfFour;
     if (const auto& rows = rectangle_curves(s)) {
       sub.kind = SubmeshClass::kMatched;
@@ -1170,9 +1324,41 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     }
     if (!any_refused) break;
     StitchingResult resolved;
+    // First a local re-solve: only the curves of the refused submeshes and of the submeshes next
+    // to them are free, every other curve keeps the count just solved (the dropped rows make the
+    // program a relaxation of the solved one there, so those counts stay feasible), which keeps
+    // the program small (on the tray the whole re-solve ran into Cbc's time limit). The whole
+    // program again only when the local one is infeasible.
+    bool resolved_locally = false;
+    {
+      std::vector<char> near(n_sub, 0), free_curve(n_curves, 0);
+      for (std::size_t s = 0; s < n_sub; ++s)
+        if (refused[s])
+          for (const auto& loop : partition.submeshes[s].loops)
+            for (const auto& use : loop) free_curve[use.curve] = 1;
+      for (std::size_t s = 0; s < n_sub; ++s)
+        for (const auto& loop : partition.submeshes[s].loops)
+          for (const auto& use : loop) near[s] = near[s] || free_curve[use.curve];
+      for (std::size_t s = 0; s < n_sub; ++s)
+        if (near[s])
+          for (const auto& loop : partition.submeshes[s].loops)
+            for (const auto& use : loop) free_curve[use.curve] = 1;
+      StitchingInput local = demoted_input;
+      if (local.fixed_kappa.empty()) local.fixed_kappa.assign(n_curves, std::nullopt);
+      for (std::size_t c = 0; c < n_curves; ++c)
+        if (!free_curve[c] && !local.fixed_kappa[c]) local.fixed_kappa[c] = stitching.kappa[c];
+      try {
+        resolved = solve_stitching(local);
+        repair_loop_parity(local, resolved);
+        resolved_locally = true;
+      } catch (const Error&) {  // infeasible with the far counts fixed: the whole program below
+      }
+    }
     try {
-      resolved = solve_stitching(demoted_input);
-      repair_loop_parity(demoted_input, resolved);
+      if (!resolved_locally) {
+        resolved = solve_stitching(demoted_input);
+        repair_loop_parity(demoted_input, resolved);
+      }
     } catch (const Error& e) {  // keep the first solution: the refused templates take the general path
       context.message(LogLevel::kWarning, std::string("stitching re-solve after template refusals failed: ") + e.what());
       break;
@@ -1377,11 +1563,17 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   // Merge, and count the output edges along every curve.
   t0 = Clock::now();
   context.report("merge", 0);
+  if (options.quad.quad_dominant) {  // one edge per sample gap; no chord on another part's edge
+    drop_gap_midpoints(net, parts);
+    split_shared_chords(parts);
+  }
   MergedMesh merged = merge_submeshes(net.shared_points, parts);
-  // For the HTML report: merged faces are the parts' quads in submesh order, and curve points'
-  // global ids are output vertex ids (shared points come first); smoothing keeps both orders.
+  // For the HTML report: merged faces are the parts' quads (then triangles, quad-dominant) in
+  // submesh order, and curve points' global ids are output vertex ids (shared points come
+  // first); smoothing keeps both orders.
   for (std::size_t s = 0; s < n_sub; ++s)
-    result.face_submesh.insert(result.face_submesh.end(), parts[s].quads.size(), static_cast<int>(s));
+    result.face_submesh.insert(result.face_submesh.end(), parts[s].quads.size() + parts[s].triangles.size(),
+                               static_cast<int>(s));
   for (const auto& pts : net.points) {
     result.curve_vertices.emplace_back();
     for (const auto& p : pts) result.curve_vertices.back().push_back(p.global_id);
@@ -1390,8 +1582,9 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     std::vector<std::uint64_t> edges;
     for (std::size_t f = 0; f < merged.mesh.num_faces(); ++f) {
       const auto* v = merged.mesh.face_begin(f);
-      for (int k = 0; k < 4; ++k) {
-        const std::uint64_t a = v[k], b = v[(k + 1) % 4];
+      const std::uint32_t d = merged.mesh.face_degree(f);
+      for (std::uint32_t k = 0; k < d; ++k) {
+        const std::uint64_t a = v[k], b = v[(k + 1) % d];
         edges.push_back((std::min(a, b) << 32) | std::max(a, b));
       }
     }
@@ -1483,7 +1676,8 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       MergedMesh again = merge_submeshes(shared, parts);
       result.face_submesh.clear();
       for (std::size_t s = 0; s < n_sub; ++s)
-        result.face_submesh.insert(result.face_submesh.end(), parts[s].quads.size(), static_cast<int>(s));
+        result.face_submesh.insert(result.face_submesh.end(), parts[s].quads.size() + parts[s].triangles.size(),
+                                   static_cast<int>(s));
       std::vector<int> movable = again.vertex_owner;
       for (auto& o : movable)
         if (o >= 0 && !folded[static_cast<std::size_t>(o)]) o = -1;

@@ -89,7 +89,12 @@ struct RemeshOptions {
   double min_region_quads = 0.5;                 // merge feature regions smaller than this many quads
   double max_deviation = 0.005;                  // allowed surface deviation, x bounding-box diagonal
   RepairOptions repair;                          // input validation policy
-  SubmeshQuadOptions quad;                       // per-submesh quadrangulation
+  // Per-submesh quadrangulation. With quad.quad_dominant the output is quad-dominant (issue 7):
+  // every submesh's recombined coarse mesh without the full-quad split, quads and the unpaired
+  // triangles, kappa / 2 edges per curve (a curve that would be one edge between two ends that
+  // another submesh also has gets two); templates, repeats, the cache and `reuse` are off, and
+  // the output has about a quarter of the full-quad face count at the same target.
+  SubmeshQuadOptions quad;
   TemplateMode templates = TemplateMode::kOn;    // template path for matched submeshes
   SmoothOptions smooth;                          // global smoothing
   bool compute_quality = true;                   // fill report.quality (with Hausdorff)

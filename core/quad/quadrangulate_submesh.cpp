@@ -91,36 +91,12 @@ TriMesh recombined_triangulation(const TriMesh& coarse, const BlossomQuadResult&
   return mesh;
 }
 
-constexpr int kRelaxSweeps = 3;  // smoothing sweeps over the vertices split_beside_boundary adds
+constexpr int kRelaxSweeps = 3;  // smoothing sweeps over the vertices split_and_relax adds
 
-// Room for the triangles that recombination leaves beside the boundary. Such a triangle T can
-// only pair with a neighbour N across an interior edge, and that quad is flat or reflex when an
-// end w of the shared edge is a boundary vertex whose two triangles are T and N (a straight
-// stretch of boundary, or a corner whose ear T is). Splitting N's edge opposite w (at its
-// midpoint, projected onto the surface) gives w a third triangle, so T can pair inside w's angle
-// and the split N pairs on (two more triangles: the parity is kept). Returns the edges split.
-std::size_t split_beside_boundary(TriMesh& mesh, std::vector<std::int64_t>& global_id,
-                                  const std::vector<OpenMesh::FaceHandle>& unpaired, const TriangleBVH& surface) {
-  std::vector<OpenMesh::EdgeHandle> split;
-  std::vector<char> marked(mesh.n_edges(), 0);
-  for (const auto t : unpaired) {
-    for (auto h : mesh.fh_range(t)) {
-      const auto e = mesh.edge_handle(h);
-      if (mesh.is_boundary(e)) continue;
-      const auto hn = mesh.opposite_halfedge_handle(h);  // in N
-      for (const auto w : {mesh.from_vertex_handle(h), mesh.to_vertex_handle(h)}) {
-        if (!mesh.is_boundary(w) || mesh.valence(w) > 3) continue;  // valence 3: two triangles
-        // N's edge opposite w (hn runs from h's to-vertex to its from-vertex): next(hn) is
-        // opposite hn's from-vertex, prev(hn) opposite its to-vertex.
-        const auto opposite =
-            w == mesh.to_vertex_handle(h) ? mesh.next_halfedge_handle(hn) : mesh.prev_halfedge_handle(hn);
-        const auto oe = mesh.edge_handle(opposite);
-        if (mesh.is_boundary(oe) || marked[oe.idx()]) continue;
-        marked[oe.idx()] = 1;
-        split.push_back(oe);
-      }
-    }
-  }
+// Splits `split` at their midpoints (projected onto the surface; new vertices get global id -1),
+// then relaxes the new vertices. Returns split.size().
+std::size_t split_and_relax(TriMesh& mesh, std::vector<std::int64_t>& global_id,
+                            const std::vector<OpenMesh::EdgeHandle>& split, const TriangleBVH& surface) {
   std::vector<OpenMesh::VertexHandle> added;
   for (const auto e : split) {
     const auto h = mesh.halfedge_handle(e, 0);
@@ -148,6 +124,49 @@ std::size_t split_beside_boundary(TriMesh& mesh, std::vector<std::int64_t>& glob
         }
     }
   return split.size();
+}
+
+// Room for the triangles that recombination leaves beside the boundary. Such a triangle T can
+// only pair with a neighbour N across an interior edge, and that quad is flat or reflex when an
+// end w of the shared edge is a boundary vertex whose two triangles are T and N (a straight
+// stretch of boundary, or a corner whose ear T is). Splitting N's edge opposite w (at its
+// midpoint, projected onto the surface) gives w a third triangle, so T can pair inside w's angle
+// and the split N pairs on (two more triangles: the parity is kept). An ear T (a boundary
+// corner whose only triangle is T) also gets its edge opposite the corner split.
+// Returns the edges split.
+std::size_t split_beside_boundary(TriMesh& mesh, std::vector<std::int64_t>& global_id,
+                                  const std::vector<OpenMesh::FaceHandle>& unpaired, const TriangleBVH& surface) {
+  std::vector<OpenMesh::EdgeHandle> split;
+  std::vector<char> marked(mesh.n_edges(), 0);
+  for (const auto t : unpaired) {
+    // An ear (a boundary corner whose only triangle is T) pairs only across its edge opposite
+    // the corner, into a quad whose corner angle is the ear's: splitting that edge gives the
+    // corner two triangles, which pair into a quad of their own.
+    for (auto h : mesh.fh_range(t)) {
+      const auto corner = mesh.to_vertex_handle(mesh.next_halfedge_handle(h));  // opposite h
+      const auto e = mesh.edge_handle(h);
+      if (!mesh.is_boundary(corner) || mesh.valence(corner) != 2 || mesh.is_boundary(e) || marked[e.idx()]) continue;
+      marked[e.idx()] = 1;
+      split.push_back(e);
+    }
+    for (auto h : mesh.fh_range(t)) {
+      const auto e = mesh.edge_handle(h);
+      if (mesh.is_boundary(e)) continue;
+      const auto hn = mesh.opposite_halfedge_handle(h);  // in N
+      for (const auto w : {mesh.from_vertex_handle(h), mesh.to_vertex_handle(h)}) {
+        if (!mesh.is_boundary(w) || mesh.valence(w) > 3) continue;  // valence 3: two triangles
+        // N's edge opposite w (hn runs from h's to-vertex to its from-vertex): next(hn) is
+        // opposite hn's from-vertex, prev(hn) opposite its to-vertex.
+        const auto opposite =
+            w == mesh.to_vertex_handle(h) ? mesh.next_halfedge_handle(hn) : mesh.prev_halfedge_handle(hn);
+        const auto oe = mesh.edge_handle(opposite);
+        if (mesh.is_boundary(oe) || marked[oe.idx()]) continue;
+        marked[oe.idx()] = 1;
+        split.push_back(oe);
+      }
+    }
+  }
+  return split_and_relax(mesh, global_id, split, surface);
 }
 
 // Rounds of split_beside_boundary and recombination, each kept only if it leaves fewer triangles.

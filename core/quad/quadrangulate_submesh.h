@@ -4,7 +4,9 @@
 // recombination, and full-quad refinement. Where recombination leaves triangles beside the
 // boundary (a boundary vertex of two triangles makes their pairs flat or reflex quads), interior
 // edges next to them are split at their projected midpoints (the new vertices relaxed) and the
-// mesh is recombined again, kept only with fewer triangles (two rounds at most). The result has
+// mesh is recombined again, kept only with fewer triangles (two rounds at most); an ear left
+// unpaired (a boundary corner with that one triangle) gets its edge opposite the corner split
+// too, so that the corner has two triangles to pair. The result has
 // exactly two output edges per gap between boundary samples. The coarse triangulation comes from one of two placements:
 //  - kIsotropic: isotropic remeshing of the submesh (remesh_with_fixed_boundary);
 //  - kLinfFrontal: Remacle's frontal L-infinity point placement along the cross field in a
@@ -44,7 +46,8 @@ struct SubmeshQuadOptions {
   // FrontalPlacementOptions::linf_k for why 0.7.
   double linf_k = 0.7;
   // Skip the full-quad split: the result is the recombined coarse mesh (quads and unpaired
-  // triangles, one edge per sample gap). The pipeline's merge and curve counts expect the split.
+  // triangles, one edge per sample gap). remesh() then runs every submesh this way (templates,
+  // repeats and the cache off) and merges kappa / 2 edges per curve (RemeshOptions::quad).
   bool quad_dominant = false;
   // The method; kBlossom until the wave path wins on the organic meshes. The wave path is not
   // tried in quad-dominant mode (it makes 2 edges per sample gap): method_fallback says so.

@@ -116,12 +116,51 @@ class DirectedEdges {
   std::vector<std::uint32_t> corner_slot_;  // per face corner (3 f + k): its edge's slot
 };
 
+// A map from vertex ids to values kept as a vector of (id, value) sorted by id: built in
+// increasing id order (or sorted once), looked up by binary search; no node allocations.
+template <class T>
+class FlatMap {
+ public:
+  using Item = std::pair<std::uint32_t, T>;
+  using const_iterator = typename std::vector<Item>::const_iterator;
+  // Appends (key, value); keys must come in increasing order (checked).
+  bool append(std::uint32_t key, T value) {
+    if (!items_.empty() && items_.back().first >= key) return false;
+    items_.emplace_back(key, std::move(value));
+    return true;
+  }
+  void assign_unsorted(std::vector<Item> items) {
+    items_ = std::move(items);
+    std::sort(items_.begin(), items_.end(), [](const Item& a, const Item& b) { return a.first < b.first; });
+  }
+  const_iterator find(std::uint32_t key) const {
+    const auto it = std::lower_bound(items_.begin(), items_.end(), key,
+                                     [](const Item& item, std::uint32_t k) { return item.first < k; });
+    return it != items_.end() && it->first == key ? it : items_.end();
+  }
+  std::size_t count(std::uint32_t key) const { return find(key) != items_.end() ? 1 : 0; }
+  const T& at(std::uint32_t key) const {
+    const auto it = find(key);
+    if (it == items_.end()) fail(ErrorKind::kInternal, "a boundary vertex lookup failed");
+    return it->second;
+  }
+  const_iterator begin() const { return items_.begin(); }
+  const_iterator end() const { return items_.end(); }
+  std::size_t size() const { return items_.size(); }
+  bool empty() const { return items_.empty(); }
+
+ private:
+  std::vector<Item> items_;
+};
+
+using BoundaryNext = FlatMap<std::uint32_t>;
+
 // next[a] = b for every boundary edge a -> b (the surface on its left).
-std::map<std::uint32_t, std::uint32_t> boundary_next(const DirectedEdges& edges) {
-  std::map<std::uint32_t, std::uint32_t> next;
+BoundaryNext boundary_next(const DirectedEdges& edges) {
+  BoundaryNext next;
   edges.for_each([&](std::uint32_t a, std::uint32_t b, std::uint32_t) {
     if (edges.face(b, a)) return;
-    if (!next.emplace(a, b).second)
+    if (!next.append(a, b))  // for_each runs in (a, b) order: a repeated a has two boundary edges
       fail(ErrorKind::kTopology, "boundary vertex " + std::to_string(a) + " has two outgoing boundary edges");
   });
   return next;
@@ -131,23 +170,22 @@ std::map<std::uint32_t, std::uint32_t> boundary_next(const DirectedEdges& edges)
 struct EdgedMesh {
   IndexedMesh mesh;
   DirectedEdges edges;
-  std::map<std::uint32_t, std::uint32_t> next;  // boundary_next(edges)
+  BoundaryNext next;  // boundary_next(edges)
   explicit EdgedMesh(IndexedMesh m) : mesh(std::move(m)), edges(mesh), next(boundary_next(edges)) {}
 };
 
 // Number of boundary loops.
-std::size_t count_loops(const std::map<std::uint32_t, std::uint32_t>& next) {
-  std::map<std::uint32_t, bool> seen;  // boundary vertices only: small
+std::size_t count_loops(const BoundaryNext& next) {
+  std::vector<char> seen(next.size(), 0);  // per entry of next
   std::size_t loops = 0;
-  for (const auto& [v0, unused] : next) {
-    if (seen[v0]) continue;
+  for (auto start = next.begin(); start != next.end(); ++start) {
+    if (seen[static_cast<std::size_t>(start - next.begin())]) continue;
     ++loops;
-    std::uint32_t v = v0;
-    for (std::size_t guard = 0; !seen[v] && guard <= next.size(); ++guard) {
-      seen[v] = true;
-      auto it = next.find(v);
+    auto it = start;
+    for (std::size_t guard = 0; !seen[static_cast<std::size_t>(it - next.begin())] && guard <= next.size(); ++guard) {
+      seen[static_cast<std::size_t>(it - next.begin())] = 1;
+      it = next.find(it->second);
       if (it == next.end()) fail(ErrorKind::kTopology, "a boundary does not close into a loop");
-      v = it->second;
     }
   }
   return loops;
@@ -157,16 +195,17 @@ std::size_t count_loops(const std::map<std::uint32_t, std::uint32_t>& next) {
 struct LoopArc {
   std::vector<std::uint32_t> seq;  // vertices in loop order, seq[0] = start
   std::vector<double> cum;         // #seq + 1: arc length at seq[i]; cum.back() = loop length
-  std::map<std::uint32_t, std::size_t> index;
+  FlatMap<std::size_t> index;      // position in seq of each loop vertex
 
   double length() const { return cum.back(); }
   void reindex() {
-    index.clear();
-    for (std::size_t i = 0; i < seq.size(); ++i) index[seq[i]] = i;
+    std::vector<std::pair<std::uint32_t, std::size_t>> items(seq.size());
+    for (std::size_t i = 0; i < seq.size(); ++i) items[i] = {seq[i], i};
+    index.assign_unsorted(std::move(items));
   }
 };
 
-LoopArc loop_arc(const IndexedMesh& mesh, const std::map<std::uint32_t, std::uint32_t>& next, std::uint32_t start) {
+LoopArc loop_arc(const IndexedMesh& mesh, const BoundaryNext& next, std::uint32_t start) {
   LoopArc arc;
   if (!next.count(start)) fail(ErrorKind::kInvalidInput, "a sample's edge is not on the surface boundary");
   std::uint32_t v = start;
@@ -551,7 +590,13 @@ class Domain {
   Lifted lift(Vec2 p) const {
     if (periodic_) p.x() = wrap(p.x(), width_);
     const std::size_t cell = hint_cell(p);
-    std::optional<UvLocation> location = walk(p, hint_[cell] != kNoFace ? hint_[cell] : last_face_);
+    // The walk starts from whichever of the cell's hint and the last located face lies nearer to
+    // p (by the centroid in uv): consecutive points are usually neighbours, a new row is not.
+    std::uint32_t start = last_face_;
+    if (hint_[cell] != kNoFace && hint_[cell] != last_face_ &&
+        (centroid(hint_[cell]) - p).squaredNorm() < (centroid(last_face_) - p).squaredNorm())
+      start = hint_[cell];
+    std::optional<UvLocation> location = walk(p, start);
     if (!location) {
       if (!locator_) locator_.emplace(mesh_, uv_);
       location = locator_->locate(p);
@@ -587,10 +632,14 @@ class Domain {
   static double signed_area(const Vec2& a, const Vec2& b, const Vec2& c) {
     return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
   }
+  Vec2 centroid(std::uint32_t f) const {
+    const std::uint32_t* t = mesh_.face_begin(f);
+    return (uv_[t[0]] + uv_[t[1]] + uv_[t[2]]) / 3.0;
+  }
 
-  // The cell of p in a kHints x kHints grid over the domain: walks start from the last face
-  // located in p's cell (else the last one overall), so a jump (the next row of the template,
-  // the cylinder's wrap) does not cross the whole domain.
+  // The cell of p in a kHints x kHints grid over the domain: a walk starts from the last face
+  // located in p's cell or the last one overall, whichever is nearer, so a jump (the next row of
+  // the template, the cylinder's wrap) does not cross the whole domain.
   std::size_t hint_cell(const Vec2& p) const {
     auto index = [](double t) {
       return static_cast<std::size_t>(std::clamp(std::isfinite(t) ? t * kHints : 0.0, 0.0, kHints - 1.0));
