@@ -85,6 +85,7 @@ RemeshOptions to_core_options(const v1::RemeshOptions& in, unsigned max_threads)
     out.size.max_ratio = in.size_ratio();
   }
   out.anisotropic = in.anisotropic();
+  out.quad.quad_dominant = in.quad_dominant();
   if (in.has_symmetry()) {
     const v1::Symmetry& sym = in.symmetry();
     switch (sym.mode()) {

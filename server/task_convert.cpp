@@ -101,6 +101,9 @@ v1::SubmeshTaskRequest to_wire(const SubmeshTask& task, const SubmeshQuadOptions
   pattern->set_smoothing_iterations(options.wave.pattern.smoothing_iterations);
   pattern->set_repair_rounds(options.wave.pattern.repair_rounds);
   pattern->set_min_scaled_jacobian(options.wave.pattern.min_scaled_jacobian);
+  pattern->set_corner_window(options.wave.pattern.corner_window);
+  pattern->set_padding(options.wave.pattern.padding == PatternPadding::kTry ? v1::TASK_PATTERN_PADDING_TRY
+                                                                             : v1::TASK_PATTERN_PADDING_OFF);
   o->set_priority(options.blossom.priority == PairingPriority::kWeighted ? v1::TASK_PAIRING_WEIGHTED
                                                                          : v1::TASK_PAIRING_PAIRS_FIRST);
   out.set_seed(seed);
@@ -196,6 +199,13 @@ WireTask from_wire(const v1::SubmeshTaskRequest& in) {
       out.options.wave.pattern.smoothing_iterations = p.smoothing_iterations();
       out.options.wave.pattern.repair_rounds = p.repair_rounds();
       out.options.wave.pattern.min_scaled_jacobian = p.min_scaled_jacobian();
+      out.options.wave.pattern.corner_window = p.corner_window() == 0 ? 1 : p.corner_window();
+      switch (p.padding()) {
+        case v1::TASK_PATTERN_PADDING_UNSPECIFIED:
+        case v1::TASK_PATTERN_PADDING_OFF: out.options.wave.pattern.padding = PatternPadding::kOff; break;
+        case v1::TASK_PATTERN_PADDING_TRY: out.options.wave.pattern.padding = PatternPadding::kTry; break;
+        default: throw invalid("options.wave.pattern.padding is unknown");
+      }
     }
   }
   switch (o.priority()) {

@@ -305,6 +305,8 @@ TEST(TaskOnTheWire, MalformedRequestsAndResultsAreRefusedNamingTheField) {
   odd.wave.pattern.smoothing_iterations = 3;
   odd.wave.pattern.repair_rounds = 7;
   odd.wave.pattern.min_scaled_jacobian = 0.09375;
+  odd.wave.pattern.corner_window = 3;
+  odd.wave.pattern.padding = PatternPadding::kOff;
   const SubmeshQuadOptions back = server::from_wire(through_bytes(server::to_wire(task, odd, 9, "j"))).options;
   EXPECT_EQ(back.remesh_iterations, 17);
   EXPECT_EQ(back.blossom.pair_weight, 11);
@@ -325,6 +327,8 @@ TEST(TaskOnTheWire, MalformedRequestsAndResultsAreRefusedNamingTheField) {
   EXPECT_EQ(back.wave.pattern.max_star_corners, 6);
   EXPECT_EQ(back.wave.pattern.ring_inner_fraction, 0.4375);
   EXPECT_EQ(back.wave.pattern.smoothing_iterations, 3);
+  EXPECT_EQ(back.wave.pattern.corner_window, 3);
+  EXPECT_EQ(back.wave.pattern.padding, PatternPadding::kOff);
   EXPECT_EQ(back.wave.pattern.repair_rounds, 7);
   EXPECT_EQ(back.wave.pattern.min_scaled_jacobian, 0.09375);
   bad = good;
@@ -353,10 +357,11 @@ struct MirrorBlossom {
 };
 struct MirrorPattern {
   double a;
-  int b;
+  int w, b;
   double c;
   int d, e;
   double f;
+  PatternPadding p;
 };
 struct MirrorWave {
   double a;

@@ -603,6 +603,9 @@ TEST(JobSpecOptions, OutOfRangeUnknownOrUncarriableOptionsAreRefusedByName) {
   EXPECT_EQ(d.anisotropic, lib.anisotropic);
   EXPECT_EQ(d.quad.linf_k, lib.quad.linf_k);
   EXPECT_EQ(d.symmetry.mode, lib.symmetry.mode);
+  EXPECT_EQ(d.quad.quad_dominant, lib.quad.quad_dominant);
+  o.set_quad_dominant(true);
+  EXPECT_TRUE(server::to_core_options(o, 2).quad.quad_dominant);
 }
 
 TEST_F(ServiceTest, ReuseJobIdOfTheSameInputReusesEverySubmeshAndGivesTheSameBytes) {

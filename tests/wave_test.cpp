@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <set>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "core/error.h"
 #include "core/geometry/quad_shape.h"
 #include "core/geometry/triangle_bvh.h"
+#include "core/mesh/io.h"
 #include "core/metrics/quality.h"
 #include "core/pipeline/remesh.h"
 #include "core/quad/boundary_sampling.h"
@@ -565,6 +567,67 @@ TEST(WavePattern, RectangleWithUnequalOppositeCountsGetsAValidPattern) {
   EXPECT_EQ(q.placement.rfind("pattern:", 0), 0u) << q.placement;
   EXPECT_NO_THROW(check_submesh_quads(task, q, WaveOptions{}.min_scaled_jacobian));
   expect_exact_boundary(q, task);
+}
+
+TEST(WavePattern, ZigZagRefusalsOnTheBunnyGetAValidPattern) {
+  // The former refusal: on the bunny's unmatched submeshes (segmented along triangle edges, so
+  // their output boundaries zig-zag at the output edge's scale), the former pattern options (the
+  // polygon's own turn for corners, no padding) put a quad at scaled Jacobian <= 0.05 in every
+  // candidate. With corners from the smoothed loop's turn and the padded stars, some are valid now:
+  // each such result has exactly the task's boundary (2 output edges per sample gap, the task's
+  // points), passes every check, and has its pattern's singularities (one of valence c for a
+  // star-c, none for c = 4; four of valence 3 for the ring).
+  if (!testing::mesh_exists("bunny.off")) GTEST_SKIP() << "bunny.off not available";
+  RemeshOptions options;
+  options.threads = 1;
+  options.compute_quality = false;
+  std::mutex mutex;
+  std::vector<SubmeshTask> tasks;
+  options.submesh_executor = [&](const SubmeshTask& task, const SubmeshQuadOptions& quad) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      tasks.push_back(task);
+    }
+    return quadrangulate_submesh(task, quad);
+  };
+  (void)remesh(read_mesh(testing::mesh_path("bunny.off")), options);
+  ASSERT_FALSE(tasks.empty());
+  WaveOptions former;
+  former.pattern.padding = PatternPadding::kOff;
+  former.pattern.corner_window = 1;
+  std::size_t rescued = 0;
+  for (const SubmeshTask& task : tasks) {
+    if (task.loops.size() != 1) continue;
+    bool former_refused = false;
+    try {
+      (void)quadrangulate_wave(task, former);
+    } catch (const Error&) {
+      former_refused = true;
+    }
+    if (!former_refused) continue;
+    SubmeshQuads q;
+    try {
+      q = quadrangulate_wave(task);
+    } catch (const Error&) {
+      continue;  // still refused: Blossom takes it (the bench counts these)
+    }
+    ++rescued;
+    EXPECT_NO_THROW(check_submesh_quads(task, q, WaveOptions{}.min_scaled_jacobian)) << "task " << task.id;
+    expect_exact_boundary(q, task);
+    std::map<int, int> expected;
+    const std::size_t dash = q.placement.find_last_of('-');
+    if (q.placement == "pattern:ring") {
+      expected[3] = 4;
+    } else {
+      ASSERT_NE(dash, std::string::npos) << q.placement;
+      const int c = std::stoi(q.placement.substr(dash + 1));
+      if (c != 4) expected[c] = 1;
+    }
+    std::map<int, int> irregular = interior_valences(q);
+    irregular.erase(4);
+    EXPECT_EQ(irregular, expected) << "task " << task.id << " " << q.placement;
+  }
+  EXPECT_GE(rescued, 1u) << "no former zig-zag refusal is taken now";
 }
 
 TEST(WavePattern, ThePatternIsDeterministic) {

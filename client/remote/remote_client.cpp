@@ -167,6 +167,7 @@ std::string RemoteClient::submit(const JobRequest& request) {
   o->set_points_per_circle(ro.size.points_per_circle);
   o->set_size_ratio(ro.size.max_ratio);
   o->set_anisotropic(ro.anisotropic);
+  o->set_quad_dominant(ro.quad.quad_dominant);
   if (ro.symmetry.mode != SymmetryMode::kNone) {
     v1::Symmetry* sym = o->mutable_symmetry();
     sym->set_mode(ro.symmetry.mode == SymmetryMode::kAuto ? v1::SYMMETRY_MODE_AUTO : v1::SYMMETRY_MODE_PLANE);

@@ -131,24 +131,15 @@ std::size_t split_and_relax(TriMesh& mesh, std::vector<std::int64_t>& global_id,
 // end w of the shared edge is a boundary vertex whose two triangles are T and N (a straight
 // stretch of boundary, or a corner whose ear T is). Splitting N's edge opposite w (at its
 // midpoint, projected onto the surface) gives w a third triangle, so T can pair inside w's angle
-// and the split N pairs on (two more triangles: the parity is kept). An ear T (a boundary
-// corner whose only triangle is T) also gets its edge opposite the corner split.
-// Returns the edges split.
+// and the split N pairs on (two more triangles: the parity is kept). Returns the edges split.
+// (Splitting an ear's edge opposite its corner as well was tried: fewer triangles left, but a
+// worse mesh after the split — cheese's worst quad -0.17 -> -0.30, 35-50 more singularities on
+// tray, cheese and counter, and templates no longer beat the general path on cheese.)
 std::size_t split_beside_boundary(TriMesh& mesh, std::vector<std::int64_t>& global_id,
                                   const std::vector<OpenMesh::FaceHandle>& unpaired, const TriangleBVH& surface) {
   std::vector<OpenMesh::EdgeHandle> split;
   std::vector<char> marked(mesh.n_edges(), 0);
   for (const auto t : unpaired) {
-    // An ear (a boundary corner whose only triangle is T) pairs only across its edge opposite
-    // the corner, into a quad whose corner angle is the ear's: splitting that edge gives the
-    // corner two triangles, which pair into a quad of their own.
-    for (auto h : mesh.fh_range(t)) {
-      const auto corner = mesh.to_vertex_handle(mesh.next_halfedge_handle(h));  // opposite h
-      const auto e = mesh.edge_handle(h);
-      if (!mesh.is_boundary(corner) || mesh.valence(corner) != 2 || mesh.is_boundary(e) || marked[e.idx()]) continue;
-      marked[e.idx()] = 1;
-      split.push_back(e);
-    }
     for (auto h : mesh.fh_range(t)) {
       const auto e = mesh.edge_handle(h);
       if (mesh.is_boundary(e)) continue;

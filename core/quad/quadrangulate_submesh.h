@@ -4,9 +4,7 @@
 // recombination, and full-quad refinement. Where recombination leaves triangles beside the
 // boundary (a boundary vertex of two triangles makes their pairs flat or reflex quads), interior
 // edges next to them are split at their projected midpoints (the new vertices relaxed) and the
-// mesh is recombined again, kept only with fewer triangles (two rounds at most); an ear left
-// unpaired (a boundary corner with that one triangle) gets its edge opposite the corner split
-// too, so that the corner has two triangles to pair. The result has
+// mesh is recombined again, kept only with fewer triangles (two rounds at most). The result has
 // exactly two output edges per gap between boundary samples. The coarse triangulation comes from one of two placements:
 //  - kIsotropic: isotropic remeshing of the submesh (remesh_with_fixed_boundary);
 //  - kLinfFrontal: Remacle's frontal L-infinity point placement along the cross field in a

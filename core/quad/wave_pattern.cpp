@@ -34,9 +34,11 @@ std::size_t wrap(long k, std::size_t n) {
 // ---- the boundary: turns and corners ---------------------------------------------------------
 
 // Per output vertex k: the turn of the output boundary polygon there, about the surface normal
-// (positive = convex, the mesh on the left).
+// (positive = convex, the mesh on the left), between the chords from vertex k - window to k and
+// from k to k + window (window 1: the polygon's own turn; wider: the turn of the smoothed loop, so
+// that a zig-zag of the triangle-edge boundary makes no corner).
 std::vector<double> boundary_turns(const SubmeshTask& task, const std::vector<std::uint32_t>& loop,
-                                   const WaveOutputBoundary& out, const std::vector<double>& vertex_arc) {
+                                   const WaveOutputBoundary& out, const std::vector<double>& vertex_arc, int window) {
   const IndexedMesh& m = task.surface;
   std::vector<Vec3> normal(m.num_vertices(), Vec3::Zero());
   for (std::size_t f = 0; f < m.num_faces(); ++f) {
@@ -56,8 +58,9 @@ std::vector<double> boundary_turns(const SubmeshTask& task, const std::vector<st
     std::uint32_t v = it == by_arc.end() ? by_arc.front().second : it->second;
     if (it != by_arc.begin() && (it == by_arc.end() || s - std::prev(it)->first < it->first - s)) v = std::prev(it)->second;
     const Vec3 nrm = normal[v].normalized();
-    const Vec3 din = out.points[k].position - out.points[wrap(static_cast<long>(k) - 1, n)].position;
-    const Vec3 dout = out.points[(k + 1) % n].position - out.points[k].position;
+    const std::size_t w = std::min(static_cast<std::size_t>(window), std::max<std::size_t>(1, n / 4));
+    const Vec3 din = out.points[k].position - out.points[wrap(static_cast<long>(k) - static_cast<long>(w), n)].position;
+    const Vec3 dout = out.points[(k + w) % n].position - out.points[k].position;
     turn[k] = std::atan2(nrm.dot(din.cross(dout)), din.dot(dout));
   }
   return turn;
@@ -224,38 +227,11 @@ std::optional<StarCounts> best_star(const std::vector<std::size_t>& candidates, 
   return best;
 }
 
-Layout star_layout(const StarCounts& counts, std::size_t n) {
-  const std::size_t c = counts.s.size();
-  const auto& s = counts.s;
-  std::vector<long> side(c), corner(c);  // side i from corner i to corner i+1: s[i-1] + s[i+1]
-  for (std::size_t i = 0; i < c; ++i) side[i] = s[(i + c - 1) % c] + s[(i + 1) % c];
-  corner[0] = counts.first;
-  for (std::size_t i = 1; i < c; ++i) corner[i] = corner[i - 1] + side[i - 1];
-  // The domain: the corners inscribed in the unit circle at their output index fractions, the
-  // central angles blended towards the regular polygon until none exceeds 0.8 pi (convex).
-  std::vector<double> theta(c);
-  double lambda = 1;
-  for (std::size_t i = 0; i < c; ++i) {
-    theta[i] = 2 * kPi * static_cast<double>(side[i]) / static_cast<double>(n);
-    const double uniform = 2 * kPi / static_cast<double>(c);
-    if (theta[i] > 0.8 * kPi) lambda = std::min(lambda, (0.8 * kPi - uniform) / (theta[i] - uniform));
-  }
-  Layout l;
-  l.name = "pattern:star-" + std::to_string(c);
-  l.singularities = c == 4 ? 0 : 1;
-  std::vector<Vec2> p(c);
-  double phi = 2 * kPi * static_cast<double>(wrap(corner[0], n)) / static_cast<double>(n);
-  for (std::size_t i = 0; i < c; ++i) {
-    p[i] = Vec2(std::cos(phi), std::sin(phi));
-    phi += lambda * theta[i] + (1 - lambda) * 2 * kPi / static_cast<double>(c);
-  }
-  std::vector<std::uint32_t> boundary_id(n);
-  for (std::size_t i = 0; i < c; ++i)
-    for (long m = 0; m < side[i]; ++m) {
-      const std::size_t k = wrap(corner[i] + m, n);
-      boundary_id[k] = l.add(p[i] + (static_cast<double>(m) / static_cast<double>(side[i])) * (p[(i + 1) % c] - p[i]),
-                             static_cast<std::int64_t>(k));
-    }
+// The star's patches on a loop of layout vertices (boundary_id, laid out on a convex polygon in
+// the domain) whose corner i is at loop index corner[i], spokes s (s[i-1] + s[i+1] edges on side i).
+void star_patches(Layout& l, const std::vector<std::uint32_t>& boundary_id, const std::vector<long>& s,
+                  const std::vector<long>& corner) {
+  const std::size_t c = s.size(), n = boundary_id.size();
   // Side midpoints M_i (s[i-1] edges from corner i), the centre, the spokes M_i -> centre (s[i] edges).
   std::vector<std::uint32_t> mid(c);
   Vec2 centre = Vec2::Zero();
@@ -272,6 +248,105 @@ Layout star_layout(const StarCounts& counts, std::size_t n) {
     const std::vector<std::uint32_t> left = boundary_chain(boundary_id, corner[i], s[i], -1);      // corner -> M_{i-1}
     l.grid(bottom, spoke[i], spoke[prev], left);
   }
+}
+
+// The padding layer (Takayama et al. sec. 4): one row of quads along the output boundary, around
+// an inner loop on the domain polygon shrunk by `depth` towards its centre. A corner's two
+// boundary edges make one quad whose inner corner is the inner loop's corner (the boundary corner
+// keeps valence 1, no singularity), every other boundary edge one quad; the inner loop has
+// n - 2c vertices.
+// \pre corners increasing, at least 3 apart cyclically.
+struct InnerLoop {
+  std::vector<std::uint32_t> loop;  // layout vertices, in the outer loop's order
+  std::vector<long> corner;         // corner i's index on the loop
+};
+
+InnerLoop padding_layer(Layout& l, const std::vector<std::uint32_t>& boundary_id, const std::vector<long>& corner, double depth) {
+  const std::size_t n = boundary_id.size(), c = corner.size();
+  Vec2 centre = Vec2::Zero();
+  for (const std::uint32_t b : boundary_id) centre += l.domain[b] / static_cast<double>(n);
+  auto shrink = [&](std::uint32_t b) { return Vec2(centre + (1 - depth) * (l.domain[b] - centre)); };
+  std::vector<char> is_corner(n, 0);
+  for (const long k : corner) is_corner[wrap(k, n)] = 1;
+  // partner[k]: the inner vertex under boundary vertex k (corners: none; their neighbours: the inner corner).
+  std::vector<std::int64_t> partner(n, -1);
+  InnerLoop r;
+  std::vector<std::uint32_t>& inner = r.loop;
+  r.corner.assign(c, 0);
+  const std::size_t start = wrap(corner[0] - 1, n);  // the inner loop starts at inner corner 0
+  for (std::size_t m = 0; m < n; ++m) {
+    const std::size_t k = (start + m) % n;
+    if (is_corner[k]) continue;
+    const std::size_t next = (k + 1) % n, prev = (k + n - 1) % n;
+    if (is_corner[prev]) continue;  // right after a corner: the inner corner, made before
+    if (is_corner[next]) {  // right before a corner: the inner corner
+      const std::uint32_t v = l.add(shrink(boundary_id[next]));
+      partner[k] = v;
+      partner[(next + 1) % n] = v;
+      for (std::size_t i = 0; i < c; ++i)
+        if (wrap(corner[i], n) == next) r.corner[i] = static_cast<long>(inner.size());
+      inner.push_back(v);
+      continue;
+    }
+    const std::uint32_t v = l.add(shrink(boundary_id[k]));
+    partner[k] = v;
+    inner.push_back(v);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t next = (k + 1) % n;
+    if (is_corner[k]) {
+      const std::size_t prev = (k + n - 1) % n;
+      l.quads.push_back({boundary_id[prev], boundary_id[k], boundary_id[next], static_cast<std::uint32_t>(partner[prev])});
+      continue;
+    }
+    if (is_corner[next]) continue;
+    l.quads.push_back({boundary_id[k], boundary_id[next], static_cast<std::uint32_t>(partner[next]), static_cast<std::uint32_t>(partner[k])});
+  }
+  return r;
+}
+
+// The star-c layout on output vertices 0..n-1 (n even), optionally with a padding layer (then
+// every spoke is one shorter inside it: \pre every s_i >= 2).
+Layout star_layout(const StarCounts& counts, std::size_t n, bool padded) {
+  const std::size_t c = counts.s.size();
+  const auto& s = counts.s;
+  std::vector<long> side(c), corner(c);  // side i from corner i to corner i+1: s[i-1] + s[i+1]
+  for (std::size_t i = 0; i < c; ++i) side[i] = s[(i + c - 1) % c] + s[(i + 1) % c];
+  corner[0] = counts.first;
+  for (std::size_t i = 1; i < c; ++i) corner[i] = corner[i - 1] + side[i - 1];
+  // The domain: the corners inscribed in the unit circle at their output index fractions, the
+  // central angles blended towards the regular polygon until none exceeds 0.8 pi (convex).
+  std::vector<double> theta(c);
+  double lambda = 1;
+  for (std::size_t i = 0; i < c; ++i) {
+    theta[i] = 2 * kPi * static_cast<double>(side[i]) / static_cast<double>(n);
+    const double uniform = 2 * kPi / static_cast<double>(c);
+    if (theta[i] > 0.8 * kPi) lambda = std::min(lambda, (0.8 * kPi - uniform) / (theta[i] - uniform));
+  }
+  Layout l;
+  l.name = std::string(padded ? "pattern:padded-star-" : "pattern:star-") + std::to_string(c);
+  l.singularities = c == 4 ? 0 : 1;
+  std::vector<Vec2> p(c);
+  double phi = 2 * kPi * static_cast<double>(wrap(corner[0], n)) / static_cast<double>(n);
+  for (std::size_t i = 0; i < c; ++i) {
+    p[i] = Vec2(std::cos(phi), std::sin(phi));
+    phi += lambda * theta[i] + (1 - lambda) * 2 * kPi / static_cast<double>(c);
+  }
+  std::vector<std::uint32_t> boundary_id(n);
+  for (std::size_t i = 0; i < c; ++i)
+    for (long m = 0; m < side[i]; ++m) {
+      const std::size_t k = wrap(corner[i] + m, n);
+      boundary_id[k] = l.add(p[i] + (static_cast<double>(m) / static_cast<double>(side[i])) * (p[(i + 1) % c] - p[i]),
+                             static_cast<std::int64_t>(k));
+    }
+  if (!padded) {
+    star_patches(l, boundary_id, s, corner);
+    return l;
+  }
+  const InnerLoop inner = padding_layer(l, boundary_id, corner, 2 * kPi / static_cast<double>(n));  // one boundary edge deep
+  std::vector<long> inner_s(s);
+  for (long& v : inner_s) --v;
+  star_patches(l, inner.loop, inner_s, inner.corner);
   return l;
 }
 
@@ -391,7 +466,7 @@ struct QuadScore {
 };
 
 // Local repair of the quads whose QuadScore is at or below target: each interior vertex of such a
-// quad (ascending id, Gauss-Seidel) moves to the best of 8 tangent directions at shrinking steps,
+// quad (from the second round on, of the quads around it too; ascending id, Gauss-Seidel) moves to the best of 8 tangent directions at shrinking steps,
 // projected onto the surface, while the minimum score of its quads improves.
 void untangle(SubmeshQuads& q, const QuadScore& score_of, double target, int rounds) {
   const TriangleBVH& surface = score_of.surface;
@@ -410,7 +485,15 @@ void untangle(SubmeshQuads& q, const QuadScore& score_of, double target, int rou
           if (q.global_id[v] < 0) bad_vertex[v] = 1;
       }
     if (!any) return;
-    const std::vector<char>& moving = bad_vertex;
+    // The bad quads' vertices and, from the second round on, their quads' other vertices: room
+    // for a fold that one vertex alone cannot open.
+    std::vector<char> moving = bad_vertex;
+    if (round > 0)
+      for (std::uint32_t v = 0; v < np; ++v)
+        if (bad_vertex[v])
+          for (const std::uint32_t f : incident[v])
+            for (const std::uint32_t w : q.quads[f])
+              if (q.global_id[w] < 0) moving[w] = 1;
     bool moved = false;
     for (std::uint32_t v = 0; v < np; ++v) {
       if (!moving[v] || incident[v].empty()) continue;
@@ -527,7 +610,7 @@ Lifted lift(const SubmeshTask& task, const WaveOutputBoundary& out, const std::v
 
 SubmeshQuads quadrangulate_wave_pattern(const SubmeshTask& task, const WavePatternOptions& options) {
   if (!(options.corner_angle_deg >= 0 && options.corner_angle_deg < 180) || options.max_star_corners < 3 ||
-      !(options.ring_inner_fraction > 0 && options.ring_inner_fraction < 1) || options.smoothing_iterations < 0 || options.repair_rounds < 0 ||
+      !(options.ring_inner_fraction > 0 && options.ring_inner_fraction < 1) || options.corner_window < 1 || options.smoothing_iterations < 0 || options.repair_rounds < 0 ||
       !(options.min_scaled_jacobian >= -1 && options.min_scaled_jacobian < 1))
     invalid("pattern options out of range");
   if (task.loops.size() != 1 || task.midpoints.size() != 1)
@@ -547,14 +630,26 @@ SubmeshQuads quadrangulate_wave_pattern(const SubmeshTask& task, const WavePatte
   if (!(length > 0)) invalid("the boundary loop has zero length");
   const WaveOutputBoundary out = wave_output_boundary(task, loop, vertex_arc, length);
   const std::size_t n = out.points.size();
-  const std::vector<double> turn = boundary_turns(task, loop, out, vertex_arc);
-  const std::vector<std::size_t> found = corner_candidates(turn, options.corner_angle_deg * kPi / 180);
-
-  // The candidates: star-c for the c strongest corners (c = all found, 3, 4, 5), and the ring.
+  // The candidates: star-c (c = 3..max_star_corners) on the corners of the polygon's own turn and
+  // on those of the smoothed loop's turn (corner_window), each plain and padded; then the ring.
   std::vector<Layout> layouts;
-  for (std::size_t c = 3; c <= static_cast<std::size_t>(options.max_star_corners); ++c)
-    if (const auto counts = best_star(found, turn, c, 0.5 * options.corner_angle_deg * kPi / 180, kMaxCandidates))
-      layouts.push_back(star_layout(*counts, n));
+  std::vector<std::pair<std::vector<long>, long>> seen;  // (spokes, first corner) of the stars made
+  for (const int window : {1, options.corner_window}) {
+    if (window == 1 && options.corner_window == 1 && !seen.empty()) break;
+    const std::vector<double> turn = boundary_turns(task, loop, out, vertex_arc, window);
+    const std::vector<std::size_t> found = corner_candidates(turn, options.corner_angle_deg * kPi / 180);
+    for (std::size_t c = 3; c <= static_cast<std::size_t>(options.max_star_corners); ++c) {
+      const auto counts = best_star(found, turn, c, 0.5 * options.corner_angle_deg * kPi / 180, kMaxCandidates);
+      if (!counts) continue;
+      const std::pair<std::vector<long>, long> key{counts->s, wrap(counts->first, n)};
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+      seen.push_back(key);
+      layouts.push_back(star_layout(*counts, n, false));
+      if (options.padding == PatternPadding::kTry && *std::min_element(counts->s.begin(), counts->s.end()) >= 2)
+        layouts.push_back(star_layout(*counts, n, true));
+    }
+    if (options.corner_window == 1) break;
+  }
   double area = 0;
   for (std::size_t f = 0; f < task.surface.num_faces(); ++f) {
     const auto* v = task.surface.face_begin(f);

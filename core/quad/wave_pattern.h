@@ -5,13 +5,20 @@
 // patterns of Takayama, Panozzo and Sorkine-Hornung, "Pattern-based quadrangulation for N-sided
 // patches" (SGP 2014), with the parameterisation-based placement of Zhang et al. sec. 5:
 //  1. Corners: the output boundary vertices (the task's samples and midpoints) where the boundary
-//     turns, on the surface, by more than corner_angle_deg (local maxima of the turn).
+//     turns, on the surface, by more than corner_angle_deg (local maxima of the turn): once with
+//     the polygon's own turn, once with the turn between chords over corner_window output edges
+//     each side (the smoothed loop's turn: a zig-zag at the scale of one output edge makes no
+//     corner there); each corner set gives its own candidates.
 //  2. Candidate patterns, each with exactly the task's boundary (2 output edges per sample gap):
 //     - star-c (3 <= c <= max_star_corners): c quad patches around one centre vertex of valence c
 //       (the only singularity; c = 4 is a plain grid, no singularity). Patch i spans corner i and
 //       is an s_i x s_{i-1} grid, so side i carries s_{i-1} + s_{i+1} output edges; the integers
 //       s_i >= 1 (sum = #sample gaps) are chosen to put the pattern's corners nearest the detected
 //       ones (a small exact local search).
+//     - padded star-c (options.padding): the same star inside a padding layer, one row of quads
+//       along the output boundary (one quad over the two boundary edges at each corner, one
+//       quad per boundary edge elsewhere), every spoke one edge shorter; the layer absorbs a
+//       jagged output boundary (zig-zag triangle-edge curves of organic meshes).
 //     - ring: a rectangle of a x b quads inside a ring of depth t (the 5-patch disc; 4 valence-3
 //       singularities), for discs with fewer than 3 corners; always tried.
 //  3. The submesh is mapped onto a convex planar domain (the polygon of the pattern's corners
@@ -20,8 +27,9 @@
 //     laid out in the domain by Coons interpolation of their sides and lifted to the surface.
 //  4. smoothing_iterations sweeps of Laplacian smoothing of the interior vertices, projected back
 //     onto the input surface, then up to repair_rounds rounds of local repair: every interior
-//     vertex of a quad near the validity bounds (scaled Jacobian, facing, deviation) moves, on the
-//     surface, to where the worst of its quads is best (a derivative-free pattern search). Kept
+//     vertex of a quad near the validity bounds (scaled Jacobian, facing, deviation), and from the
+//     second round on those of the quads around it, moves, on the surface, to where the worst of
+//     its quads is best (a derivative-free pattern search). Kept
 //     only when the result is valid, else the lifted layout is checked as it is.
 //  5. Every candidate is checked by check_submesh_quads (core/quad/wave_quad.h); the valid one with
 //     the lowest angle RSD (std / mean of the quad corner angles) wins, ties to fewer singularities.
@@ -33,19 +41,29 @@
 
 namespace dcquad {
 
+// Whether the star patterns are also tried inside a padding layer (one row of quads along the
+// output boundary, corner quads at the pattern's corners; Takayama et al. 2014, sec. 4): the layer
+// takes the jagged output boundary, so the pattern's own quads meet a smoother loop.
+enum class PatternPadding {
+  kOff,  // plain patterns only
+  kTry,  // plain and padded patterns (the padded star needs every spoke >= 2 edges)
+};
+
 struct WavePatternOptions {
   double corner_angle_deg = 40;       // boundary turn at an output vertex that makes a corner candidate (degrees, 0..180)
+  int corner_window = 2;              // corners also from the turn between chords over this many output edges each side (>= 1; 1: the polygon's own turn only)
   int max_star_corners = 8;           // largest star pattern tried (>= 3)
   double ring_inner_fraction = 0.55;  // ring: the inner rectangle's circumradius / the domain circle's (0..1)
   int smoothing_iterations = 0;       // projected Laplacian sweeps of the interior vertices before the repair (>= 0)
   int repair_rounds = 30;             // rounds of the local repair of quads near the validity bounds (>= 0)
   double min_scaled_jacobian = 0.05;  // the validity check's bound on every quad's scaled Jacobian (-1..1)
+  PatternPadding padding = PatternPadding::kTry;  // padded star candidates too
 };
 
 // \pre task.surface is an all-triangle disc with one boundary loop; task.loops[0] (>= 2 samples)
 //      and task.midpoints[0] as in core/quad/submesh_task.h.
-// \return all quads, method "wave", placement "pattern:star-<c>" or "pattern:ring"; boundary
-//         vertices exactly the task's samples and midpoints (global ids), interior vertices on the
+// \return all quads, method "wave", placement "pattern:star-<c>", "pattern:padded-star-<c>" or
+//         "pattern:ring"; boundary vertices exactly the task's samples and midpoints (global ids), interior vertices on the
 //         input surface; it passed check_submesh_quads(task, result, min_scaled_jacobian).
 // \throw Error(kInvalidInput) on a malformed task or options; Error(kSolver) when no candidate
 //        pattern gives a valid mesh (the message names each candidate's reason).
