@@ -94,17 +94,20 @@ TEST_P(RealMesh, RemeshesToAWatertightConformingAllQuadMesh) {
   EXPECT_EQ(quads, result.mesh.num_faces());
 }
 
+// A test name from a mesh file name: every character that is not alphanumeric becomes '_'.
+std::string mesh_param_name(const ::testing::TestParamInfo<const char*>& info) {
+  std::string n = info.param;
+  for (auto& ch : n)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return n;
+}
+
 INSTANTIATE_TEST_SUITE_P(SharedMeshes, RealMesh,
                          ::testing::Values("bunny.off", "fertility.off", "horse.ply", "amo.off", "stanford-bunny.obj",
                                            "fandisk.off", "rocker-arm.obj", "t13_data.stl", "cheese.off",
                                            "counter.unitsmm.STL", "1002_tray_bottom.STL", "flange.stl", "face.obj",
                                            "aneurysm_data.stl", "teapot.obj"),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (auto& ch : n)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return n;
-                         });
+                         mesh_param_name);
 
 TEST(Pipeline, DefectiveNonManifoldFileIsRefusedWithTheReason) {
   if (!testing::mesh_exists("cycloidal.ply")) GTEST_SKIP();
@@ -665,12 +668,7 @@ TEST_P(QuadDominant, OutputIsConformingClosedAndMostlyQuads) {
 }
 
 INSTANTIATE_TEST_SUITE_P(CadAndOrganic, QuadDominant, ::testing::Values("fandisk.off", "bunny.off"),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (auto& ch : n)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return n;
-                         });
+                         mesh_param_name);
 
 TEST(Cli, QuadDominantWritesMixedFacesToObj) {
   const std::string out = temp_path("fandisk_dominant.obj");

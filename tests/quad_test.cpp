@@ -342,6 +342,24 @@ TEST(Merge, QuadDominantPartsKeepTheirTriangles) {
 // A mixed mesh (the grid with the quads around the centre split into triangles by diagonals
 // that miss the centre) smooths like the all-quad grid: the displaced centre goes back, the
 // fixed vertices stay, and no triangle or quad folds. A pentagon is refused.
+// Smooths a mesh of the 4 x 4 unit grid's 25 vertices (quads, some maybe split into triangles)
+// on the z = 0 plane with its 9 interior vertices free, and checks what any such run must give:
+// the displaced `centre` relaxes back near (2, 2), the boundary does not move, something moved.
+SmoothResult relax_grid_interior(const IndexedMesh& mesh, std::size_t centre) {
+  const TriangleBVH plane(testing::make_grid(4, 4, true));
+  std::vector<int> owner(mesh.num_vertices(), -1);
+  for (int j = 1; j < 4; ++j)
+    for (int i = 1; i < 4; ++i) owner[j * 5 + i] = 0;
+  SmoothResult r = smooth_quad_mesh(mesh, owner, {&plane}, {});
+  EXPECT_LT((r.mesh.points[centre] - Vec3(2, 2, 0)).norm(), 0.1);
+  for (std::size_t v = 0; v < mesh.num_vertices(); ++v)
+    if (owner[v] < 0) {
+      EXPECT_EQ(r.mesh.points[v], mesh.points[v]);
+    }
+  EXPECT_GT(r.moves, 0u);
+  return r;
+}
+
 TEST(Smooth, MixedQuadsAndTrianglesRelaxWithoutFolding) {
   const IndexedMesh grid = testing::make_grid(4, 4);
   const std::uint32_t centre = 2 * 5 + 2;
@@ -362,17 +380,7 @@ TEST(Smooth, MixedQuadsAndTrianglesRelaxWithoutFolding) {
   }
   ASSERT_EQ(split, 2u);
   mixed.points[centre] += Vec3(0.3, 0.2, 0);
-  const TriangleBVH plane(testing::make_grid(4, 4, true));
-  std::vector<int> owner(mixed.num_vertices(), -1);
-  for (int j = 1; j < 4; ++j)
-    for (int i = 1; i < 4; ++i) owner[j * 5 + i] = 0;
-  const auto r = smooth_quad_mesh(mixed, owner, {&plane}, {});
-  EXPECT_LT((r.mesh.points[centre] - Vec3(2, 2, 0)).norm(), 0.1);
-  for (std::size_t v = 0; v < mixed.num_vertices(); ++v)
-    if (owner[v] < 0) {
-      EXPECT_EQ(r.mesh.points[v], mixed.points[v]);
-    }
-  EXPECT_GT(r.moves, 0u);
+  const auto r = relax_grid_interior(mixed, centre);
   ASSERT_EQ(r.mesh.num_faces(), mixed.num_faces());
   for (std::size_t f = 0; f < r.mesh.num_faces(); ++f) {
     const auto* v = r.mesh.face_begin(f);
@@ -389,17 +397,7 @@ TEST(Smooth, RelaxesInteriorVerticesAndKeepsFixedOnes) {
   IndexedMesh grid = testing::make_grid(4, 4);
   const std::size_t centre = 2 * 5 + 2;
   grid.points[centre] += Vec3(0.3, 0.2, 0);
-  const TriangleBVH plane(testing::make_grid(4, 4, true));
-  std::vector<int> owner(grid.num_vertices(), -1);
-  for (int j = 1; j < 4; ++j)
-    for (int i = 1; i < 4; ++i) owner[j * 5 + i] = 0;
-  const auto r = smooth_quad_mesh(grid, owner, {&plane}, {});
-  EXPECT_LT((r.mesh.points[centre] - Vec3(2, 2, 0)).norm(), 0.1);
-  for (std::size_t v = 0; v < grid.num_vertices(); ++v)
-    if (owner[v] < 0) {
-      EXPECT_EQ(r.mesh.points[v], grid.points[v]);
-    }
-  EXPECT_GT(r.moves, 0u);
+  const auto r = relax_grid_interior(grid, centre);
 }
 
 TEST(QuadShape, ScaledJacobianOfUnitSquareIsOne) {
