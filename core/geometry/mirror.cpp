@@ -32,15 +32,6 @@ IndexedMesh reflected(const IndexedMesh& mesh, const MirrorPlane& plane) {
 
 }  // namespace
 
-MirrorPlane mirror_plane_from_coefficients(double a, double b, double c, double d) {
-  const Vec3 n(a, b, c);
-  if (!n.allFinite() || !std::isfinite(d))
-    throw Error(ErrorKind::kInvalidInput, "symmetry plane: a, b, c, d must be finite numbers");
-  const double len = n.norm();
-  if (!(len > 0)) throw Error(ErrorKind::kInvalidInput, "symmetry plane: (a, b, c) must not be zero");
-  return {n / len, d / len};
-}
-
 ReflectionDistance reflection_distance(const IndexedMesh& mesh, const MirrorPlane& plane, std::size_t samples) {
   QualityOptions options;
   options.hausdorff_samples = std::max<std::size_t>(samples, 1000);

@@ -11,10 +11,12 @@
 // weighted samples and every vertex, over the bounding-box diagonal). Deterministic (fixed seed).
 // Thread-safety: re-entrant (reads its inputs only).
 
+#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <vector>
 
+#include "core/error.h"
 #include "core/mesh/indexed_mesh.h"
 
 namespace dcquad {
@@ -27,7 +29,15 @@ struct MirrorPlane {
 };
 
 // From a, b, c, d (ax + by + cz = d). \throw Error(kInvalidInput) if (a, b, c) is zero or any is not finite.
-MirrorPlane mirror_plane_from_coefficients(double a, double b, double c, double d);
+// (Inline: the server's option decoding uses it without the geometry library.)
+inline MirrorPlane mirror_plane_from_coefficients(double a, double b, double c, double d) {
+  const Vec3 n(a, b, c);
+  if (!n.allFinite() || !std::isfinite(d))
+    throw Error(ErrorKind::kInvalidInput, "symmetry plane: a, b, c, d must be finite numbers");
+  const double len = n.norm();
+  if (!(len > 0)) throw Error(ErrorKind::kInvalidInput, "symmetry plane: (a, b, c) must not be zero");
+  return {n / len, d / len};
+}
 
 struct ReflectionDistance {
   double mean = 0;       // mean distance, / bounding-box diagonal
