@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/mesh/edge_key.h"
 
 namespace dcquad {
 namespace {
@@ -20,10 +21,6 @@ void check_triangles(const IndexedMesh& mesh) {
       if (mesh.face_begin(f)[k] >= mesh.num_vertices())
         throw Error(ErrorKind::kInvalidInput, "refine_uniformly: face " + std::to_string(f) + " has an index out of range");
   }
-}
-
-std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-  return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
 }
 
 std::size_t count_edges(const IndexedMesh& mesh) {

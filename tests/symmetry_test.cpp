@@ -13,14 +13,11 @@
 #include "core/mesh/io.h"
 #include "core/metrics/quality.h"
 #include "core/pipeline/remesh.h"
+#include "core/mesh/edge_key.h"
 #include "test_util.h"
 
 namespace dcquad {
 namespace {
-
-std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-}
 
 double area(const IndexedMesh& m) {
   double a = 0;

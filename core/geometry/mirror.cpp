@@ -9,13 +9,10 @@
 
 #include "core/error.h"
 #include "core/metrics/quality.h"
+#include "core/mesh/edge_key.h"
 
 namespace dcquad {
 namespace {
-
-std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-}
 
 IndexedMesh reflected(const IndexedMesh& mesh, const MirrorPlane& plane) {
   IndexedMesh out;
@@ -142,24 +139,32 @@ IndexedMesh cut_at_plane(const IndexedMesh& triangles, const MirrorPlane& plane,
   return half;
 }
 
-MirroredMesh mirror_and_glue(const IndexedMesh& half, const MirrorPlane& plane, double tolerance) {
-  // Open edges (used once) with both ends within tolerance of the plane are the seam.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> open_edges_on_plane(const IndexedMesh& mesh, const MirrorPlane& plane,
+                                                                         double tolerance) {
   std::unordered_map<std::uint64_t, int> uses;
-  for (std::size_t f = 0; f < half.num_faces(); ++f) {
-    const std::uint32_t* v = half.face_begin(f);
-    const std::uint32_t n = half.face_degree(f);
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const std::uint32_t* v = mesh.face_begin(f);
+    const std::uint32_t n = mesh.face_degree(f);
     for (std::uint32_t k = 0; k < n; ++k) ++uses[edge_key(v[k], v[(k + 1) % n])];
   }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+  for (const auto& [key, count] : uses) {
+    const auto a = static_cast<std::uint32_t>(key >> 32), b = static_cast<std::uint32_t>(key & 0xFFFFFFFFu);
+    if (count == 1 && std::abs(plane.signed_distance(mesh.points[a])) <= tolerance &&
+        std::abs(plane.signed_distance(mesh.points[b])) <= tolerance)
+      out.emplace_back(a, b);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+MirroredMesh mirror_and_glue(const IndexedMesh& half, const MirrorPlane& plane, double tolerance) {
+  // The open edges on the plane are the seam.
   MirroredMesh out;
   std::vector<char> seam(half.points.size(), 0);
-  for (const auto& [key, count] : uses) {
-    if (count != 1) continue;
-    const auto a = static_cast<std::uint32_t>(key >> 32), b = static_cast<std::uint32_t>(key & 0xFFFFFFFFu);
-    if (std::abs(plane.signed_distance(half.points[a])) <= tolerance &&
-        std::abs(plane.signed_distance(half.points[b])) <= tolerance) {
-      seam[a] = seam[b] = 1;
-      ++out.seam_edges;
-    }
+  for (const auto& [a, b] : open_edges_on_plane(half, plane, tolerance)) {
+    seam[a] = seam[b] = 1;
+    ++out.seam_edges;
   }
   out.mesh.points = half.points;
   out.source.resize(half.points.size());

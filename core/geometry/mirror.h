@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -67,6 +68,11 @@ std::vector<MirrorCandidate> detect_mirror_plane(const IndexedMesh& mesh, std::s
 // Error(kTopology) if the plane does not cut the mesh (nothing on the negative side either: there
 // is nothing to mirror).
 IndexedMesh cut_at_plane(const IndexedMesh& triangles, const MirrorPlane& plane, double snap);
+
+// The open edges (used by one face) of `mesh` whose two ends lie within `tolerance` of the plane,
+// as (smaller, larger) vertex pairs in increasing order.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> open_edges_on_plane(const IndexedMesh& mesh, const MirrorPlane& plane,
+                                                                         double tolerance);
 
 struct MirroredMesh {
   IndexedMesh mesh;                       // the half, then its reflection (orientation reversed)

@@ -20,6 +20,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include "core/error.h"
+#include "core/mesh/edge_key.h"
 
 namespace dcquad {
 namespace {
@@ -91,10 +92,6 @@ struct TriHash {
 Tri sorted(Tri t) {
   std::sort(t.begin(), t.end());
   return t;
-}
-
-std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
 }
 
 // The refined boundary and its edge -> triangles map; splits edges at their midpoints.

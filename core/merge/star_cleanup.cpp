@@ -9,15 +9,12 @@
 
 #include "core/error.h"
 #include "core/geometry/quad_shape.h"
+#include "core/mesh/edge_key.h"
 
 namespace dcquad {
 namespace {
 
 using Quad = std::array<std::uint32_t, 4>;
-
-std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-}
 
 // The quad rotated so that it starts at v (v must be one of its corners).
 Quad starting_at(const Quad& q, std::uint32_t v) {

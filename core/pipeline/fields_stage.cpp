@@ -6,13 +6,10 @@
 
 #include "core/error.h"
 #include "core/pipeline/submesh_hash.h"
+#include "core/mesh/edge_key.h"
 
 namespace dcquad {
 namespace {
-
-std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-}
 
 Vec3 face_normal(const IndexedMesh& mesh, std::size_t f) {
   const std::uint32_t* v = mesh.face_begin(f);

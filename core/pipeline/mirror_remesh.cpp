@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
-#include <unordered_map>
 
 #include "core/error.h"
 #include "core/fields/size_field.h"
+#include "core/mesh/edge_key.h"
 
 namespace dcquad {
 namespace {
@@ -25,26 +25,6 @@ std::string percent(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g%%", 100 * x);
   return buf;
-}
-
-std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-}
-
-// Open edges (used by one face) with both ends within `tolerance` of the plane.
-std::size_t open_edges_on_plane(const IndexedMesh& mesh, const MirrorPlane& plane, double tolerance) {
-  std::unordered_map<std::uint64_t, int> uses;
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-    const std::uint32_t* v = mesh.face_begin(f);
-    const std::uint32_t n = mesh.face_degree(f);
-    for (std::uint32_t k = 0; k < n; ++k) ++uses[edge_key(v[k], v[(k + 1) % n])];
-  }
-  std::size_t count = 0;
-  for (const auto& [key, n] : uses)
-    if (n == 1 && std::abs(plane.signed_distance(mesh.points[key >> 32])) <= tolerance &&
-        std::abs(plane.signed_distance(mesh.points[key & 0xFFFFFFFFu])) <= tolerance)
-      ++count;
-  return count;
 }
 
 }  // namespace
@@ -116,9 +96,9 @@ RemeshResult remesh_mirrored(const IndexedMesh& input, const RemeshOptions& opti
   t0 = Clock::now();
   // The half's quads end on the cut's polyline, which lies in the plane up to rounding.
   const double tolerance = 1e-9 * diagonal;
-  const std::size_t cut_edges = open_edges_on_plane(result.mesh, plane, tolerance);
+  const std::size_t cut_edges = open_edges_on_plane(result.mesh, plane, tolerance).size();
   MirroredMesh glued = mirror_and_glue(result.mesh, plane, tolerance);
-  if (open_edges_on_plane(glued.mesh, plane, tolerance) != 0 || glued.seam_edges != cut_edges || cut_edges == 0)
+  if (!open_edges_on_plane(glued.mesh, plane, tolerance).empty() || glued.seam_edges != cut_edges || cut_edges == 0)
     throw Error(ErrorKind::kInternal, "symmetry: the half's boundary on the plane did not close (" +
                                           std::to_string(cut_edges) + " open edges on the plane)");
   sym.seam_vertices = glued.seam_vertices;

@@ -22,6 +22,7 @@
 #include "core/geometry/triangle_bvh.h"
 #include "core/param/harmonic_map.h"
 #include "core/quad/wave_boundary.h"
+#include "core/mesh/edge_key.h"
 
 namespace dcquad {
 namespace {
@@ -34,7 +35,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 [[noreturn]] void broken(const std::string& why) { throw Error(ErrorKind::kInternal, "wave result: " + why); }
 
 std::uint64_t directed_key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; }
-std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) { return directed_key(std::min(a, b), std::max(a, b)); }
 
 double wrap_pi(double a) {  // to (-pi, pi]
   a = std::fmod(a + kPi, 2 * kPi);
