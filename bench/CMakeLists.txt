@@ -43,12 +43,12 @@ target_link_libraries(dcquad-kernels-bench PRIVATE dcquad::segmentation dcquad::
 # build/bin/dcquad-template-bench [--repeats R] — issue 5: template path vs general path, time per
 # quad and quality on the same procedural submeshes.
 add_executable(dcquad-template-bench template_bench.cpp)
-target_link_libraries(dcquad-template-bench PRIVATE dcquad::core dcquad_warnings)
+target_link_libraries(dcquad-template-bench PRIVATE dcquad::pipeline dcquad::core dcquad_warnings)
 
 # build/bin/dcquad-hex-bench [MESH] [--vertices N] [--threads T] — issue 11: hex-dominant meshing of a
 # ~130K-vertex volume (default fandisk), the slides' columns and the time per stage.
 add_executable(dcquad-hex-bench hex_bench.cpp)
-target_link_libraries(dcquad-hex-bench PRIVATE dcquad::core nlohmann_json::nlohmann_json dcquad_warnings)
+target_link_libraries(dcquad-hex-bench PRIVATE dcquad::pipeline nlohmann_json::nlohmann_json dcquad_warnings)  # --surface remesh: remesh()
 target_compile_definitions(dcquad-hex-bench PRIVATE DCQUAD_MESH_DIR="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
 
 # build/bin/dcquad-soak [--seconds S] — bounded soak of dcquad-server (issue 14): several clients

@@ -1,5 +1,6 @@
 // dcquad-hex-bench [MESH] [--vertices N] [--threads T] [--report R.json] [--frame axes]
-// [--no-split] [--no-sampling] [--no-removal] [--no-project] [--no-fit] — issue 11: times the hex-dominant
+// [--no-split] [--no-sampling] [--no-removal] [--no-project] [--no-fit] [--surface refine|remesh]
+// [--refine-remeshed] [--surface-factor F] [--write-surface S.obj] — issue 11: times the hex-dominant
 // mesher (core/hex/hex_mesh.h) on a volume of about N vertices (default 130,000, the size of the
 // slides' CUBO / BLADES examples). One uniform size h, chosen so that the estimated vertex count
 // (surface vertices + V / h^3, + max(0, A / h^2 - surface vertices) with the boundary pass, + the
@@ -11,6 +12,12 @@
 // boundary edges not sampled at h (edge_sampling_factor); --no-removal: recovery by splits only
 // (removal_radius_factor); --no-fit: the lattice at step h from the bounding box corner instead
 // of fitted to the planar faces (HexMeshOptions::fit_planes).
+// --surface remesh: the boundary meshed by the surface pipeline first (HexBoundary::kRemesh,
+// core/pipeline/hex_boundary.h) at the same h (still estimated from the input), the lattice's
+// boundary pass and the edge sampling off unless --refine-remeshed; --surface-factor: the interior
+// points' distance to the surface, x h (HexMeshOptions::surface_factor, default 0.5);
+// --write-surface: the remeshed surface is also written there (by a separate call of the boundary
+// mesher before the volume is meshed, so that a surface the volume mesher refuses can be looked at).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +31,7 @@
 #include "core/hex/hex_mesh.h"
 #include "core/mesh/io.h"
 #include "core/mesh/repair.h"
+#include "core/pipeline/hex_boundary.h"
 
 int main(int argc, char** argv) {
   std::string path = std::string(DCQUAD_MESH_DIR) + "/fandisk.off";
@@ -31,6 +39,9 @@ int main(int argc, char** argv) {
   unsigned threads = 0;
   std::string report;
   bool axes = false, split = true, project = true, sampling = true, removal = true, fit = true;
+  bool remesh_boundary = false, refine_remeshed = false;
+  std::string surface_out;
+  double surface_factor = dcquad::HexMeshOptions().surface_factor;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--vertices") && i + 1 < argc) {
       vertices = std::atof(argv[++i]);
@@ -50,6 +61,19 @@ int main(int argc, char** argv) {
       project = false;
     } else if (!std::strcmp(argv[i], "--no-fit")) {
       fit = false;
+    } else if (!std::strcmp(argv[i], "--surface") && i + 1 < argc) {
+      const std::string mode = argv[++i];
+      if (mode != "refine" && mode != "remesh") {
+        std::fprintf(stderr, "dcquad-hex-bench: --surface takes refine or remesh, not %s\n", mode.c_str());
+        return 2;
+      }
+      remesh_boundary = mode == "remesh";
+    } else if (!std::strcmp(argv[i], "--refine-remeshed")) {
+      refine_remeshed = true;
+    } else if (!std::strcmp(argv[i], "--write-surface") && i + 1 < argc) {
+      surface_out = argv[++i];
+    } else if (!std::strcmp(argv[i], "--surface-factor") && i + 1 < argc) {
+      surface_factor = std::atof(argv[++i]);
     } else if (!std::strcmp(argv[i], "--report") && i + 1 < argc) {
       report = argv[++i];
     } else {
@@ -94,6 +118,14 @@ int main(int argc, char** argv) {
     options.fit_planes = fit;
     if (!sampling) options.edge_sampling_factor.reset();
     if (!removal) options.removal_radius_factor.reset();
+    options.surface_factor = surface_factor;
+    if (remesh_boundary) {
+      options.boundary = dcquad::HexBoundary::kRemesh;
+      options.boundary_mesher =
+          dcquad::surface_pipeline_boundary_mesher(threads ? std::optional<unsigned>(threads) : std::nullopt);
+      options.refine_remeshed_boundary = refine_remeshed;
+      if (!surface_out.empty()) dcquad::write_mesh(surface_out, options.boundary_mesher(repaired.mesh, hi, {}).mesh);
+    }
     const dcquad::HexMeshResult r = dcquad::hex_dominant_mesh(surface, options);
     const nlohmann::json j = dcquad::hex_mesh_report_json(r);
     std::printf("hex-dominant mesh of %s, h = %.5g (target %.0f vertices), threads %s\n", path.c_str(), r.size, vertices,
@@ -116,10 +148,30 @@ int main(int argc, char** argv) {
     std::printf("lattice steps %.4g %.4g %.4g (h %.4g); %.1f%% of the axis-facing plane area on lattice planes\n",
                 r.lattice_step.x(), r.lattice_step.y(), r.lattice_step.z(), r.size,
                 r.axis_plane_area > 0 ? 100 * r.fitted_plane_area / r.axis_plane_area : 0.0);
+    if (remesh_boundary) {
+      const auto& b = j["boundary"];
+      const auto& p = b["pipeline"];
+      std::printf("boundary: remeshed by the surface pipeline (linf%s) in %.0f ms: %zu quads, %zu triangles "
+                  "(target %zu), Hausdorff %.4f%% of the diagonal, min quad SJ %.3f, %zu of %zu submeshes templates, "
+                  "%zu placement fallbacks; quads as hex faces %zu (%.1f%%), as prism faces %zu\n",
+                  refine_remeshed ? ", refined" : "", r.timings_ms.boundary, b["quads"].get<std::size_t>(),
+                  b["triangles"].get<std::size_t>(), p["target_quads"].get<std::size_t>(),
+                  100 * p.value("hausdorff", 0.0), p.value("min_scaled_jacobian", 0.0),
+                  p["templates"].get<std::size_t>(), p["submeshes"].get<std::size_t>(),
+                  p["placement_fallbacks"].get<std::size_t>(), r.boundary.quads_as_hex_faces,
+                  r.boundary.quads ? 100.0 * static_cast<double>(r.boundary.quads_as_hex_faces) /
+                                         static_cast<double>(r.boundary.quads)
+                                   : 0.0,
+                  r.boundary.quads_as_prism_faces);
+      std::printf("volume: input encloses %.8g, the remeshed surface %.8g (%+.4f%%); meshed vs input %.4f%%\n",
+                  r.boundary.input_enclosed_volume, r.enclosed_volume, 100 * b["volume_change"].get<double>(),
+                  100 * b["input_volume_error"].get<double>());
+    }
     const auto& t = r.timings_ms;
-    std::printf("stages (ms): validate %.0f, points %.0f, tetrahedralize %.0f, recombine %.0f (hex %.0f, prism %.0f, "
-                "pyramid %.0f), check %.0f\n",
-                t.validate, t.points, t.tetrahedralize, t.recombine, t.hexahedra, t.prisms, t.pyramids, t.check);
+    std::printf("stages (ms): boundary %.0f, validate %.0f, points %.0f, tetrahedralize %.0f, recombine %.0f "
+                "(hex %.0f, prism %.0f, pyramid %.0f), check %.0f\n",
+                t.boundary, t.validate, t.points, t.tetrahedralize, t.recombine, t.hexahedra, t.prisms, t.pyramids,
+                t.check);
     std::printf("slides (Remacle et al. 2014, Gmsh): CUBO 133,436 vertices 89.74%% hex 247 s; BLADES 133,678 83.65%% "
                 "268 s; CV745 102,946 78.55%% 225 s\n");
     if (!report.empty()) std::ofstream(report) << j.dump(2) << '\n';

@@ -46,6 +46,7 @@ add_library(dcquad_core STATIC
   merge/untangle.cpp
   merge/star_cleanup.cpp
   metrics/quality_json.cpp
+  hex/recombine_exact.cpp
 )
 add_library(dcquad::core ALIAS dcquad_core)
 target_include_directories(dcquad_core PUBLIC ${PROJECT_SOURCE_DIR})
@@ -63,7 +64,7 @@ target_link_libraries(dcquad_core PRIVATE dcquad_frontal $<LINK_ONLY:CGAL::CGAL>
 # Hex-dominant volume meshing (issue 11): core/hex/. The Delaunay tetrahedralisation uses CGAL and
 # gets its own object library (as dcquad_frontal); the rest uses TBB for candidate enumeration.
 add_library(dcquad_hex OBJECT hex/volume_mesh.cpp hex/closed_surface.cpp hex/point_insertion.cpp
-  hex/recombine.cpp hex/hex_mesh.cpp hex/io_msh_volume.cpp)
+  hex/recombine.cpp hex/hex_mesh.cpp hex/io_msh_volume.cpp hex/volume_frame.cpp)
 target_include_directories(dcquad_hex PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(dcquad_hex PRIVATE OpenMeshCore Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb dcquad_warnings)
 add_library(dcquad_hex_cgal OBJECT hex/tetrahedralize.cpp)

@@ -32,7 +32,9 @@ dcquad_add_test(dcquad_stitching_miqp_test SOURCES stitching_miqp_test.cpp LIBS 
 dcquad_add_test(dcquad_fields_test SOURCES fields_test.cpp LIBS dcquad::core)
 dcquad_add_test(dcquad_template_test SOURCES template_test.cpp LIBS dcquad::core)
 dcquad_add_test(dcquad_frontal_test SOURCES frontal_test.cpp LIBS dcquad::pipeline)
-dcquad_add_test(dcquad_hex_test SOURCES hex_test.cpp LIBS dcquad::core)  # issue 11: core/hex
+dcquad_add_test(dcquad_hex_test SOURCES hex_test.cpp LIBS dcquad::pipeline)  # issue 11: core/hex (kRemesh: remesh())
+dcquad_add_test(dcquad_hex_exact_test SOURCES hex_exact_test.cpp LIBS dcquad::core)  # issue 11: greedy vs exact
+dcquad_add_test(dcquad_hex_frame_test SOURCES hex_frame_test.cpp LIBS dcquad::core)  # issue 11: volume frame field
 dcquad_add_test(dcquad_incremental_test SOURCES incremental_test.cpp LIBS dcquad::pipeline)  # issue 13
 dcquad_add_test(dcquad_scale_test SOURCES scale_test.cpp ${PROJECT_SOURCE_DIR}/bench/large_input.cpp LIBS dcquad::core)  # issue 9
 if(DCQUAD_BUILD_SERVICE)  # issue 13: reuse_job_id through the server's JobStore

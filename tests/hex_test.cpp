@@ -16,6 +16,8 @@
 #include "core/hex/tetrahedralize.h"
 #include "core/hex/volume_mesh.h"
 #include "core/mesh/io.h"
+#include "core/mesh/repair.h"
+#include "core/pipeline/hex_boundary.h"
 
 namespace dcquad {
 namespace {
@@ -643,6 +645,203 @@ TEST(HexMesh, OpenOrNonManifoldSurfacesAreRefused) {
   HexMeshOptions bad;
   bad.size = -1;
   EXPECT_THROW(hex_dominant_mesh(grid_box(1, 1, 1, 1.0), bad), Error);
+}
+
+TEST(Tetrahedralize, FindsSelfIntersections) {
+  const IndexedMesh box = repair_mesh(grid_box(2, 2, 2, 0.5)).mesh;  // the faces' copies of a vertex welded
+  EXPECT_EQ(find_self_intersections(box.points, triangles_of(box)).pairs, 0u);
+  // A box whose top-centre vertex is pushed down through its bottom face.
+  IndexedMesh folded = box;
+  std::size_t moved = 0;
+  for (Vec3& p : folded.points)
+    if (p == Vec3(0.5, 0.5, 1.0)) {
+      p = Vec3(0.5, 0.5, -0.5);
+      ++moved;
+    }
+  ASSERT_EQ(moved, 1u);
+  const SelfIntersections s = find_self_intersections(folded.points, triangles_of(folded));
+  EXPECT_GT(s.pairs, 0u);
+  EXPECT_LT(s.first.z(), 1.0);
+}
+
+// The boundary remeshed by the surface pipeline first (HexBoundary::kRemesh): a cube given as 12
+// long triangles (no vertex where the hexahedra need one) becomes 4 x 4 template quads per face at
+// h = 1/4, and the volume inside is the regular grid, every remeshed quad a face of a hexahedron.
+TEST(HexMesh, RemeshedBoundaryOfACubeIsAllHexahedra) {
+  const double h = 0.25;
+  const IndexedMesh cube = voxel_surface({{0, 0, 0}}, Vec3(1, 1, 1));
+  ASSERT_EQ(cube.num_faces(), 12u);
+  HexMeshOptions options;
+  options.size = h;
+  options.boundary = HexBoundary::kRemesh;
+  options.boundary_mesher = surface_pipeline_boundary_mesher(1);
+  const HexMeshResult r = hex_dominant_mesh(cube, options);
+  EXPECT_EQ(r.boundary.method, HexBoundary::kRemesh);
+  EXPECT_EQ(r.boundary.quads, 96u);
+  EXPECT_EQ(r.boundary.triangles, 0u);
+  EXPECT_EQ(r.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].count, 64u);
+  EXPECT_EQ(r.mesh.elements.size(), 64u);
+  EXPECT_EQ(r.mesh.points.size(), 125u);
+  EXPECT_EQ(r.boundary.quads_as_hex_faces, 96u);
+  EXPECT_EQ(r.inverted.count, 0u);
+  EXPECT_LT(r.volume_error, 1e-3) << "meshed " << r.meshed_volume << " enclosed " << r.enclosed_volume;
+  EXPECT_NEAR(r.boundary.input_enclosed_volume, 1.0, 1e-12);
+  EXPECT_NEAR(r.enclosed_volume, 1.0, 1e-6);
+  const auto j = hex_mesh_report_json(r);
+  EXPECT_EQ(j["boundary"]["method"], "remesh");
+  EXPECT_EQ(j["boundary"]["pipeline"]["quads"].get<std::size_t>(), 96u);
+  EXPECT_TRUE(j["boundary"]["pipeline"].contains("hausdorff"));
+  EXPECT_GT(j["timings_ms"]["boundary"].get<double>(), 0.0);
+  // The refined boundary of the same 12 triangles at the same size, for comparison: also a grid.
+  options.boundary = HexBoundary::kRefine;
+  const HexMeshResult refined = hex_dominant_mesh(cube, options);
+  EXPECT_EQ(refined.boundary.quads, 0u);
+  EXPECT_EQ(hex_mesh_report_json(refined)["boundary"]["method"], "refine");
+  EXPECT_NEAR(refined.boundary.input_enclosed_volume, refined.enclosed_volume, 1e-12);
+}
+
+// A boundary mesher that returns quads the lattice cannot meet: the counter of remeshed quads that
+// are hexahedron faces sees it (a 3 x 3 grid per face at h = 1/4), while the quads of a 4 x 4 grid
+// (the same cube) are all hexahedron faces; the volume stays the remeshed surface's either way.
+TEST(HexMesh, RemeshedQuadsAreCountedAsHexFacesOnlyWhenTheyAre) {
+  const double h = 0.25;
+  HexMeshOptions options;
+  options.size = h;
+  options.boundary = HexBoundary::kRemesh;
+  int calls = 0;
+  int n = 4;
+  options.boundary_mesher = [&](const IndexedMesh& surface, double size, const RunContext&) {
+    ++calls;
+    EXPECT_EQ(size, h);
+    EXPECT_GT(surface.num_faces(), 0u);
+    RemeshedBoundary b;
+    b.mesh = grid_box(n, n, n, 1.0 / n, true);
+    b.summary = {{"grid", n}};
+    return b;
+  };
+  const HexMeshResult four = hex_dominant_mesh(grid_box(2, 2, 2, 0.5), options);
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(four.boundary.quads, 96u);
+  EXPECT_EQ(four.boundary.quads_as_hex_faces, 96u);
+  EXPECT_EQ(four.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].count, 64u);
+  EXPECT_EQ(hex_mesh_report_json(four)["boundary"]["pipeline"]["grid"], 4);
+  n = 3;
+  const HexMeshResult three = hex_dominant_mesh(grid_box(2, 2, 2, 0.5), options);
+  EXPECT_EQ(three.boundary.quads, 54u);
+  EXPECT_LT(three.boundary.quads_as_hex_faces, 54u);
+  EXPECT_LT(three.volume_error, 1e-9);
+  EXPECT_EQ(three.inverted.count, 0u);
+}
+
+// The remeshed boundary of a curved CAD part: a valid mesh filling the remeshed surface's volume,
+// with remeshed quads as hexahedron faces, and a remeshed volume near the input's.
+TEST(HexMesh, RemeshedBoundaryOfACadPartKeepsItsVolume) {
+  const IndexedMesh mesh = read_mesh(std::string(DCQUAD_MESH_DIR) + "/fandisk.off");
+  HexMeshOptions options;
+  options.size = 0.35;
+  options.boundary = HexBoundary::kRemesh;
+  options.boundary_mesher = surface_pipeline_boundary_mesher(2);
+  const HexMeshResult r = hex_dominant_mesh(mesh, options);
+  EXPECT_EQ(r.inverted.count, 0u);
+  EXPECT_EQ(r.missing_boundary_triangles, 0u);
+  EXPECT_LT(r.volume_error, 1e-3) << "meshed " << r.meshed_volume << " enclosed " << r.enclosed_volume;
+  EXPECT_LT(std::abs(r.enclosed_volume - r.boundary.input_enclosed_volume), 0.01 * r.boundary.input_enclosed_volume);
+  EXPECT_GT(r.boundary.quads, 0u);
+  EXPECT_GT(r.boundary.quads_as_hex_faces, 0u);
+  EXPECT_LE(r.boundary.quads_as_hex_faces + r.boundary.quads_as_prism_faces, r.boundary.quads);
+  EXPECT_EQ(r.boundary_points, 0u);     // the lattice's boundary pass is off: the quads stay whole
+  EXPECT_EQ(r.split_input_edges, 0u);   // no edge sampling either (edges of ~h, none over 3 h)
+  // The same mesh on one thread (the surface pipeline's pool and the recombination's).
+  options.boundary_mesher = surface_pipeline_boundary_mesher(1);
+  options.recombine.threads = 1;
+  const HexMeshResult one = hex_dominant_mesh(mesh, options);
+  ASSERT_EQ(one.mesh.elements.size(), r.mesh.elements.size());
+  ASSERT_EQ(one.mesh.points.size(), r.mesh.points.size());
+  for (std::size_t i = 0; i < r.mesh.elements.size(); ++i) {
+    ASSERT_EQ(one.mesh.elements[i].type, r.mesh.elements[i].type);
+    ASSERT_EQ(one.mesh.elements[i].v, r.mesh.elements[i].v);
+  }
+  EXPECT_EQ(one.boundary.quads_as_hex_faces, r.boundary.quads_as_hex_faces);
+}
+
+TEST(HexMesh, RemeshedBoundaryRefusals) {
+  HexMeshOptions options;
+  options.size = 0.5;
+  options.boundary = HexBoundary::kRemesh;
+  try {  // no boundary mesher
+    hex_dominant_mesh(grid_box(2, 2, 2, 0.5), options);
+    FAIL() << "kRemesh without a boundary mesher must be refused";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kInvalidInput);
+    EXPECT_NE(std::string(e.what()).find("boundary mesher"), std::string::npos);
+  }
+  bool called = false;
+  options.boundary_mesher = [&](const IndexedMesh&, double, const RunContext&) {
+    called = true;
+    RemeshedBoundary b;
+    b.mesh = grid_box(2, 2, 2, 0.5, true);
+    b.mesh.face_offsets.pop_back();  // an open remeshed surface: one quad missing
+    b.mesh.face_vertices.resize(b.mesh.face_offsets.back());
+    return b;
+  };
+  IndexedMesh open = grid_box(2, 2, 2, 0.5);
+  open.face_offsets.pop_back();
+  open.face_vertices.resize(open.face_offsets.back());
+  try {  // an open input is refused before the boundary is remeshed
+    hex_dominant_mesh(open, options);
+    FAIL() << "an open surface must be refused";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kTopology);
+    EXPECT_NE(std::string(e.what()).find("not closed"), std::string::npos);
+  }
+  EXPECT_FALSE(called);
+  try {  // an open remeshed surface is refused and named
+    hex_dominant_mesh(grid_box(2, 2, 2, 0.5), options);
+    FAIL() << "an open remeshed boundary must be refused";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kTopology);
+    EXPECT_NE(std::string(e.what()).find("remeshed boundary (23 quads, 0 triangles) is refused"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("not closed"), std::string::npos);
+  }
+  EXPECT_TRUE(called);
+  // A remeshed surface that passes through itself (two cubes overlapping, as the pipeline's folds
+  // near features do) is refused and named.
+  IndexedMesh overlapping = grid_box(2, 2, 2, 0.5, true);
+  const IndexedMesh other = grid_box(2, 2, 2, 0.5, true);
+  const auto base = static_cast<std::uint32_t>(overlapping.points.size());
+  for (const Vec3& p : other.points) overlapping.points.push_back(p + Vec3(0.3, 0.3, 0.3));
+  for (std::size_t f = 0; f < other.num_faces(); ++f) {
+    std::vector<std::uint32_t> face(other.face_begin(f), other.face_begin(f) + other.face_degree(f));
+    for (std::uint32_t& v : face) v += base;
+    overlapping.add_face(face.begin(), face.end());
+  }
+  options.boundary_mesher = [&](const IndexedMesh&, double, const RunContext&) {
+    RemeshedBoundary b;
+    b.mesh = overlapping;
+    return b;
+  };
+  try {
+    hex_dominant_mesh(grid_box(2, 2, 2, 0.5), options);
+    FAIL() << "a self-intersecting remeshed boundary must be refused";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kTopology);
+    EXPECT_NE(std::string(e.what()).find("remeshed boundary (48 quads) intersects itself"), std::string::npos)
+        << e.what();
+  }
+  // Cancellation reaches the surface pipeline: the mesher's own poll after validation passes, the
+  // next ones (inside remesh()) ask to stop.
+  options.boundary_mesher = surface_pipeline_boundary_mesher(1);
+  RunContext cancelled;
+  int polls = 0;
+  cancelled.is_cancelled = [&] { return ++polls > 1; };
+  try {
+    hex_dominant_mesh(voxel_surface({{0, 0, 0}}, Vec3(1, 1, 1)), options, cancelled);
+    FAIL() << "a cancelled run must throw";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::kCancelled);
+    EXPECT_NE(std::string(e.what()).find("remesh cancelled"), std::string::npos) << e.what();
+  }
 }
 
 TEST(VolumeMsh, WritesEveryBlock) {

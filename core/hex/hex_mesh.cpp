@@ -5,6 +5,8 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <set>
+#include <string>
 #include <tuple>
 #include <utility>
 
@@ -190,6 +192,48 @@ std::vector<IndexedMesh> split_into_bodies(const IndexedMesh& boundary) {
   return bodies;
 }
 
+// The quads of a surface by their corners' positions (each sorted): the volume mesh copies the
+// remeshed surface's points, so a quad and an element face with the same four corners match.
+using PositionKey = std::array<double, 3>;
+using QuadKeys = std::set<std::array<PositionKey, 4>>;
+
+PositionKey position_key(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
+
+QuadKeys quad_keys(const IndexedMesh& m) {
+  QuadKeys keys;
+  for (std::size_t f = 0; f < m.num_faces(); ++f) {
+    if (m.face_degree(f) != 4) continue;
+    std::array<PositionKey, 4> q;
+    for (int k = 0; k < 4; ++k) q[static_cast<std::size_t>(k)] = position_key(m.points[m.face_begin(f)[k]]);
+    std::sort(q.begin(), q.end());
+    keys.insert(q);
+  }
+  return keys;
+}
+
+// How many of `quads` are a face of a hexahedron, and how many a quad face of a prism, of `mesh`
+// (corner orders of core/hex/volume_mesh.h); each quad is counted once.
+std::pair<std::size_t, std::size_t> quads_as_element_faces(const VolumeMesh& mesh, const QuadKeys& quads) {
+  static constexpr int kHexFaces[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                          {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  static constexpr int kPrismFaces[3][4] = {{0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}};
+  std::set<std::array<PositionKey, 4>> hex_found, prism_found;
+  if (quads.empty()) return {0, 0};
+  for (const VolumeElement& e : mesh.elements) {
+    const bool hex = e.type == ElementType::kHexahedron;
+    if (!hex && e.type != ElementType::kPrism) continue;
+    for (int f = 0; f < (hex ? 6 : 3); ++f) {
+      const int* face = hex ? kHexFaces[f] : kPrismFaces[f];
+      std::array<PositionKey, 4> q;
+      for (int k = 0; k < 4; ++k)
+        q[static_cast<std::size_t>(k)] = position_key(mesh.points[e.v[static_cast<std::size_t>(face[k])]]);
+      std::sort(q.begin(), q.end());
+      if (quads.count(q)) (hex ? hex_found : prism_found).insert(q);
+    }
+  }
+  return {hex_found.size(), prism_found.size()};
+}
+
 // The stages 2-6 of hex_dominant_mesh on one solid (a validated boundary) at size h.
 HexMeshResult mesh_one_body(const IndexedMesh& boundary, double h, const HexMeshOptions& options,
                             const RunContext& context);
@@ -206,7 +250,11 @@ void append_body(HexMeshResult& all, HexMeshResult&& body) {
   if (all.bodies == 0) {
     all.frame = body.frame;
     all.lattice_step = body.lattice_step;
+    all.hex_selection = body.hex_selection;
+    all.hex_selection_optimal = true;
   }
+  all.hex_selection_optimal = all.hex_selection_optimal && body.hex_selection_optimal;
+  all.hex_volume_bound += body.hex_volume_bound;
   ++all.bodies;
   for (std::size_t t = 0; t < all.by_type.size(); ++t) {
     ElementTypeStats &a = all.by_type[t], &b = body.by_type[t];
@@ -249,7 +297,10 @@ void append_body(HexMeshResult& all, HexMeshResult&& body) {
 HexMeshResult hex_dominant_mesh(const IndexedMesh& surface, const HexMeshOptions& options, const RunContext& context) {
   const auto start = Clock::now();
   auto t0 = Clock::now();
-  const IndexedMesh whole = validated_surface(triangulated(surface));
+  if (options.boundary == HexBoundary::kRemesh && !options.boundary_mesher)
+    throw Error(ErrorKind::kInvalidInput,
+                "hex mesh: the remeshed boundary needs a boundary mesher (core/pipeline/hex_boundary.h)");
+  IndexedMesh whole = validated_surface(triangulated(surface));
   Vec3 lo = whole.points.front(), hi = lo;
   for (const Vec3& p : whole.points) {
     lo = lo.cwiseMin(p);
@@ -257,21 +308,76 @@ HexMeshResult hex_dominant_mesh(const IndexedMesh& surface, const HexMeshOptions
   }
   const double h = options.size.value_or((hi - lo).norm() / 20);
   if (!(h > 0) || !std::isfinite(h)) throw Error(ErrorKind::kInvalidInput, "hex mesh: the size must be positive and finite");
+  double validate_ms = ms_since(t0);
+  context.throw_if_cancelled();
+
+  HexMeshResult::Boundary boundary;
+  boundary.method = options.boundary;
+  QuadKeys remeshed_quads;
+  HexMeshOptions body_options = options;
+  double boundary_ms = 0;
+  if (options.boundary == HexBoundary::kRemesh) {
+    t0 = Clock::now();
+    double input_volume = 0;
+    for (const IndexedMesh& body : split_into_bodies(whole)) input_volume += signed_volume(body);
+    boundary.input_enclosed_volume = input_volume;
+    RemeshedBoundary remeshed = options.boundary_mesher(whole, h, context);
+    context.throw_if_cancelled();
+    boundary.pipeline = std::move(remeshed.summary);
+    for (std::size_t f = 0; f < remeshed.mesh.num_faces(); ++f) {
+      const std::uint32_t n = remeshed.mesh.face_degree(f);
+      ++(n == 4 ? boundary.quads : n == 3 ? boundary.triangles : boundary.other_faces);
+    }
+    try {
+      whole = validated_surface(triangulated(remeshed.mesh));
+    } catch (const Error& e) {
+      throw Error(e.kind(), "hex mesh: the remeshed boundary (" + std::to_string(boundary.quads) + " quads, " +
+                                std::to_string(boundary.triangles) + " triangles) is refused: " + e.what());
+    }
+    // The surface pipeline may fold its surface through itself near features (tiny edges); the
+    // volume mesher cannot keep such a boundary, so it is refused here, by name.
+    std::vector<std::array<std::uint32_t, 3>> triangles(whole.num_faces());
+    for (std::size_t f = 0; f < whole.num_faces(); ++f)
+      std::copy(whole.face_begin(f), whole.face_begin(f) + 3, triangles[f].begin());
+    const SelfIntersections crossing = find_self_intersections(whole.points, triangles);
+    if (crossing.pairs > 0)
+      throw Error(ErrorKind::kTopology, "hex mesh: the remeshed boundary (" + std::to_string(boundary.quads) +
+                                            " quads) intersects itself: " + std::to_string(crossing.pairs) +
+                                            " triangle pairs, the first near (" + std::to_string(crossing.first.x()) +
+                                            ", " + std::to_string(crossing.first.y()) + ", " +
+                                            std::to_string(crossing.first.z()) +
+                                            "); mesh the input's boundary instead");
+    remeshed_quads = quad_keys(remeshed.mesh);
+    if (!options.refine_remeshed_boundary) {
+      body_options.project_to_surface = false;
+      body_options.edge_sampling_factor.reset();
+    }
+    boundary_ms = ms_since(t0);
+    t0 = Clock::now();
+  }
   std::vector<IndexedMesh> bodies = split_into_bodies(whole);
-  const double validate_ms = ms_since(t0);
+  validate_ms += ms_since(t0);
   context.throw_if_cancelled();
   HexMeshResult out;
   if (bodies.size() == 1) {
-    out = mesh_one_body(bodies.front(), h, options, context);
+    out = mesh_one_body(bodies.front(), h, body_options, context);
   } else {
     // Separate solids (an assembly: parts that touch or nearly touch each other) are meshed one by
     // one: no tetrahedron spans two of them, so a gap far thinner than h between them costs nothing.
     out.bodies = 0;
     out.size = h;
-    for (const IndexedMesh& body : bodies) append_body(out, mesh_one_body(body, h, options, context));
+    for (const IndexedMesh& body : bodies) append_body(out, mesh_one_body(body, h, body_options, context));
     out.volume_error = std::abs(out.meshed_volume - out.enclosed_volume) / out.enclosed_volume;
     out.inverted = find_inverted_elements(out.mesh);
   }
+  if (options.boundary == HexBoundary::kRemesh) {
+    std::tie(boundary.quads_as_hex_faces, boundary.quads_as_prism_faces) =
+        quads_as_element_faces(out.mesh, remeshed_quads);
+  } else {
+    boundary.input_enclosed_volume = out.enclosed_volume;
+  }
+  out.boundary = std::move(boundary);
+  out.timings_ms.boundary = boundary_ms;
   out.timings_ms.validate += validate_ms;
   out.timings_ms.total = ms_since(start);
   return out;
@@ -300,6 +406,7 @@ HexMeshResult mesh_one_body(const IndexedMesh& boundary, double h, const HexMesh
   PointInsertionOptions po;
   po.size = out.size;
   po.seeding = options.seeding;
+  po.frame_kind = options.frame;  // kField: along the volume frame field (point_insertion.h)
   po.box_factor = options.box_factor;
   po.surface_factor = options.surface_factor;
   po.project_to_surface = options.project_to_surface;
@@ -380,6 +487,9 @@ HexMeshResult mesh_one_body(const IndexedMesh& boundary, double h, const HexMesh
   out.prism_candidates = rec.prism_candidates;
   out.pyramid_candidates = rec.pyramid_candidates;
   out.nonconforming_quad_faces = rec.nonconforming_quad_faces;
+  out.hex_selection = options.recombine.hex_selection;
+  out.hex_selection_optimal = rec.hex_selection_optimal;
+  out.hex_volume_bound = rec.hex_volume_bound;
   context.report("recombine", 1);
 
   t0 = Clock::now();
@@ -434,12 +544,27 @@ nlohmann::json hex_mesh_report_json(const HexMeshResult& r) {
                             {"removed_points", r.removed_points}, {"rounds", r.recovery_rounds},
                             {"missing_triangles", r.missing_boundary_triangles}};
   j["candidates"] = {{"hexahedra", r.hex_candidates}, {"prisms", r.prism_candidates}, {"pyramids", r.pyramid_candidates}};
+  if (r.hex_selection == HexSelection::kExact)  // recombine_exact.h
+    j["hex_selection"] = {{"method", "exact"}, {"proven_optimal", r.hex_selection_optimal},
+                          {"hex_volume_bound", r.hex_volume_bound}};
+  else
+    j["hex_selection"] = {{"method", "greedy"}};
   j["points"] = {{"surface", r.surface_vertices}, {"interior", r.interior_points}, {"boundary", r.boundary_points},
                  {"tetrahedra", r.tetrahedra}};
   j["frame"] = {{r.frame(0, 0), r.frame(1, 0), r.frame(2, 0)}, {r.frame(0, 1), r.frame(1, 1), r.frame(2, 1)},
                 {r.frame(0, 2), r.frame(1, 2), r.frame(2, 2)}};
+  const HexMeshResult::Boundary& b = r.boundary;
+  const double input_volume = b.input_enclosed_volume;
+  j["boundary"] = {{"method", b.method == HexBoundary::kRemesh ? "remesh" : "refine"},
+                   {"quads", b.quads}, {"triangles", b.triangles}, {"other_faces", b.other_faces},
+                   {"quads_as_hex_faces", b.quads_as_hex_faces}, {"quads_as_prism_faces", b.quads_as_prism_faces},
+                   {"input_enclosed_volume", input_volume}, {"enclosed_volume", r.enclosed_volume},
+                   {"volume_change", input_volume > 0 ? (r.enclosed_volume - input_volume) / input_volume : 0.0},
+                   {"input_volume_error",
+                    input_volume > 0 ? std::abs(r.meshed_volume - input_volume) / input_volume : 0.0},
+                   {"pipeline", b.pipeline}};
   const auto& t = r.timings_ms;
-  j["timings_ms"] = {{"validate", t.validate}, {"frame", t.frame}, {"points", t.points},
+  j["timings_ms"] = {{"boundary", t.boundary}, {"validate", t.validate}, {"frame", t.frame}, {"points", t.points},
                      {"tetrahedralize", t.tetrahedralize}, {"recombine", t.recombine}, {"recombine_hexahedra", t.hexahedra},
                      {"recombine_prisms", t.prisms}, {"recombine_pyramids", t.pyramids}, {"check", t.check},
                      {"total", t.total}};

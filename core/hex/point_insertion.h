@@ -23,16 +23,40 @@
 // vertices and the boundary points kept before it: the lattice then ends on the surface (a thin
 // wall gets layers of hexahedra, a face aligned with the frame gets the lattice's quads). The
 // result is deterministic: sequential passes in a fixed order.
+//
+// Along the field (frame_kind = kField): a VolumeFrameField (grid step field_spacing_factor x h;
+// with field_snap_to_frame, the faces facing an axis of `frame` take `frame` as their boundary
+// frame) replaces the global frame. A popped point p proposes p +- h * F(p)_i with F(p) the field AT p
+// (not a frame inherited from p's proposer; with field_midpoint, the direction F_i at p + h/2 F(p)_i,
+// matched to F(p): second order along curved field lines), and rule (1) reads |F(c)^T (c - q)|_inf < box_factor
+// * h in the frame of the candidate c (a Euclidean hash of cell sqrt(3) x the half-width). With
+// kSurfaceVertices the queue holds the surface vertices (the paper's front). With kLattice, the
+// hybrid: the lattice nodes of the global frame (as above) are proposed where the field agrees with
+// the global frame (frame_distance <= field_agreement_deg) or farther than field_layer_factor * h
+// from the surface, and kept by rules (1)-(3); then the surface vertices seed the front along the
+// field, which fills the rest (the layer along the walls that the frame does not follow). Boundary pass (project_to_surface): the proposals rejected by rule (3) (or outside,
+// nearer than surface_factor * h; the hybrid's disagreeing lattice nodes excepted), in the order
+// they were made, are moved to their closest surface point, kept under the same edge and box
+// rules as the lattice's (box in the field's frame there).
+// Measured (fandisk, rocker-arm, t13_data, flange, a cylinder, a torus, a thin pipe at one h each):
+// the global lattice gives the most hexahedra everywhere but on the thin pipe (57 %; the front
+// along the field 60 %, the hybrid 59 %); the hybrid is 1.4-6.5 points below it, the front along
+// the field 17-60 points below it and below the global frame's front (fandisk 48.6 % against 61.6 %):
+// the front's collisions, where the field turns, leave points that are no lattice. So kField is
+// not the default.
 // \throw Error(kInvalidInput) if size <= 0 or not finite; Error(kResourceExhausted) if more than
-// max_points points would be kept.
+// max_points points would be kept; what VolumeFrameField throws.
 // Thread-safety: re-entrant (reads its inputs only).
 
 #include <cstddef>
+#include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "core/geometry/triangle_bvh.h"
 #include "core/hex/closed_surface.h"
+#include "core/hex/volume_frame.h"
 #include "core/mesh/indexed_mesh.h"
 
 namespace dcquad {
@@ -40,9 +64,11 @@ namespace dcquad {
 enum class VolumeFrameKind {
   kAxisAligned,       // the world axes
   kPrincipalNormals,  // eigenvectors of the surface's normal tensor (see above)
+  kField,             // the volume frame field (core/hex/volume_frame.h; see "Along the field")
 };
 
-// Orthonormal, right-handed frame: the columns are the three directions.
+// Orthonormal, right-handed frame: the columns are the three directions. kField gives the
+// kPrincipalNormals frame (the global frame of the lattice part of the hybrid, see below).
 Eigen::Matrix3d compute_volume_frame(const IndexedMesh& surface, VolumeFrameKind kind);
 
 enum class PointSeeding {
@@ -80,6 +106,13 @@ struct PointInsertionOptions {
   double edge_margin = 0.25;       // boundary pass: minimum distance to a surface edge, units of h
   bool fit_planes = true;          // kLattice: steps and origin from fit_lattice_to_planes; else h from the bbox corner
   double max_step_ratio = 1.6;     // fit_planes: each axis's step within [h / ratio, h * ratio]
+  VolumeFrameKind frame_kind = VolumeFrameKind::kPrincipalNormals;  // kField: along the field (above)
+  double field_spacing_factor = 1.0;  // kField: the field's grid step, units of h (> 0)
+  double field_agreement_deg = 10;    // kField + kLattice: lattice nodes where the field is this close to the frame,
+  double field_layer_factor = 1;      // or farther than this x h from the surface (units of h)
+  bool field_midpoint = false;        // kField: steps along the field at their midpoint (a chord of a curved line)
+  VolumeFrameFieldOptions field;      // kField: smoothing, boundary layer, surface cross field
+  bool field_snap_to_frame = true;    // kField: faces facing a column of `frame` get it as boundary frame (field.snap_frame)
 };
 
 struct PointInsertionResult {
@@ -96,6 +129,11 @@ struct PointInsertionResult {
   std::size_t rejected_near_surface = 0;  // by rule (3)
   Vec3 lattice_step = Vec3::Zero();       // kLattice: the step per frame axis
   double axis_plane_area = 0, fitted_plane_area = 0;  // fit_planes: see LatticeFit
+  // kField: interior points kept as lattice nodes (hybrid) and by the front along the field;
+  // lattice nodes left to the front (the field disagrees); proposals with no field (outside
+  // the field's active nodes: rejected as outside); the field's figures.
+  std::size_t lattice_points = 0, front_points = 0, disagreeing_nodes = 0, no_field = 0;
+  std::optional<VolumeFrameField::Stats> field_stats;
 };
 
 PointInsertionResult insert_points_frontal(const IndexedMesh& surface, const ClosedSurface& domain,

@@ -1,4 +1,5 @@
 #include "core/hex/recombine.h"
+#include "core/hex/recombine_exact.h"
 
 #include <algorithm>
 #include <chrono>
@@ -16,6 +17,10 @@ namespace {
 
 constexpr double kMaxCornerCosine = 0.6;   // hex corner edges: pairwise |cos| below this
 constexpr double kPositionTolerance = 0.5;  // corner search radius, in units of the mean corner edge
+
+double tet_volume_of(const std::vector<Vec3>& p, const Tetrahedron& q) {
+  return (p[q[1]] - p[q[0]]).cross(p[q[2]] - p[q[0]]).dot(p[q[3]] - p[q[0]]) / 6;
+}
 
 TriangleKey tri_key(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
   TriangleKey k{a, b, c};
@@ -455,6 +460,21 @@ RecombineResult recombine_tetrahedra(const std::vector<Vec3>& points, const std:
   auto t0 = Clock::now();
   auto hexes = hexahedra_from(points, tets, topo, options.min_hex_quality, options.threads);
   out.hex_candidates = hexes.size();
+  if (options.hex_selection == HexSelection::kExact) {
+    // The exact maximum of the hexahedra's volume; the greedy selection is Cbc's first incumbent.
+    std::vector<double> weight(hexes.size(), 0.0);
+    for (std::size_t i = 0; i < hexes.size(); ++i)
+      for (std::uint32_t t : hexes[i].tets) weight[i] += tet_volume_of(points, tets[t]);
+    std::vector<char> greedy_used(tets.size(), 0);
+    FaceRegistry greedy_faces;
+    const std::vector<std::size_t> greedy = select_compatible(hexes, greedy_used, greedy_faces);
+    const ExactSelection exact = select_compatible_exact(hexes, weight, options.exact_time_limit_s, greedy);
+    out.hex_selection_optimal = exact.proven_optimal;
+    out.hex_volume_bound = exact.bound;
+    std::vector<ElementCandidate> chosen;
+    for (std::size_t i : exact.selected) chosen.push_back(std::move(hexes[i]));
+    hexes = std::move(chosen);
+  }
   for (std::size_t i : select_compatible(hexes, used, registry)) taken.push_back(std::move(hexes[i]));
   out.hex_ms = ms(t0);
   t0 = Clock::now();
@@ -474,10 +494,7 @@ RecombineResult recombine_tetrahedra(const std::vector<Vec3>& points, const std:
   }
 
   out.pyramid_ms = ms(t0);
-  auto tet_volume = [&](std::uint32_t t) {
-    const Tetrahedron& q = tets[t];
-    return (points[q[1]] - points[q[0]]).cross(points[q[2]] - points[q[0]]).dot(points[q[3]] - points[q[0]]) / 6;
-  };
+  auto tet_volume = [&](std::uint32_t t) { return tet_volume_of(points, tets[t]); };
   out.mesh.points = points;
   std::set<FaceKey> open_quads;
   for (const ElementCandidate& c : taken) {

@@ -4,7 +4,7 @@
 // "indirect hex meshing viewed as a clique problem", solved by a greedy pass).
 //
 // 1. Hexahedra. From every vertex a and every right-handed triple (b, d, e) of its edge
-//    neighbours with pairwise |cos| < 0.5, the corners c, f, h, g are searched among common edge
+//    neighbours with pairwise |cos| < 0.6, the corners c, f, h, g are searched among common edge
 //    neighbours near the parallelepiped positions (within half the mean edge of the corner). A
 //    candidate (a,b,c,d,e,f,g,h) is a hexahedron when the tetrahedra whose 4 vertices are all among
 //    its 8 are 5, 6 or 7 and their boundary is exactly its 6 quads, each split in 2 triangles by one
@@ -75,7 +75,15 @@ std::vector<ElementCandidate> enumerate_hexahedra(const std::vector<Vec3>& point
                                                   const std::vector<Tetrahedron>& tets, double min_quality,
                                                   unsigned threads = 1);
 
+// How the hexahedra are chosen among the candidates: the greedy pass (quality order, what the
+// slides' O(n log n) heuristic does) or the exact maximum of the hexahedra's volume under the same
+// compatibility rules (core/hex/recombine_exact.h: a 0-1 program solved by Cbc; for small meshes,
+// or to check the greedy pass). Prisms and pyramids are chosen greedily after either.
+enum class HexSelection { kGreedy, kExact };
+
 struct RecombineOptions {
+  HexSelection hex_selection = HexSelection::kGreedy;
+  double exact_time_limit_s = 60;    // kExact: Cbc's limit (then its best selection is used)
   double min_hex_quality = 0.3;      // minimum scaled Jacobian of a hexahedron, (0, 1]
   double min_prism_quality = 0.3;    // of a prism
   double min_pyramid_quality = 0.2;  // of a pyramid
@@ -92,6 +100,9 @@ struct RecombineResult {
   // face two tetrahedra: a non-conforming quad-triangle interface).
   std::size_t nonconforming_quad_faces = 0;
   double hex_ms = 0, prism_ms = 0, pyramid_ms = 0;  // time of each step (enumerate + select)
+  // kExact: whether Cbc proved the hexahedra's volume optimal, and its bound on that volume.
+  bool hex_selection_optimal = false;
+  double hex_volume_bound = 0;
 };
 
 // \pre every index < points.size(); tetrahedra positive and forming a conforming mesh.

@@ -18,6 +18,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include "core/error.h"
 #include "core/mesh/edge_key.h"
@@ -444,6 +446,32 @@ std::vector<std::array<std::uint32_t, 4>> delaunay_tetrahedra(const std::vector<
   return tets;
 }
 
+SelfIntersections find_self_intersections(const std::vector<Vec3>& points, const std::vector<Tri>& triangles) {
+  using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+  SurfaceMesh mesh;
+  std::vector<SurfaceMesh::Vertex_index> vertex(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) vertex[i] = mesh.add_vertex(to_cgal(points[i]));
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    const Tri& t = triangles[f];
+    for (const std::uint32_t v : t)
+      if (v >= points.size())
+        throw Error(ErrorKind::kInvalidInput, "self-intersections: vertex index out of range in triangle " +
+                                                  std::to_string(f));
+    if (mesh.add_face(vertex[t[0]], vertex[t[1]], vertex[t[2]]) == SurfaceMesh::null_face())
+      throw Error(ErrorKind::kInvalidInput, "self-intersections: triangle " + std::to_string(f) +
+                                                " makes the surface non-manifold");
+  }
+  std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
+  CGAL::Polygon_mesh_processing::self_intersections(mesh, std::back_inserter(pairs));
+  SelfIntersections out;
+  out.pairs = pairs.size();
+  if (!pairs.empty()) {
+    const Tri& t = triangles[static_cast<std::size_t>(pairs.front().first)];  // faces are numbered as added
+    out.first = (points[t[0]] + points[t[1]] + points[t[2]]) / 3;
+  }
+  return out;
+}
+
 BoundedTetrahedralization tetrahedralize_bounded(std::vector<Vec3> points, std::vector<Tri> boundary_in,
                                                  const std::vector<BoundaryPoint>& boundary_points,
                                                  const std::function<bool(const Vec3&)>& inside,
@@ -458,6 +486,7 @@ BoundedTetrahedralization tetrahedralize_bounded(std::vector<Vec3> points, std::
     insert_boundary_points(points, boundary_in, boundary_points);
   }
   if (options.max_boundary_edge) split_edges += split_long_edges(points, boundary_in, *options.max_boundary_edge);
+  const std::size_t input_points = points.size();  // then the recovery's midpoints
   Boundary boundary(std::move(boundary_in), points.size());
   Delaunay dt = build(points);
   if (dt.number_of_vertices() != points.size())
@@ -657,11 +686,17 @@ BoundedTetrahedralization tetrahedralize_bounded(std::vector<Vec3> points, std::
       points.push_back((points[u] + points[v]) / 2);
       const std::size_t before = dt.number_of_vertices();
       const Delaunay::Vertex_handle vh = dt.insert(to_cgal(points.back()), handle[u]->cell());
-      if (dt.number_of_vertices() != before + 1)
-        throw Error(ErrorKind::kTopology, "tetrahedralize: the midpoint of boundary edge (" + std::to_string(u) + ", " +
-                                              std::to_string(v) + ") at " + describe(points.back()) +
-                                              " coincides with point " + std::to_string(vh->info()) +
+      if (dt.number_of_vertices() != before + 1) {
+        const std::uint32_t w = vh->info();
+        const std::string what = w >= first_midpoint ? "a midpoint of this round"
+                                 : w >= input_points ? "a midpoint of an earlier round"
+                                                     : "point";
+        throw Error(ErrorKind::kTopology, "tetrahedralize: the midpoint of boundary edge (" + std::to_string(u) + " at " +
+                                              describe(points[u]) + ", " + std::to_string(v) + " at " +
+                                              describe(points[v]) + ") at " + describe(points.back()) +
+                                              " coincides with " + what + " " + std::to_string(w) +
                                               ": the surface intersects itself there");
+      }
       vh->info() = m;
       handle.push_back(vh);
       out.removed.push_back(0);

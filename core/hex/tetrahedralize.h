@@ -65,6 +65,19 @@ std::vector<std::uint32_t> planar_regions(const std::vector<Vec3>& points,
                                           const std::vector<std::array<std::uint32_t, 3>>& triangles,
                                           std::size_t* count = nullptr);
 
+// Pairs of triangles of a closed, manifold triangle surface that meet other than in a shared
+// vertex or edge (CGAL's Polygon_mesh_processing::self_intersections, exact predicates): a surface
+// that folds through itself, which tetrahedralize_bounded cannot keep (its recovery then fails or
+// its flood fill is meaningless). `first`: the centroid of the first pair's first triangle.
+// \pre every edge has exactly two triangles. \throw Error(kInvalidInput) on an index out of range or
+// a surface CGAL's Surface_mesh refuses (non-manifold).
+struct SelfIntersections {
+  std::size_t pairs = 0;
+  Vec3 first = Vec3::Zero();
+};
+SelfIntersections find_self_intersections(const std::vector<Vec3>& points,
+                                          const std::vector<std::array<std::uint32_t, 3>>& triangles);
+
 struct BoundedTetrahedralizationOptions {
   std::optional<double> max_boundary_edge;  // after step 0, longer boundary edges are split (split_long_edges)
   // Step 0 with the surface sampled: every input edge between two planar regions (planar_regions)
