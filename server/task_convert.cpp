@@ -104,6 +104,13 @@ v1::SubmeshTaskRequest to_wire(const SubmeshTask& task, const SubmeshQuadOptions
   pattern->set_corner_window(options.wave.pattern.corner_window);
   pattern->set_padding(options.wave.pattern.padding == PatternPadding::kTry ? v1::TASK_PATTERN_PADDING_TRY
                                                                              : v1::TASK_PATTERN_PADDING_OFF);
+  pattern->set_retry_smoothing(options.wave.pattern.retry_smoothing);
+  pattern->set_spike_angle_deg(options.wave.pattern.spike_angle_deg);
+  pattern->set_reflex_angle_deg(options.wave.pattern.reflex_angle_deg);
+  pattern->set_only(options.wave.pattern.only);
+  o->set_max_region_quads(options.blossom.max_region_quads);
+  o->set_region_min_quality(options.blossom.region_min_quality);
+  o->set_retry_coarse_sizes(options.retry_coarse_sizes);
   o->set_priority(options.blossom.priority == PairingPriority::kWeighted ? v1::TASK_PAIRING_WEIGHTED
                                                                          : v1::TASK_PAIRING_PAIRS_FIRST);
   out.set_seed(seed);
@@ -206,6 +213,10 @@ WireTask from_wire(const v1::SubmeshTaskRequest& in) {
         case v1::TASK_PATTERN_PADDING_TRY: out.options.wave.pattern.padding = PatternPadding::kTry; break;
         default: throw invalid("options.wave.pattern.padding is unknown");
       }
+      if (p.has_retry_smoothing()) out.options.wave.pattern.retry_smoothing = p.retry_smoothing();
+      if (p.has_spike_angle_deg()) out.options.wave.pattern.spike_angle_deg = p.spike_angle_deg();
+      if (p.has_reflex_angle_deg()) out.options.wave.pattern.reflex_angle_deg = p.reflex_angle_deg();
+      out.options.wave.pattern.only = p.only();
     }
   }
   switch (o.priority()) {
@@ -214,6 +225,9 @@ WireTask from_wire(const v1::SubmeshTaskRequest& in) {
     case v1::TASK_PAIRING_WEIGHTED: out.options.blossom.priority = PairingPriority::kWeighted; break;
     default: throw invalid("options.priority is unknown");
   }
+  if (o.has_max_region_quads()) out.options.blossom.max_region_quads = o.max_region_quads();
+  if (o.has_region_min_quality()) out.options.blossom.region_min_quality = o.region_min_quality();
+  out.options.retry_coarse_sizes = o.retry_coarse_sizes();
   return out;
 }
 

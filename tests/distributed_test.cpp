@@ -307,6 +307,13 @@ TEST(TaskOnTheWire, MalformedRequestsAndResultsAreRefusedNamingTheField) {
   odd.wave.pattern.min_scaled_jacobian = 0.09375;
   odd.wave.pattern.corner_window = 3;
   odd.wave.pattern.padding = PatternPadding::kOff;
+  odd.wave.pattern.retry_smoothing = 0;
+  odd.wave.pattern.spike_angle_deg = 12.5;
+  odd.wave.pattern.reflex_angle_deg = 321.5;
+  odd.wave.pattern.only = "pattern:ring";
+  odd.blossom.max_region_quads = 0;
+  odd.blossom.region_min_quality = 0.4375;
+  odd.retry_coarse_sizes = true;
   const SubmeshQuadOptions back = server::from_wire(through_bytes(server::to_wire(task, odd, 9, "j"))).options;
   EXPECT_EQ(back.remesh_iterations, 17);
   EXPECT_EQ(back.blossom.pair_weight, 11);
@@ -331,6 +338,13 @@ TEST(TaskOnTheWire, MalformedRequestsAndResultsAreRefusedNamingTheField) {
   EXPECT_EQ(back.wave.pattern.padding, PatternPadding::kOff);
   EXPECT_EQ(back.wave.pattern.repair_rounds, 7);
   EXPECT_EQ(back.wave.pattern.min_scaled_jacobian, 0.09375);
+  EXPECT_EQ(back.wave.pattern.retry_smoothing, 0);
+  EXPECT_EQ(back.wave.pattern.spike_angle_deg, 12.5);
+  EXPECT_EQ(back.wave.pattern.reflex_angle_deg, 321.5);
+  EXPECT_EQ(back.wave.pattern.only, "pattern:ring");
+  EXPECT_EQ(back.blossom.max_region_quads, 0);
+  EXPECT_EQ(back.blossom.region_min_quality, 0.4375);
+  EXPECT_TRUE(back.retry_coarse_sizes);
   bad = good;
   bad.mutable_options()->set_placement(v1::TASK_PLACEMENT_UNSPECIFIED);
   EXPECT_EQ(kind_of(bad, &message), ErrorKind::kInvalidInput);
@@ -354,14 +368,18 @@ struct MirrorBlossom {
   int a, b;
   PairingPriority priority;
   double c, d;
+  int max_region_quads;
+  double region_min_quality;
 };
 struct MirrorPattern {
   double a;
   int w, b;
   double c;
-  int d, e;
+  int d, retry, e;
   double f;
   PatternPadding p;
+  double spike, reflex;
+  std::string only;
 };
 struct MirrorWave {
   double a;
@@ -378,6 +396,7 @@ struct MirrorQuadOptions {
   bool quad_dominant;
   UnmatchedMethod unmatched;
   MirrorWave wave;
+  bool retry_coarse_sizes;
 };
 struct MirrorTask {
   std::uint32_t id;

@@ -363,5 +363,65 @@ TEST(IsotropicPlacement, SplitsBesideTheBoundaryLeaveFewerTriangles) {
   EXPECT_LT(with_splits, direct) << tasks << " plates";
 }
 
+// Issue 7 (tri % on 1002_tray_bottom, cheese, counter): what the splits beside the boundary
+// leave, the re-tiled regions (recombine_regions) and the coarse triangulations at other sizes
+// (retry_coarse_sizes) reduce, on the trapezoid plates above and on sphere caps with a tight
+// deviation bound (the small curved CAD faces whose deviation inserts leave obtuse triangles):
+// never more triangles per task, fewer in all, and still two output edges per sample gap and
+// only shared points on the boundary.
+TEST(IsotropicPlacement, RegionsAndOtherCoarseSizesLeaveFewerTriangles) {
+  std::vector<SubmeshTask> tasks;
+  for (const auto& [w, h] : std::vector<std::pair<std::size_t, std::size_t>>{
+           {6, 2}, {8, 2}, {10, 2}, {6, 4}, {8, 4}, {10, 4}, {12, 4}, {8, 6}, {12, 6}, {14, 2}}) {
+    IndexedMesh plate = testing::make_grid(w, h, /*triangles=*/true);
+    const double cx = 0.5 * static_cast<double>(w);
+    for (auto& p : plate.points)
+      p = Vec3(0.5 * (cx + (p.x() - cx) * (1 - 0.6 * p.y() / static_cast<double>(h))), 0.5 * p.y(), 0);
+    tasks.push_back(task_from_disc(plate, 2));
+  }
+  const IndexedMesh cap = sphere_cap();
+  const std::size_t n = disc_boundary_loop(cap).size();
+  for (const std::size_t stride : {2, 4, 6, 8}) {
+    if (n % stride != 0) continue;
+    SubmeshTask task = task_from_disc(cap, stride);
+    task.max_deviation = 0.02 * task.edge_length;
+    tasks.push_back(task);
+  }
+  ASSERT_GT(tasks.size(), 11u);
+  SubmeshQuadOptions before;
+  before.blossom.max_region_quads = 0;
+  before.retry_coarse_sizes = false;
+  const SubmeshQuadOptions regions;  // the default: regions, one coarse size
+  SubmeshQuadOptions sizes = regions;
+  sizes.retry_coarse_sizes = true;
+  std::size_t left_before = 0, left_regions = 0, left_sizes = 0;
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    SCOPED_TRACE("task " + std::to_string(t));
+    const SubmeshQuads old_way = quadrangulate_submesh(tasks[t], before);
+    const SubmeshQuads with_regions = quadrangulate_submesh(tasks[t], regions);
+    const SubmeshQuads q = quadrangulate_submesh(tasks[t], sizes);
+    EXPECT_LE(with_regions.unmatched_triangles, old_way.unmatched_triangles);
+    EXPECT_LE(q.unmatched_triangles, with_regions.unmatched_triangles);
+    left_before += old_way.unmatched_triangles;
+    left_regions += with_regions.unmatched_triangles;
+    left_sizes += q.unmatched_triangles;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+    for (const auto& quad : q.quads)
+      for (int k = 0; k < 4; ++k) ++uses[{std::min(quad[k], quad[(k + 1) % 4]), std::max(quad[k], quad[(k + 1) % 4])}];
+    std::size_t boundary_edges = 0;
+    for (const auto& [edge, count] : uses) {
+      EXPECT_LE(count, 2);
+      if (count == 1) {
+        ++boundary_edges;
+        EXPECT_GE(q.global_id[edge.first], 0);
+        EXPECT_GE(q.global_id[edge.second], 0);
+      }
+    }
+    EXPECT_EQ(boundary_edges, 2 * tasks[t].loops[0].size());
+  }
+  EXPECT_LT(left_regions, left_before) << "triangles left: " << left_before << " -> " << left_regions;
+  EXPECT_LT(left_sizes, left_regions) << "triangles left: " << left_regions << " -> " << left_sizes;
+}
+
 }  // namespace
 }  // namespace dcquad

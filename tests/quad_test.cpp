@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 
@@ -183,6 +184,100 @@ TEST(BlossomQuad, PairsFirstLeavesFewerTrianglesThanQualityFirstWeights) {
     weighted += b.triangles;
   }
   EXPECT_LT(first, weighted);
+}
+
+// A triangle subdivided into four through its edge midpoints (issue 7): the matching pairs the
+// centre with one corner and leaves the two other corners, and every tiling of the hexagon by
+// two quads has a flat corner at a midpoint, so no flip helps. recombine_regions() re-tiles
+// the two triangles and the quad between them as three quads around a new centre vertex.
+TEST(BlossomQuad, RegionAroundTwoCornerTrianglesBecomesAStarOfQuads) {
+  IndexedMesh soup;
+  const Vec3 a(0, 0, 0), b(2, 0, 0), c(1, std::sqrt(3.0), 0);
+  soup.points = {a, 0.5 * (a + b), b, 0.5 * (b + c), c, 0.5 * (c + a)};  // corners 0, 2, 4
+  soup.add_face({0, 1, 5});
+  soup.add_face({1, 2, 3});
+  soup.add_face({3, 4, 5});
+  soup.add_face({1, 3, 5});
+  const TriMesh mesh = to_trimesh(soup);
+  BlossomQuadResult r = blossom_quad(mesh);
+  ASSERT_EQ(r.quads, 1u);
+  ASSERT_EQ(r.triangles, 2u);
+  BlossomQuadOptions off;
+  off.max_region_quads = 0;
+  BlossomQuadResult unchanged = r;
+  EXPECT_TRUE(recombine_regions(mesh, unchanged, off, [](const Vec3& p) { return p; }).empty());
+  EXPECT_EQ(unchanged.triangles, 2u);
+  // Without a projection there is no star, and no tiling of the hexagon's own vertices is good.
+  BlossomQuadResult no_star = r;
+  EXPECT_TRUE(recombine_regions(mesh, no_star, {}, ProjectToSurface()).empty());
+  EXPECT_EQ(no_star.triangles, 2u);
+
+  const std::vector<Vec3> added = recombine_regions(mesh, r, {}, [](const Vec3& p) { return p; });
+  ASSERT_EQ(added.size(), 1u);
+  EXPECT_NEAR((added[0] - (a + b + c) / 3.0).norm(), 0.0, 1e-12);
+  EXPECT_EQ(r.region_pairs, 1u);
+  EXPECT_EQ(r.triangles, 0u);
+  ASSERT_EQ(r.quads, 3u);
+  ASSERT_EQ(r.polygons.size(), 3u);
+  std::vector<int> polygons_at(7, 0);
+  for (const auto& q : r.polygons) {
+    ASSERT_EQ(q.size(), 4u);
+    auto pt = [&](std::uint32_t v) { return v < 6 ? soup.points[v] : added[0]; };
+    EXPECT_NEAR(quad_quality(pt(q[0]), pt(q[1]), pt(q[2]), pt(q[3])), 1.0 - 30.0 / 90.0, 1e-9);  // 60-90-90-120
+    EXPECT_GT((pt(q[2]) - pt(q[0])).cross(pt(q[3]) - pt(q[1])).z(), 0);  // oriented as the input
+    for (const auto v : q) ++polygons_at[v];
+  }
+  EXPECT_EQ(polygons_at[6], 3);  // the centre
+  for (const int corner : {0, 2, 4}) EXPECT_EQ(polygons_at[corner], 1);
+  for (const int midpoint : {1, 3, 5}) EXPECT_EQ(polygons_at[midpoint], 2);  // flat: two polygons
+}
+
+// Without a projection, recombine_regions() re-tiles regions with their own vertices only: on
+// jittered triangulations the result is still a tiling of the same surface by the same
+// vertices (each directed edge once, same area), with no quad below region_min_quality.
+TEST(BlossomQuad, RegionsWithoutNewVertexKeepTheTiling) {
+  std::size_t regions = 0;
+  for (std::uint32_t seed = 1; seed <= 6; ++seed) {
+    const TriMesh mesh = jittered_triangulation(seed);
+    BlossomQuadResult r = blossom_quad(mesh);
+    const std::size_t before = r.triangles;
+    auto canonical = [](std::vector<std::uint32_t> p) {
+      std::rotate(p.begin(), std::min_element(p.begin(), p.end()), p.end());
+      return p;
+    };
+    std::set<std::vector<std::uint32_t>> matched;  // the quads of the matching
+    for (const auto& p : r.polygons)
+      if (p.size() == 4) matched.insert(canonical(p));
+    BlossomQuadOptions options;
+    options.region_min_quality = 0.05;
+    EXPECT_TRUE(recombine_regions(mesh, r, options, ProjectToSurface()).empty());
+    EXPECT_LE(r.triangles, before);
+    EXPECT_EQ(before - r.triangles, 2 * r.region_pairs);
+    ASSERT_EQ(r.polygons.size(), r.quads + r.triangles);
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> used;
+    double area = 0;
+    for (const auto& p : r.polygons) {
+      for (std::size_t k = 0; k < p.size(); ++k) EXPECT_EQ(++used[std::make_pair(p[k], p[(k + 1) % p.size()])], 1);
+      auto pt = [&](std::uint32_t v) { return to_eigen(mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)))); };
+      if (p.size() == 4) {
+        if (!matched.count(canonical(p))) {
+          EXPECT_GE(quad_quality(pt(p[0]), pt(p[1]), pt(p[2]), pt(p[3])), 0.05);
+        }
+        area += 0.5 * (pt(p[2]) - pt(p[0])).cross(pt(p[3]) - pt(p[1])).z();
+      } else {
+        area += 0.5 * (pt(p[1]) - pt(p[0])).cross(pt(p[2]) - pt(p[0])).z();
+      }
+    }
+    double mesh_area = 0;
+    for (auto f : mesh.faces()) {
+      std::vector<Vec3> t;
+      for (auto v : mesh.fv_range(f)) t.push_back(to_eigen(mesh.point(v)));
+      mesh_area += 0.5 * (t[1] - t[0]).cross(t[2] - t[0]).z();
+    }
+    EXPECT_NEAR(area, mesh_area, 1e-9 * mesh_area);
+    regions += r.region_pairs;
+  }
+  EXPECT_GT(regions, 0u);  // the seeds leave triangles that a re-tiling removes
 }
 
 TEST(RefineToQuads, SplitsQuadsIntoFourAndTrianglesIntoThree) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -616,6 +617,16 @@ TEST(WavePattern, ZigZagRefusalsOnTheBunnyGetAValidPattern) {
     expect_exact_boundary(q, task);
     std::map<int, int> expected;
     const std::size_t dash = q.placement.find_last_of('-');
+    if (q.placement.rfind("pattern:spike-padded-", 0) == 0 || q.placement == "pattern:padded-ring") {
+      // The row's spikes and reflex vertices add a few valence 3 / 5 vertices next to it: the
+      // pattern's own singularities and those, far fewer than Blossom's.
+      std::map<int, int> irregular = interior_valences(q);
+      irregular.erase(4);
+      int count = 0;
+      for (const auto& [valence, n] : irregular) count += n;
+      EXPECT_LE(count, 16) << "task " << task.id << " " << q.placement;
+      continue;
+    }
     if (q.placement == "pattern:ring") {
       expected[3] = 4;
     } else {
@@ -628,6 +639,75 @@ TEST(WavePattern, ZigZagRefusalsOnTheBunnyGetAValidPattern) {
     EXPECT_EQ(irregular, expected) << "task " << task.id << " " << q.placement;
   }
   EXPECT_GE(rescued, 1u) << "no former zig-zag refusal is taken now";
+}
+
+// A planar square [-r, r]^2 with a notch of opening `gap` from the right side's midpoint to the
+// centre: a polar grid (rings x segments over the angles gap / 2 .. 2 pi - gap / 2, a fan at the
+// centre) pushed out onto the square. The centre is a reflex boundary vertex of interior angle
+// 2 pi - gap; the square's corners and the notch's mouth are near right angles (6 convex corners).
+// \pre the square's corners at 45, 135, 225, 315 degrees are grid angles.
+IndexedMesh make_notched_square(int rings, int segments, double r, double gap) {
+  IndexedMesh m;
+  m.points.push_back(Vec3::Zero());
+  for (int i = 1; i <= rings; ++i)
+    for (int j = 0; j <= segments; ++j) {
+      const double a = 0.5 * gap + (2 * kPi - gap) * j / segments;
+      const double rho = r * i / rings / std::max(std::abs(std::cos(a)), std::abs(std::sin(a)));
+      m.points.emplace_back(rho * std::cos(a), rho * std::sin(a), 0);
+    }
+  auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i == 0 ? 0 : 1 + (i - 1) * (segments + 1) + j); };
+  for (int j = 0; j < segments; ++j) m.add_face({at(0, 0), at(1, j), at(1, j + 1)});
+  for (int i = 1; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      m.add_face({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      m.add_face({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  return m;
+}
+
+TEST(WavePattern, AReflexNotchGetsThreeQuadsAtItsTipInTheSpikePaddedStar) {
+  // The tip of a 6 degree notch has an interior angle of 354 degrees: two quads there get about
+  // 177 degrees each (a scaled Jacobian near 0.05 at best). The spike-padded star gives it three
+  // quads of the padding row (a concave corner), the square's and the notch mouth's corners one.
+  const double gap = 6 * kPi / 180, r = 2;
+  const IndexedMesh disc = make_notched_square(12, 118, r, gap);
+  std::vector<CurveStart> curves{{0, 3}};
+  for (const auto& [deg, gaps] : std::vector<std::pair<double, int>>{{3, 3}, {45, 6}, {135, 6}, {225, 6}, {315, 3}, {357, 3}}) {
+    const double a = deg * kPi / 180, rho = r / std::max(std::abs(std::cos(a)), std::abs(std::sin(a)));
+    curves.push_back({vertex_near(disc, Vec3(rho * std::cos(a), rho * std::sin(a), 0)), gaps});
+  }
+  const SubmeshTask task = make_task(disc, curves, r / 6, 0.01);
+  WavePatternOptions only;
+  only.only = "pattern:spike-padded-star";
+  const SubmeshQuads q = quadrangulate_wave_pattern(task, only);
+  EXPECT_EQ(q.placement.rfind("pattern:spike-padded-star-", 0), 0u) << q.placement;
+  EXPECT_NO_THROW(check_submesh_quads(task, q, WaveOptions{}.min_scaled_jacobian));
+  expect_exact_boundary(q, task);
+  std::vector<bool> on_boundary;
+  const std::vector<int> valence = valences(q, &on_boundary);
+  std::size_t tip = q.points.size();
+  for (std::size_t v = 0; v < q.points.size(); ++v)
+    if (q.global_id[v] >= 0 && q.points[v].norm() < 1e-12) tip = v;
+  ASSERT_LT(tip, q.points.size());
+  EXPECT_EQ(valence[tip], 4);  // 3 quads: 2 boundary edges and 2 inner edges
+  // Without the spike / reflex kinds the padded star has the tip in 2 quads.
+  only.only = "pattern:padded-star";
+  only.spike_angle_deg = 0;
+  only.reflex_angle_deg = 360;
+  try {
+    const SubmeshQuads plain = quadrangulate_wave_pattern(task, only);
+    const std::vector<int> plain_valence = valences(plain, &on_boundary);
+    for (std::size_t v = 0; v < plain.points.size(); ++v)
+      if (plain.global_id[v] >= 0 && plain.points[v].norm() < 1e-12) {
+        EXPECT_EQ(plain_valence[v], 3);
+      }
+  } catch (const Error&) {
+    // the plain padded star may be refused here: that is the point of the reflex kind
+  }
+  // The default options take the notch with a valid mesh, whichever candidate wins.
+  const SubmeshQuads best = quadrangulate_wave(task);
+  EXPECT_EQ(best.method, "wave");
+  EXPECT_NO_THROW(check_submesh_quads(task, best, WaveOptions{}.min_scaled_jacobian));
 }
 
 TEST(WavePattern, ThePatternIsDeterministic) {
@@ -650,6 +730,19 @@ TEST(WavePattern, OptionsOutOfRangeAreInvalidInput) {
     ADD_FAILURE() << "accepted max_star_corners = 2";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::kInvalidInput);
+  }
+  for (int which = 0; which < 4; ++which) {
+    WavePatternOptions o;
+    if (which == 0) o.spike_angle_deg = -1;
+    if (which == 1) o.reflex_angle_deg = 170;
+    if (which == 2) o.reflex_angle_deg = 361;
+    if (which == 3) o.retry_smoothing = -1;
+    try {
+      (void)quadrangulate_wave_pattern(task, o);
+      ADD_FAILURE() << "accepted bad padding / retry option " << which;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kInvalidInput) << which;
+    }
   }
 }
 

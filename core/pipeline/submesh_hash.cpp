@@ -127,8 +127,9 @@ std::string hash_submesh_options(const SubmeshResultOptions& o) {
   Hasher h;
   // v2: smoothing untangles; v3: Blossom-Quad flips and re-matches, templates on chained sides,
   // repeated transfer (cached quads of older builds differ, so they must not be served); v5:
-  // Blossom-Quad pairs first and splits beside the boundary, wave pattern layouts.
-  h.add(std::string("submesh-options-v5"));
+  // Blossom-Quad pairs first and splits beside the boundary, wave pattern layouts; v6: region
+  // re-tiling of the triangles left (recombine_regions), spike / reflex padding of wave patterns.
+  h.add(std::string("submesh-options-v6"));
   h.add(static_cast<std::uint64_t>(o.quad.remesh_iterations));
   h.add(static_cast<std::uint64_t>(o.quad.blossom.pair_weight));
   h.add(static_cast<std::uint64_t>(o.quad.blossom.quality_weight));
@@ -150,6 +151,15 @@ std::string hash_submesh_options(const SubmeshResultOptions& o) {
   h.add(static_cast<std::uint64_t>(o.quad.wave.pattern.smoothing_iterations));
   h.add(static_cast<std::uint64_t>(o.quad.wave.pattern.repair_rounds));
   h.add(o.quad.wave.pattern.min_scaled_jacobian);
+  h.add(static_cast<std::uint64_t>(o.quad.wave.pattern.corner_window));
+  h.add(static_cast<std::uint64_t>(o.quad.wave.pattern.padding));
+  h.add(static_cast<std::uint64_t>(o.quad.wave.pattern.retry_smoothing));
+  h.add(o.quad.wave.pattern.spike_angle_deg);
+  h.add(o.quad.wave.pattern.reflex_angle_deg);
+  h.add(o.quad.wave.pattern.only);
+  h.add(static_cast<std::uint64_t>(o.quad.blossom.max_region_quads));
+  h.add(o.quad.blossom.region_min_quality);
+  h.add(static_cast<std::uint64_t>(o.quad.retry_coarse_sizes));
   h.add(o.path);
   h.add(o.edge_length);
   h.add(o.max_deviation);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <unordered_map>
 
 #include <lemon/list_graph.h>
 #include <lemon/matching.h>
@@ -325,6 +326,289 @@ std::size_t flip_search(TriMesh& mesh, const std::vector<int>& required, const B
   return kept;
 }
 
+// Re-quadrangulation of small regions around the triangles left (issue 7). A region is the
+// union of two unpaired triangles and the quads of a shortest dual path between them (through
+// at most max_region_quads quads), or of two adjacent triangles and one quad beside them; when
+// every vertex of the region lies on its boundary (a polygon of 2k + 4 vertices for k quads), a
+// dynamic program over its diagonals finds its quadrangulation with the best worst quad (then the
+// best quality sum) among the tilings without a new vertex. It replaces the region when its worst
+// quad is at least region_min_quality, every quad faces the surface normals at its corners, no
+// new edge duplicates one outside the region, and no vertex is left with fewer polygons than it
+// needs (required_polygons; 3 inside). Without such a tiling, a hexagon or an octagon becomes a
+// star of quads around a new vertex (RegionRecombiner::star). The flip search only reaches a
+// tiling of a triangle, a quad and a triangle in a row with three flips or more.
+class RegionRecombiner {
+ public:
+  RegionRecombiner(const TriMesh& mesh, const std::vector<int>& required, const BlossomQuadOptions& options,
+                   std::vector<std::vector<std::uint32_t>>& polygons, const ProjectToSurface& project)
+      : mesh_(mesh), required_(required), options_(options), polygons_(polygons), project_(project) {
+    normal_.assign(mesh.n_vertices(), Vec3::Zero());
+    for (auto f : mesh.faces()) {
+      Vec3 p[3];
+      int k = 0;
+      for (auto v : mesh.fv_range(f)) p[k++] = point(mesh, v);
+      const Vec3 n = (p[1] - p[0]).cross(p[2] - p[0]);  // area-weighted
+      for (auto v : mesh.fv_range(f)) normal_[v.idx()] += n;
+    }
+    count_.assign(mesh.n_vertices(), 0);
+    for (std::size_t i = 0; i < polygons_.size(); ++i) add(i);
+  }
+
+  // Returns the pairs of triangles the regions removed.
+  std::size_t run() {
+    std::size_t removed = 0;
+    for (int pass = 0; pass < 3; ++pass) {
+      std::size_t this_pass = 0;
+      for (std::size_t t = 0; t < polygons_.size(); ++t)
+        if (polygons_[t].size() == 3 && eliminate(t)) ++this_pass;
+      removed += this_pass;
+      if (this_pass == 0) break;
+    }
+    polygons_.erase(std::remove_if(polygons_.begin(), polygons_.end(), [](const auto& p) { return p.empty(); }),
+                    polygons_.end());
+    return removed;
+  }
+
+  // The star centres added, numbered from mesh.n_vertices() on.
+  const std::vector<Vec3>& added() const { return added_; }
+
+ private:
+  static std::uint64_t key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; }
+
+  void add(std::size_t i) {
+    const auto& p = polygons_[i];
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      owner_[key(p[k], p[(k + 1) % p.size()])] = i;
+      ++count_[p[k]];
+    }
+  }
+  void remove(std::size_t i) {
+    auto& p = polygons_[i];
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      owner_.erase(key(p[k], p[(k + 1) % p.size()]));
+      --count_[p[k]];
+    }
+    p.clear();
+  }
+  // The polygon across directed edge a -> b (the owner of b -> a), or -1.
+  long across(std::uint32_t a, std::uint32_t b) const {
+    const auto it = owner_.find(key(b, a));
+    return it == owner_.end() ? -1 : static_cast<long>(it->second);
+  }
+  Vec3 at(std::uint32_t v) const {
+    return v < mesh_.n_vertices() ? point(mesh_, VH(static_cast<int>(v))) : added_[v - mesh_.n_vertices()];
+  }
+
+  bool eliminate(std::size_t t1) {
+    // Breadth-first over quads from t1; the first paths that reach another triangle are tried.
+    std::unordered_map<std::size_t, std::size_t> parent{{t1, t1}};
+    std::vector<std::pair<std::size_t, int>> queue{{t1, 0}};
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const auto [p, depth] = queue[head];
+      const auto& poly = polygons_[p];
+      for (std::size_t k = 0; k < poly.size(); ++k) {
+        const long q = across(poly[k], poly[(k + 1) % poly.size()]);
+        if (q < 0 || parent.count(static_cast<std::size_t>(q))) continue;
+        const auto qi = static_cast<std::size_t>(q);
+        if (polygons_[qi].size() == 3) {
+          std::vector<std::size_t> region{qi};
+          for (std::size_t r = p; r != t1; r = parent.at(r)) region.push_back(r);
+          region.push_back(t1);
+          if (region.size() == 2) {  // adjacent triangles: with one quad beside them
+            for (const std::size_t tri : {t1, qi})
+              for (std::size_t j = 0; j < 3; ++j) {
+                const long n = across(polygons_[tri][j], polygons_[tri][(j + 1) % 3]);
+                if (n < 0 || polygons_[static_cast<std::size_t>(n)].size() != 4) continue;
+                region.push_back(static_cast<std::size_t>(n));
+                if (replace(region)) return true;
+                region.pop_back();
+              }
+          } else if (replace(region)) {
+            return true;
+          }
+          continue;
+        }
+        if (depth >= options_.max_region_quads) continue;
+        parent[qi] = p;
+        queue.push_back({qi, depth + 1});
+      }
+    }
+    return false;
+  }
+
+  // The best quadrangulation of the region's boundary polygon, committed if acceptable.
+  bool replace(const std::vector<std::size_t>& region) {
+    // The boundary cycle: the region's directed edges whose reverse is not in it.
+    std::unordered_map<std::uint64_t, char> inside;
+    std::unordered_map<std::uint32_t, std::uint32_t> next;
+    std::unordered_map<std::uint32_t, int> old_count;
+    for (const std::size_t r : region) {
+      const auto& p = polygons_[r];
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        inside[key(p[k], p[(k + 1) % p.size()])] = 1;
+        ++old_count[p[k]];
+      }
+    }
+    std::size_t boundary_edges = 0;
+    for (const auto& [e, flag] : inside) {
+      const auto a = static_cast<std::uint32_t>(e >> 32), b = static_cast<std::uint32_t>(e & 0xffffffffu);
+      if (inside.count(key(b, a))) continue;
+      if (next.count(a)) return false;  // the boundary touches itself
+      next[a] = b;
+      ++boundary_edges;
+    }
+    if (boundary_edges != old_count.size() || boundary_edges < 4 || boundary_edges > kMaxRegionVertices) return false;
+    std::vector<std::uint32_t> cycle{next.begin()->first};
+    while (cycle.size() <= boundary_edges) {
+      const std::uint32_t v = next.at(cycle.back());
+      if (v == cycle.front()) break;
+      cycle.push_back(v);
+    }
+    if (cycle.size() != boundary_edges) return false;  // several cycles, or a vertex inside
+    const int n = static_cast<int>(cycle.size());
+    // An edge between two region vertices that is not the region's own would be doubled.
+    auto edge_elsewhere = [&](std::uint32_t a, std::uint32_t b) {
+      return (owner_.count(key(a, b)) && !inside.count(key(a, b))) ||
+             (owner_.count(key(b, a)) && !inside.count(key(b, a)));
+    };
+    auto quad_eta = [&](int i, int a, int b, int j) {
+      const std::uint32_t q[4] = {cycle[i], cycle[a], cycle[b], cycle[j]};
+      if (edge_elsewhere(q[0], q[2]) || edge_elsewhere(q[1], q[3])) return 0.0;
+      const Vec3 p[4] = {at(q[0]), at(q[1]), at(q[2]), at(q[3])};
+      const Vec3 normal = (p[2] - p[0]).cross(p[3] - p[1]);
+      for (const auto v : q)
+        if (normal.dot(normal_[v]) <= 0) return 0.0;
+      return quad_quality(p[0], p[1], p[2], p[3]);
+    };
+    auto chord_ok = [&](int i, int j) {
+      return j == i + 1 || (i == 0 && j == n - 1) || !edge_elsewhere(cycle[i], cycle[j]);
+    };
+    // best[i][j]: the sub-polygon i, i+1, ..., j closed by the chord (i, j), j - i odd.
+    struct Score {
+      double worst = -1;  // -1: no tiling
+      double sum = 0;
+      int a = -1, b = -1;
+    };
+    std::vector<std::vector<Score>> best(n, std::vector<Score>(n));
+    for (int i = 0; i + 1 < n; ++i) best[i][i + 1] = {2.0, 0.0, -1, -1};  // an edge: nothing to tile
+    for (int len = 3; len < n; len += 2)
+      for (int i = 0; i + len < n; ++i) {
+        const int j = i + len;
+        if (!chord_ok(i, j)) continue;
+        Score& s = best[i][j];
+        for (int a = i + 1; a < j; a += 2)
+          for (int b = a + 1; b < j; b += 2) {
+            const Score &l = best[i][a], &m = best[a][b], &r = best[b][j];
+            if (l.worst < 0 || m.worst < 0 || r.worst < 0) continue;
+            const double eta = quad_eta(i, a, b, j);
+            if (eta < options_.region_min_quality || eta <= 0) continue;
+            const double worst = std::min({eta, l.worst, m.worst, r.worst});
+            const double sum = eta + l.sum + m.sum + r.sum;
+            if (worst > s.worst + 1e-12 || (std::abs(worst - s.worst) <= 1e-12 && sum > s.sum)) s = {worst, sum, a, b};
+          }
+      }
+    std::vector<std::vector<std::uint32_t>> quads;
+    if (best[0][n - 1].worst < 0) return star(region, cycle, old_count);
+    std::vector<std::pair<int, int>> stack{{0, n - 1}};
+    while (!stack.empty()) {
+      const auto [i, j] = stack.back();
+      stack.pop_back();
+      if (j == i + 1) continue;
+      const int a = best[i][j].a, b = best[i][j].b;
+      quads.push_back({cycle[i], cycle[a], cycle[b], cycle[j]});
+      stack.push_back({i, a});
+      stack.push_back({a, b});
+      stack.push_back({b, j});
+    }
+    return commit(region, old_count, quads);
+  }
+
+  // Without a tiling of the region's own vertices: a new vertex c at the region's centroid
+  // (projected onto the surface) joined to every other boundary vertex, quads (v_2i, v_2i+1,
+  // v_2i+2, c), for a hexagon (c of valence 3) or an octagon (valence 4), when every quad has
+  // eta >= region_min_quality; the better of the two choices of every other vertex.
+  bool star(const std::vector<std::size_t>& region, const std::vector<std::uint32_t>& cycle,
+            const std::unordered_map<std::uint32_t, int>& old_count) {
+    const std::size_t n = cycle.size();
+    if (!project_ || n > kMaxStarVertices) return false;
+    Vec3 centre = Vec3::Zero(), up = Vec3::Zero();
+    for (const auto v : cycle) {
+      centre += at(v);
+      up += normal_[v];
+    }
+    centre = project_(centre / static_cast<double>(n));
+    const auto c = static_cast<std::uint32_t>(mesh_.n_vertices() + added_.size());
+    double best_worst = options_.region_min_quality;
+    std::vector<std::vector<std::uint32_t>> best;
+    for (std::size_t offset = 0; offset < 2; ++offset) {
+      std::vector<std::vector<std::uint32_t>> quads;
+      double worst = 1;
+      for (std::size_t i = 0; i < n / 2; ++i) {
+        const std::uint32_t q[4] = {cycle[(offset + 2 * i) % n], cycle[(offset + 2 * i + 1) % n],
+                                    cycle[(offset + 2 * i + 2) % n], c};
+        const Vec3 p[4] = {at(q[0]), at(q[1]), at(q[2]), centre};
+        const Vec3 normal = (p[2] - p[0]).cross(p[3] - p[1]);
+        bool facing = normal.dot(up) > 0;
+        for (int k = 0; k < 3; ++k) facing = facing && normal.dot(normal_[q[k]]) > 0;
+        worst = std::min(worst, facing ? quad_quality(p[0], p[1], p[2], p[3]) : 0.0);
+        quads.push_back({q[0], q[1], q[2], q[3]});
+      }
+      if (worst >= best_worst) {
+        best_worst = worst;
+        best = std::move(quads);
+      }
+    }
+    if (best.empty()) return false;
+    added_.push_back(centre);
+    normal_.push_back(up);
+    count_.push_back(0);
+    if (!commit(region, old_count, best)) {
+      added_.pop_back();
+      normal_.pop_back();
+      count_.pop_back();
+      return false;
+    }
+    return true;
+  }
+
+  // Replaces the region by `quads` unless a region vertex is left with fewer polygons than it
+  // needs (and than it has).
+  bool commit(const std::vector<std::size_t>& region, const std::unordered_map<std::uint32_t, int>& old_count,
+              std::vector<std::vector<std::uint32_t>>& quads) {
+    std::unordered_map<std::uint32_t, int> new_count;
+    for (const auto& q : quads)
+      for (const auto v : q) ++new_count[v];
+    for (const auto& [v, c] : old_count) {
+      const int after = count_[v] - c + new_count[v];
+      const bool boundary = v < mesh_.n_vertices() && mesh_.is_boundary(VH(static_cast<int>(v)));  // centres: inside
+      const int need = boundary ? required_[v] : 3;
+      if (after < need && after < count_[v]) return false;
+    }
+    for (const std::size_t r : region) remove(r);
+    for (std::size_t k = 0; k < quads.size(); ++k) {
+      // k + 1 quads (no new vertex) or n / 2 (a star) for the region's polygons: extra slots
+      // are appended, unused ones stay empty.
+      std::size_t slot = k < region.size() ? region[k] : polygons_.size();
+      if (slot == polygons_.size()) polygons_.emplace_back();
+      polygons_[slot] = std::move(quads[k]);
+      add(slot);
+    }
+    return true;
+  }
+
+  static constexpr std::size_t kMaxRegionVertices = 16;
+  static constexpr std::size_t kMaxStarVertices = 8;
+  const TriMesh& mesh_;
+  const std::vector<int>& required_;
+  const BlossomQuadOptions& options_;
+  std::vector<std::vector<std::uint32_t>>& polygons_;     // emptied polygons are removed by run()
+  std::vector<Vec3> normal_;                              // per vertex: area-weighted normal
+  std::vector<int> count_;                                // per vertex: polygons around it
+  std::unordered_map<std::uint64_t, std::size_t> owner_;  // directed edge -> polygon
+  const ProjectToSurface& project_;                       // empty: no star centres
+  std::vector<Vec3> added_;                               // star centres, after the mesh's vertices
+};
+
 }  // namespace
 
 BlossomQuadResult blossom_quad(const TriMesh& input, const BlossomQuadOptions& options) {
@@ -362,6 +646,32 @@ BlossomQuadResult blossom_quad(const TriMesh& input, const BlossomQuadOptions& o
   }
   result.mean_quad_quality = result.quads ? quality_sum / static_cast<double>(result.quads) : 0;
   return result;
+}
+
+std::vector<Vec3> recombine_regions(const TriMesh& mesh, BlossomQuadResult& recombined,
+                                    const BlossomQuadOptions& options, const ProjectToSurface& project) {
+  if (options.max_region_quads <= 0 || recombined.triangles <= mesh.n_faces() % 2) return {};
+  const std::vector<int> required = required_polygons(mesh, options);
+  RegionRecombiner regions(mesh, required, options, recombined.polygons, project);
+  recombined.region_pairs += regions.run();
+  std::stable_partition(recombined.polygons.begin(), recombined.polygons.end(),
+                        [](const auto& p) { return p.size() == 4; });
+  const std::vector<Vec3>& added = regions.added();
+  auto at = [&](std::uint32_t v) {
+    return v < mesh.n_vertices() ? point(mesh, VH(static_cast<int>(v))) : added[v - mesh.n_vertices()];
+  };
+  recombined.quads = recombined.triangles = 0;
+  double quality_sum = 0;
+  for (const auto& p : recombined.polygons) {
+    if (p.size() == 3) {
+      ++recombined.triangles;
+      continue;
+    }
+    ++recombined.quads;
+    quality_sum += quad_quality(at(p[0]), at(p[1]), at(p[2]), at(p[3]));
+  }
+  recombined.mean_quad_quality = recombined.quads ? quality_sum / static_cast<double>(recombined.quads) : 0;
+  return added;
 }
 
 }  // namespace dcquad

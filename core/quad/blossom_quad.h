@@ -18,10 +18,12 @@
 //    at a time and then two at a time, and a flip is kept only if the recombination of the
 //    flipped mesh leaves fewer triangles (bounded work per mesh).
 // A flip is refused if a new triangle is folded or has a corner under 10 degrees. An odd
-// triangle count keeps at least one triangle (see the full-quad split).
+// triangle count keeps at least one triangle (see the full-quad split). recombine_regions()
+// then re-tiles small regions around the triangles left (below).
 // Thread-safety: re-entrant; no global state; deterministic (edge order).
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/mesh/mesh_types.h"
@@ -43,6 +45,11 @@ struct BlossomQuadOptions {
   PairingPriority priority = PairingPriority::kWeighted;
   double min_quality = 0.0;   // pairs whose quad has eta below this are not candidates, in [0, 1)
   double min_corner_split_deg = 150;  // boundary vertices with a wider angle keep 2+ polygons
+  // Re-quadrangulation of the regions around the triangles left (two triangles and the quads of a
+  // dual path between them, at most this many quads; 0: off), kept when its worst quad has at
+  // least region_min_quality (eta, in (0, 1]).
+  int max_region_quads = 3;
+  double region_min_quality = 0.3;
 };
 
 struct BlossomQuadResult {
@@ -56,6 +63,7 @@ struct BlossomQuadResult {
   std::size_t flips = 0;            // edges flipped (degree-3 vertices and the search) and kept
   std::size_t forbidden_pairs = 0;  // pairs refused after they starved a vertex (matched again)
   std::size_t split_back = 0;       // pairs split back after the last matching
+  std::size_t region_pairs = 0;     // pairs of triangles removed by recombine_regions()
 };
 
 // Quality eta in [0, 1] of the quad (a, b, c, d); 0 for a non-convex or degenerate quad.
@@ -63,5 +71,24 @@ double quad_quality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
 // \pre mesh is a triangle mesh without deleted elements.
 BlossomQuadResult blossom_quad(const TriMesh& mesh, const BlossomQuadOptions& options = {});
+
+// The closest point of the surface to a point (for new vertices).
+using ProjectToSurface = std::function<Vec3(const Vec3&)>;
+
+// Re-quadrangulation of small regions around the triangles that blossom_quad(mesh) left in
+// `recombined` (issue 7): a region is two unpaired triangles and the quads of a shortest dual path
+// between them (at most options.max_region_quads quads), or two adjacent triangles and a quad
+// beside them, with all its vertices on its boundary, a polygon of 2k + 4 vertices for k quads.
+// It is re-tiled by the quadrangulation of that polygon (no new vertex; a dynamic program over its
+// diagonals) with the best worst quad, then the best quality sum; or, when it has none and the
+// polygon has 6 or 8 vertices, by a star of quads around a new vertex at its centroid, projected
+// by `project` (empty: no star). A re-tiling is kept when its worst quad has eta at least
+// options.region_min_quality, every quad faces the normals at its corners, no new edge doubles
+// one outside the region, and no vertex is left with fewer polygons than blossom_quad requires.
+// Updates recombined (polygons, quads then triangles; counts; mean quality; region_pairs) and
+// returns the new vertices, which the polygons number mesh.n_vertices(), mesh.n_vertices() + 1, ...
+// Deterministic (polygon order).
+std::vector<Vec3> recombine_regions(const TriMesh& mesh, BlossomQuadResult& recombined,
+                                    const BlossomQuadOptions& options, const ProjectToSurface& project);
 
 }  // namespace dcquad

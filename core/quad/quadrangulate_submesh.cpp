@@ -163,6 +163,46 @@ std::size_t split_beside_boundary(TriMesh& mesh, std::vector<std::int64_t>& glob
 // Rounds of split_beside_boundary and recombination, each kept only if it leaves fewer triangles.
 constexpr int kBoundaryRoomRounds = 2;
 
+// Submeshes of at most this many coarse triangles that leave triangles are triangulated again at
+// these multiples of the coarse size, in this order; a later one is kept only if it leaves fewer
+// triangles still. Larger sizes first: in the order 0.9, 1.1, 0.8, 1.25 the same triangles were
+// left but flange's angle RSD rose by 0.005 (0.2377 -> 0.2429; 0.2384 in this order).
+constexpr std::size_t kRetryMaxCoarseTriangles = 200;
+constexpr double kRetrySizes[] = {1.1, 1.25, 0.9, 0.8};
+
+struct Recombination {
+  Coarse coarse;
+  BlossomQuadResult recombined;
+};
+
+// The coarse triangulation and its recombination: Blossom-Quad, the rounds of room beside the
+// boundary, and the re-tiled regions (blossom_quad.h; star centres projected onto the surface).
+Recombination recombine(const SubmeshTask& task, const TriangleBVH& surface, const SubmeshQuadOptions& options) {
+  Recombination out{coarse_triangulation(task, surface, options), {}};
+  Coarse& coarse = out.coarse;
+  auto& recombined = out.recombined;
+  recombined = blossom_quad(coarse.mesh, options.blossom);
+  for (int round = 0; round < kBoundaryRoomRounds && recombined.triangles > coarse.mesh.n_faces() % 2; ++round) {
+    std::vector<OpenMesh::FaceHandle> unpaired;
+    TriMesh trial = recombined_triangulation(coarse.mesh, recombined, unpaired);
+    std::vector<std::int64_t> trial_id = coarse.vertex_global_id;
+    if (split_beside_boundary(trial, trial_id, unpaired, surface) == 0) break;
+    trial.garbage_collection();
+    auto again = blossom_quad(trial, options.blossom);
+    if (again.triangles >= recombined.triangles) break;
+    coarse.mesh = std::move(trial);
+    coarse.vertex_global_id = std::move(trial_id);
+    recombined = std::move(again);
+  }
+  const auto added = recombine_regions(coarse.mesh, recombined, options.blossom,
+                                       [&surface](const Vec3& p) { return surface.closest_point(p).point; });
+  for (const Vec3& p : added) {
+    coarse.mesh.add_vertex(to_om(p));
+    coarse.vertex_global_id.push_back(-1);
+  }
+  return out;
+}
+
 }  // namespace
 
 // Both overloads: projection null means task.surface.
@@ -184,20 +224,29 @@ static SubmeshQuads quadrangulate_on(const SubmeshTask& task, const SubmeshQuadO
   }
   const TriangleBVH own_surface = projection ? TriangleBVH() : TriangleBVH(task.surface);
   const TriangleBVH& surface = projection ? *projection : own_surface;
-  Coarse coarse = coarse_triangulation(task, surface, options);
-  auto recombined = blossom_quad(coarse.mesh, options.blossom);
-  for (int round = 0; round < kBoundaryRoomRounds && recombined.triangles > coarse.mesh.n_faces() % 2; ++round) {
-    std::vector<OpenMesh::FaceHandle> unpaired;
-    TriMesh trial = recombined_triangulation(coarse.mesh, recombined, unpaired);
-    std::vector<std::int64_t> trial_id = coarse.vertex_global_id;
-    if (split_beside_boundary(trial, trial_id, unpaired, surface) == 0) break;
-    trial.garbage_collection();
-    auto again = blossom_quad(trial, options.blossom);
-    if (again.triangles >= recombined.triangles) break;
-    coarse.mesh = std::move(trial);
-    coarse.vertex_global_id = std::move(trial_id);
-    recombined = std::move(again);
+  Recombination best = recombine(task, surface, options);
+  // A small submesh whose recombination leaves triangles is triangulated again at other coarse
+  // sizes (its boundary samples stay): the one that leaves the fewest triangles is kept.
+  const std::size_t parity = best.coarse.mesh.n_faces() % 2;
+  if (options.retry_coarse_sizes && best.recombined.triangles > parity &&
+      best.coarse.mesh.n_faces() <= kRetryMaxCoarseTriangles) {
+    for (const double factor : kRetrySizes) {
+      SubmeshTask scaled = task;
+      scaled.edge_length *= factor;  // the size field too: its values are in edge_length's units
+      for (double& size : scaled.vertex_size) size *= factor;
+      for (auto& size : scaled.face_size) size = {size[0] * factor, size[1] * factor};
+      std::optional<Recombination> again;
+      try {
+        again = recombine(scaled, surface, options);
+      } catch (const Error&) {
+        continue;  // that size cannot be conformed to the samples: the others are still tried
+      }
+      if (again->recombined.triangles < best.recombined.triangles) best = std::move(*again);
+      if (best.recombined.triangles <= best.coarse.mesh.n_faces() % 2) break;
+    }
   }
+  Coarse& coarse = best.coarse;
+  BlossomQuadResult& recombined = best.recombined;
 
   SubmeshQuads quads;
   if (options.quad_dominant) {

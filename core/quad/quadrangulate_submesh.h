@@ -4,7 +4,11 @@
 // recombination, and full-quad refinement. Where recombination leaves triangles beside the
 // boundary (a boundary vertex of two triangles makes their pairs flat or reflex quads), interior
 // edges next to them are split at their projected midpoints (the new vertices relaxed) and the
-// mesh is recombined again, kept only with fewer triangles (two rounds at most). The result has
+// mesh is recombined again, kept only with fewer triangles (two rounds at most); then the regions
+// around the triangles still left are re-tiled (recombine_regions() in blossom_quad.h: two
+// triangles and the quads between them, by their own vertices or a star around a new vertex
+// projected onto the surface), and a small submesh that still leaves triangles is triangulated
+// again at other coarse sizes (SubmeshQuadOptions::retry_coarse_sizes). The result has
 // exactly two output edges per gap between boundary samples. The coarse triangulation comes from one of two placements:
 //  - kIsotropic: isotropic remeshing of the submesh (remesh_with_fixed_boundary);
 //  - kLinfFrontal: Remacle's frontal L-infinity point placement along the cross field in a
@@ -51,6 +55,13 @@ struct SubmeshQuadOptions {
   // tried in quad-dominant mode (it makes 2 edges per sample gap): method_fallback says so.
   UnmatchedMethod unmatched = UnmatchedMethod::kBlossom;
   WaveOptions wave;  // the wave path's options (unmatched == kWave)
+  // A small submesh (at most 200 coarse triangles) whose recombination leaves triangles is
+  // triangulated again at 1.1, 1.25, 0.9 and 0.8 x the coarse size (its boundary samples kept),
+  // and the triangulation that leaves the fewest triangles is kept, the first of equals (issue 7).
+  // Off by default: on it took the tray 10.5 -> 6.4 % and cheese 10.0 -> 5.8 % of the coarse
+  // triangles left (with the regions), but Incremental.TheTrayEditKeepsTheSegmentationAndReMeshes-
+  // OnlyNearTheEdit then finds a reused submesh's quads changed (not traced yet).
+  bool retry_coarse_sizes = false;
 };
 
 // \throw Error(kInternal) if the boundary cannot be conformed (by the Blossom path, after any

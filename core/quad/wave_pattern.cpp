@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <string>
@@ -139,7 +140,9 @@ struct StarCounts {
   long first = 0;
 };
 
-StarCounts star_counts(std::vector<std::size_t> corners, std::size_t n) {
+// init (optional; spokes in the order of the sorted corners, entries >= 1): the local search starts
+// there (brought to sum n / 2) instead of at equal spokes.
+StarCounts star_counts(std::vector<std::size_t> corners, std::size_t n, const std::vector<long>* init = nullptr) {
   std::sort(corners.begin(), corners.end());
   const std::size_t c = corners.size();
   const long g = static_cast<long>(n / 2);
@@ -168,6 +171,20 @@ StarCounts star_counts(std::vector<std::size_t> corners, std::size_t n) {
   StarCounts r;
   r.s.assign(c, g / static_cast<long>(c));
   for (std::size_t i = 0; i < static_cast<std::size_t>(g % static_cast<long>(c)); ++i) ++r.s[i];
+  if (init && init->size() == c) {  // the given spokes, brought to sum g one edge at a time (largest / smallest first, lowest index)
+    std::vector<long> s = *init;
+    long sum = 0;
+    for (const long v : s) sum += v;
+    while (sum != g) {
+      std::size_t pick = 0;
+      for (std::size_t i = 1; i < c; ++i)
+        if (sum > g ? s[i] > s[pick] : s[i] < s[pick]) pick = i;
+      if (sum > g && s[pick] <= 1) break;
+      s[pick] += sum > g ? -1 : 1;
+      sum += sum > g ? -1 : 1;
+    }
+    if (sum == g) r.s = std::move(s);  // else (c > g) the equal spokes stand
+  }
   double cost = evaluate(r.s, &r.first);
   for (int iteration = 0; iteration < 10000; ++iteration) {
     double best = cost;
@@ -251,65 +268,134 @@ void star_patches(Layout& l, const std::vector<std::uint32_t>& boundary_id, cons
 }
 
 // The padding layer (Takayama et al. sec. 4): one row of quads along the output boundary, around
-// an inner loop on the domain polygon shrunk by `depth` towards its centre. A corner's two
-// boundary edges make one quad whose inner corner is the inner loop's corner (the boundary corner
-// keeps valence 1, no singularity), every other boundary edge one quad; the inner loop has
-// n - 2c vertices.
-// \pre corners increasing, at least 3 apart cyclically.
+// an inner loop on the domain polygon shrunk by `depth` towards its centre. Boundary vertex k
+// gets kind[k] quads of the row:
+//  - kCorner (1): its two boundary edges make one quad; the inner vertices on either side merge
+//    into that quad's inner corner (the boundary vertex keeps valence 1: a spike or a pattern
+//    corner), where the inner loop turns;
+//  - kSide (2): one inner edge (the plain row);
+//  - kReflex (3): two inner edges and a middle quad between them whose inner corner lies one more
+//    row deep (a concave corner: near 360 degrees inside, each quad gets about a third).
+// The inner loop has n - 2 #corners + 2 #reflex vertices.
+// \pre no two corners adjacent (cyclically), not every second vertex a corner.
+enum PadKind : int { kCorner = 1, kSide = 2, kReflex = 3 };
+
 struct InnerLoop {
   std::vector<std::uint32_t> loop;  // layout vertices, in the outer loop's order
-  std::vector<long> corner;         // corner i's index on the loop
+  std::vector<long> at;             // per boundary vertex: the loop index of its first inner vertex (a corner: the merged one)
 };
 
-InnerLoop padding_layer(Layout& l, const std::vector<std::uint32_t>& boundary_id, const std::vector<long>& corner, double depth) {
-  const std::size_t n = boundary_id.size(), c = corner.size();
+InnerLoop padding_layer(Layout& l, const std::vector<std::uint32_t>& boundary_id, const std::vector<int>& kind, double depth) {
+  const std::size_t n = boundary_id.size();
   Vec2 centre = Vec2::Zero();
   for (const std::uint32_t b : boundary_id) centre += l.domain[b] / static_cast<double>(n);
-  auto shrink = [&](std::uint32_t b) { return Vec2(centre + (1 - depth) * (l.domain[b] - centre)); };
-  std::vector<char> is_corner(n, 0);
-  for (const long k : corner) is_corner[wrap(k, n)] = 1;
-  // partner[k]: the inner vertex under boundary vertex k (corners: none; their neighbours: the inner corner).
-  std::vector<std::int64_t> partner(n, -1);
+  auto pos = [&](std::size_t k) { return l.domain[boundary_id[k % n]]; };
+  auto shrink = [&](const Vec2& p, double d) { return static_cast<std::int64_t>(l.add(centre + (1 - d) * (p - centre))); };
+  std::size_t start = 0;  // a vertex that neither is nor follows a corner
+  while (start < n && (kind[start] == kCorner || kind[(start + n - 1) % n] == kCorner)) ++start;
+  if (start == n) throw Error(ErrorKind::kSolver, "wave: the padding row has no side vertex");
+  for (std::size_t k = 0; k < n; ++k)
+    if (kind[k] == kCorner && kind[(k + 1) % n] == kCorner) throw Error(ErrorKind::kInternal, "wave pattern: adjacent padding corners");
+  // in[k] / out[k]: the inner vertex of the quad over edge (k-1, k) / (k, k+1) at k; mid[k] (reflex):
+  // the middle quad's inner corner. A corner merges out[k-1] and in[k+1].
+  std::vector<std::int64_t> in(n, -1), out(n, -1), mid(n, -1);
+  std::int64_t pending = -1;
+  for (std::size_t m = 0; m < n; ++m) {
+    const std::size_t k = (start + m) % n, next = (k + 1) % n, prev = (k + n - 1) % n;
+    if (kind[k] == kCorner) {
+      pending = out[prev];
+      continue;
+    }
+    const bool before_corner = kind[next] == kCorner;
+    if (kind[k] == kSide) {
+      in[k] = out[k] = pending >= 0 ? pending : shrink(before_corner ? pos(next) : pos(k), depth);
+    } else {
+      in[k] = pending >= 0 ? pending : shrink(0.7 * pos(k) + 0.3 * pos(prev), depth);
+      mid[k] = shrink(pos(k), 2 * depth);
+      out[k] = shrink(before_corner ? pos(next) : Vec2(0.7 * pos(k) + 0.3 * pos(next)), depth);
+    }
+    pending = -1;
+  }
+  auto id = [](std::int64_t v) { return static_cast<std::uint32_t>(v); };
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t next = (k + 1) % n, prev = (k + n - 1) % n;
+    if (kind[k] == kCorner) {
+      l.quads.push_back({boundary_id[prev], boundary_id[k], boundary_id[next], id(out[prev])});
+      continue;
+    }
+    if (kind[k] == kReflex) l.quads.push_back({boundary_id[k], id(out[k]), id(mid[k]), id(in[k])});
+    if (kind[next] == kCorner) continue;
+    l.quads.push_back({boundary_id[k], boundary_id[next], id(in[next]), id(out[k])});
+  }
   InnerLoop r;
-  std::vector<std::uint32_t>& inner = r.loop;
-  r.corner.assign(c, 0);
-  const std::size_t start = wrap(corner[0] - 1, n);  // the inner loop starts at inner corner 0
+  r.at.assign(n, -1);
   for (std::size_t m = 0; m < n; ++m) {
     const std::size_t k = (start + m) % n;
-    if (is_corner[k]) continue;
-    const std::size_t next = (k + 1) % n, prev = (k + n - 1) % n;
-    if (is_corner[prev]) continue;  // right after a corner: the inner corner, made before
-    if (is_corner[next]) {  // right before a corner: the inner corner
-      const std::uint32_t v = l.add(shrink(boundary_id[next]));
-      partner[k] = v;
-      partner[(next + 1) % n] = v;
-      for (std::size_t i = 0; i < c; ++i)
-        if (wrap(corner[i], n) == next) r.corner[i] = static_cast<long>(inner.size());
-      inner.push_back(v);
+    if (kind[k] == kCorner) {
+      r.at[k] = static_cast<long>(r.loop.size()) - 1;  // out[k - 1], appended just before
       continue;
     }
-    const std::uint32_t v = l.add(shrink(boundary_id[k]));
-    partner[k] = v;
-    inner.push_back(v);
-  }
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t next = (k + 1) % n;
-    if (is_corner[k]) {
-      const std::size_t prev = (k + n - 1) % n;
-      l.quads.push_back({boundary_id[prev], boundary_id[k], boundary_id[next], static_cast<std::uint32_t>(partner[prev])});
-      continue;
+    if (r.loop.empty() || r.loop.back() != id(in[k])) r.loop.push_back(id(in[k]));
+    r.at[k] = static_cast<long>(r.loop.size()) - 1;
+    if (kind[k] == kReflex) {
+      r.loop.push_back(id(mid[k]));
+      r.loop.push_back(id(out[k]));
     }
-    if (is_corner[next]) continue;
-    l.quads.push_back({boundary_id[k], boundary_id[next], static_cast<std::uint32_t>(partner[next]), static_cast<std::uint32_t>(partner[k])});
   }
   return r;
 }
 
-// The star-c layout on output vertices 0..n-1 (n even), optionally with a padding layer (then
-// every spoke is one shorter inside it: \pre every s_i >= 2).
-Layout star_layout(const StarCounts& counts, std::size_t n, bool padded) {
+// The padding kinds of the output vertices for a padded pattern: kCorner at the pattern's corners
+// and where the polygon's interior angle is below spike_deg (a spike), kReflex where it is above
+// reflex_deg; of two adjacent corners the sharper stays (a pattern corner always), the other
+// becomes a side.
+std::vector<int> padding_kinds(const std::vector<double>& own_turn, const std::vector<long>& pattern_corner, double spike_deg,
+                               double reflex_deg) {
+  const std::size_t n = own_turn.size();
+  std::vector<int> kind(n, kSide);
+  std::vector<char> forced(n, 0);
+  for (const long c : pattern_corner) forced[wrap(c, n)] = 1;
+  std::vector<double> inside(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    inside[k] = (kPi - own_turn[k]) * 180 / kPi;
+    if (forced[k] || inside[k] < spike_deg) kind[k] = kCorner;
+    else if (inside[k] > reflex_deg) kind[k] = kReflex;
+  }
+  // Adjacent corners: by increasing priority (forced first, then sharper, then lower index) each
+  // corner removes its non-forced corner neighbours.
+  std::vector<std::size_t> order;
+  for (std::size_t k = 0; k < n; ++k)
+    if (kind[k] == kCorner) order.push_back(k);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (forced[a] != forced[b]) return forced[a] > forced[b];
+    return inside[a] < inside[b];
+  });
+  for (const std::size_t k : order) {
+    if (kind[k] != kCorner) continue;
+    for (const std::size_t o : {(k + n - 1) % n, (k + 1) % n})
+      if (kind[o] == kCorner && !forced[o]) kind[o] = kSide;
+  }
+  return kind;
+}
+
+// The number of interior vertices whose valence is not 4 (boundary vertices: out >= 0).
+std::size_t layout_singularities(const Layout& l) {
+  std::vector<int> valence(l.domain.size(), 0);
+  for (const auto& q : l.quads)
+    for (const std::uint32_t v : q) ++valence[v];
+  std::size_t s = 0;
+  for (std::size_t v = 0; v < l.domain.size(); ++v)
+    if (l.out[v] < 0 && valence[v] != 4) ++s;
+  return s;
+}
+
+// The star-c layout on output vertices 0..n-1 (n even), optionally (pad_kind non-empty: the
+// padding kinds of padding_kinds) inside a padding layer; the star inside it then gets its
+// counts anew on the inner loop, its corners nearest the inner corners of the pattern's corners.
+Layout star_layout(const StarCounts& counts, std::size_t n, const std::vector<int>& pad_kind) {
   const std::size_t c = counts.s.size();
   const auto& s = counts.s;
+  const bool padded = !pad_kind.empty();
   std::vector<long> side(c), corner(c);  // side i from corner i to corner i+1: s[i-1] + s[i+1]
   for (std::size_t i = 0; i < c; ++i) side[i] = s[(i + c - 1) % c] + s[(i + 1) % c];
   corner[0] = counts.first;
@@ -324,8 +410,14 @@ Layout star_layout(const StarCounts& counts, std::size_t n, bool padded) {
     if (theta[i] > 0.8 * kPi) lambda = std::min(lambda, (0.8 * kPi - uniform) / (theta[i] - uniform));
   }
   Layout l;
-  l.name = std::string(padded ? "pattern:padded-star-" : "pattern:star-") + std::to_string(c);
-  l.singularities = c == 4 ? 0 : 1;
+  bool spiky = false;
+  for (std::size_t k = 0; k < pad_kind.size() && !spiky; ++k) spiky = pad_kind[k] == kReflex;
+  if (padded && !spiky) {
+    std::size_t corners = 0;
+    for (const int k : pad_kind) corners += k == kCorner ? 1 : 0;
+    spiky = corners > c;
+  }
+  l.name = std::string(!padded ? "pattern:star-" : spiky ? "pattern:spike-padded-star-" : "pattern:padded-star-") + std::to_string(c);
   std::vector<Vec2> p(c);
   double phi = 2 * kPi * static_cast<double>(wrap(corner[0], n)) / static_cast<double>(n);
   for (std::size_t i = 0; i < c; ++i) {
@@ -341,38 +433,40 @@ Layout star_layout(const StarCounts& counts, std::size_t n, bool padded) {
     }
   if (!padded) {
     star_patches(l, boundary_id, s, corner);
+    l.singularities = layout_singularities(l);
     return l;
   }
-  const InnerLoop inner = padding_layer(l, boundary_id, corner, 2 * kPi / static_cast<double>(n));  // one boundary edge deep
+  const InnerLoop inner = padding_layer(l, boundary_id, pad_kind, 2 * kPi / static_cast<double>(n));  // one boundary edge deep
+  const std::size_t m = inner.loop.size();
   std::vector<long> inner_s(s);
   for (long& v : inner_s) --v;
-  star_patches(l, inner.loop, inner_s, inner.corner);
+  long inner_sum = 0;
+  for (const long v : inner_s) inner_sum += v;
+  if (m % 2 != 0 || *std::min_element(inner_s.begin(), inner_s.end()) < 1 || static_cast<long>(m / 2) < static_cast<long>(c) ||
+      (!spiky && inner_sum != static_cast<long>(m / 2)))
+    throw Error(ErrorKind::kSolver, "wave: the padded star does not fit inside its padding row");
+  std::vector<long> inner_corner(c);
+  for (std::size_t i = 0; i < c; ++i) inner_corner[i] = inner.at[wrap(corner[i], n)];
+  if (!spiky) {  // the plain row: every spoke one edge shorter, exactly
+    star_patches(l, inner.loop, inner_s, inner_corner);
+  } else {  // spikes / reflex vertices changed the inner sides: the counts anew, from the shortened spokes
+    std::vector<std::size_t> targets;
+    for (const long k : inner_corner) targets.push_back(static_cast<std::size_t>(k));
+    // star_counts sorts the corners: the spokes rotated to start at the lowest inner corner.
+    const std::size_t lowest = static_cast<std::size_t>(std::min_element(inner_corner.begin(), inner_corner.end()) - inner_corner.begin());
+    std::vector<long> init(c);
+    for (std::size_t i = 0; i < c; ++i) init[i] = inner_s[(i + lowest) % c];
+    const StarCounts fit = star_counts(targets, m, &init);
+    star_patches(l, inner.loop, fit.s, star_corners(fit));
+  }
+  l.singularities = layout_singularities(l);
   return l;
 }
 
-// The ring pattern: an a x b rectangle (a + b = n / 2) in a ring of depth t, on the unit circle;
-// a, b and t fit the quad count to area_quads (the submesh's area in output edges squared).
-Layout ring_layout(std::size_t n, double sigma, double area_quads) {
-  const long g = static_cast<long>(n / 2);
-  const double h_natural = 0.5 * (2 * kPi + 4 * std::sqrt(2.0) * sigma) / static_cast<double>(n);
-  const long t_natural = std::max(1L, std::lround(0.9 * (1 - sigma) / h_natural));
-  long a = std::max(1L, g / 2), b = g - a, depth = t_natural;
-  double best = std::numeric_limits<double>::max();
-  for (long t = 1; t <= t_natural; ++t)
-    for (long bb = 1; bb <= g / 2; ++bb) {
-      const double quads = static_cast<double>((g - bb) * bb + 2 * t * g);
-      const double fit = (quads - area_quads) / std::max(area_quads, 1.0);
-      const double cost = fit * fit + 0.05 * std::pow(static_cast<double>(t - t_natural) / static_cast<double>(t_natural), 2);
-      if (cost < best) best = cost, a = g - bb, b = bb, depth = t;
-    }
-  Layout l;
-  l.name = "pattern:ring";
-  l.singularities = 4;
-  std::vector<std::uint32_t> boundary_id(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const double phi = 2 * kPi * static_cast<double>(k) / static_cast<double>(n);
-    boundary_id[k] = l.add(Vec2(std::cos(phi), std::sin(phi)), static_cast<std::int64_t>(k));
-  }
+// The ring's patches on a loop of layout vertices laid out around the domain's origin: an a x b
+// rectangle (2 (a + b) = loop size) in a ring of depth t, the rectangle's corners at sigma x the
+// loop's vertices 0, a, a + b, 2a + b.
+void ring_patches(Layout& l, const std::vector<std::uint32_t>& boundary_id, long a, long b, long depth, double sigma) {
   const std::array<long, 4> count{a, b, a, b};
   std::array<long, 5> start{0, a, a + b, 2 * a + b, 2 * (a + b)};
   std::array<std::uint32_t, 4> q{};
@@ -384,6 +478,45 @@ Layout ring_layout(std::size_t n, double sigma, double area_quads) {
     l.grid(boundary_chain(boundary_id, start[j], count[j], 1), radial[(j + 1) % 4], side[j], radial[j]);
   std::vector<std::uint32_t> top(side[2].rbegin(), side[2].rend()), left(side[3].rbegin(), side[3].rend());
   l.grid(side[0], side[1], top, left);
+}
+
+// The ring pattern: an a x b rectangle (a + b = n / 2) in a ring of depth t, on the unit circle;
+// a, b and t fit the quad count to area_quads (the submesh's area in output edges squared). With
+// pad_kind non-empty, the ring sits inside a padding row of those kinds (spikes and reflex
+// vertices of the output boundary; no pattern corner), its counts from the inner loop.
+Layout ring_layout(std::size_t n, double sigma, double area_quads, const std::vector<int>& pad_kind) {
+  Layout l;
+  l.name = pad_kind.empty() ? "pattern:ring" : "pattern:padded-ring";
+  std::vector<std::uint32_t> boundary_id(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double phi = 2 * kPi * static_cast<double>(k) / static_cast<double>(n);
+    boundary_id[k] = l.add(Vec2(std::cos(phi), std::sin(phi)), static_cast<std::int64_t>(k));
+  }
+  std::vector<std::uint32_t> loop = boundary_id;
+  double radius = 1;
+  if (!pad_kind.empty()) {
+    const double depth = 2 * kPi / static_cast<double>(n);
+    const InnerLoop inner = padding_layer(l, boundary_id, pad_kind, depth);
+    area_quads -= static_cast<double>(l.quads.size());
+    radius = 1 - depth;
+    loop = inner.loop;
+    if (loop.size() % 2 != 0 || loop.size() < 4) throw Error(ErrorKind::kSolver, "wave: the padded ring does not fit inside its padding row");
+  }
+  const std::size_t m = loop.size();
+  const long g = static_cast<long>(m / 2);
+  const double h_natural = 0.5 * radius * (2 * kPi + 4 * std::sqrt(2.0) * sigma) / static_cast<double>(m);
+  const long t_natural = std::max(1L, std::lround(0.9 * radius * (1 - sigma) / h_natural));
+  long a = std::max(1L, g / 2), b = g - a, depth = t_natural;
+  double best = std::numeric_limits<double>::max();
+  for (long t = 1; t <= t_natural; ++t)
+    for (long bb = 1; bb <= g / 2; ++bb) {
+      const double quads = static_cast<double>((g - bb) * bb + 2 * t * g);
+      const double fit = (quads - area_quads) / std::max(area_quads, 1.0);
+      const double cost = fit * fit + 0.05 * std::pow(static_cast<double>(t - t_natural) / static_cast<double>(t_natural), 2);
+      if (cost < best) best = cost, a = g - bb, b = bb, depth = t;
+    }
+  ring_patches(l, loop, a, b, depth, sigma);
+  l.singularities = layout_singularities(l);
   return l;
 }
 
@@ -551,9 +684,28 @@ void untangle(SubmeshQuads& q, const QuadScore& score_of, double target, int rou
   }
 }
 
-Lifted lift(const SubmeshTask& task, const WaveOutputBoundary& out, const std::vector<std::uint32_t>& loop,
-            const std::vector<double>& vertex_arc, const Layout& layout, const TriangleBVH& surface,
-            const WavePatternOptions& options) {
+// Where the worst quad (QuadScore) of a result lies: ", worst quad at output vertex k (interior
+// angle a deg)" for its boundary vertex of the sharpest or widest angle, ", worst quad inside" else.
+std::string worst_place(const SubmeshQuads& q, const QuadScore& score, const std::vector<double>& own_turn, std::size_t n) {
+  std::uint32_t worst = 0;
+  double low = std::numeric_limits<double>::max();
+  for (std::uint32_t f = 0; f < q.quads.size(); ++f) {
+    const double e = score(q, f);
+    if (e < low) low = e, worst = f;
+  }
+  if (q.quads.empty()) return "";
+  long at = -1;
+  for (const std::uint32_t v : q.quads[worst])
+    if (v < n && (at < 0 || std::abs(own_turn[v]) > std::abs(own_turn[static_cast<std::size_t>(at)]))) at = v;
+  if (at < 0) return ", worst quad " + std::to_string(worst) + " inside";
+  char angle[32];
+  std::snprintf(angle, sizeof angle, "%.0f", (kPi - own_turn[static_cast<std::size_t>(at)]) * 180 / kPi);
+  return ", worst quad " + std::to_string(worst) + " at output vertex " + std::to_string(at) + " (interior angle " + angle + " deg)";
+}
+
+// The layout lifted to the surface through the harmonic map of the submesh onto its domain.
+SubmeshQuads lift(const SubmeshTask& task, const WaveOutputBoundary& out, const std::vector<std::uint32_t>& loop,
+                  const std::vector<double>& vertex_arc, const Layout& layout) {
   const std::size_t n = out.points.size();
   std::vector<Vec2> d(n);
   for (std::size_t v = 0; v < layout.domain.size(); ++v)
@@ -570,8 +722,7 @@ Lifted lift(const SubmeshTask& task, const WaveOutputBoundary& out, const std::v
   param.boundary_uv = std::move(boundary_uv);
   const DiscParameterization map = parameterize_disc(task.surface, param);
   const UvLocator locator(task.surface, map.uv);
-  Lifted r;
-  SubmeshQuads& q = r.quads;
+  SubmeshQuads q;
   std::vector<std::uint32_t> index(layout.domain.size());
   for (std::size_t k = 0; k < n; ++k) {
     q.points.push_back(out.points[k].position);
@@ -590,18 +741,31 @@ Lifted lift(const SubmeshTask& task, const WaveOutputBoundary& out, const std::v
   for (const auto& f : layout.quads) q.quads.push_back({index[f[0]], index[f[1]], index[f[2]], index[f[3]]});
   q.method = "wave";
   q.placement = layout.name;
-  // The smoothed and repaired layout when it is valid, else the lifted one.
-  std::optional<SubmeshQuads> repaired = q;
-  smooth(*repaired, surface, options.smoothing_iterations);
-  untangle(*repaired, QuadScore{task, surface}, options.min_scaled_jacobian + 0.02, options.repair_rounds);
+  return q;
+}
+
+// The lifted layout smoothed (`sweeps`) and repaired when that is valid, else as lifted; when
+// neither is valid, Error naming the repaired one's problem and where its worst quad is.
+Lifted finish(const SubmeshTask& task, const SubmeshQuads& lifted, const Layout& layout, const TriangleBVH& surface,
+              const WavePatternOptions& options, const std::vector<double>& own_turn, int sweeps) {
+  const std::size_t n = 2 * task.loops[0].size();
+  Lifted r;
+  SubmeshQuads repaired = lifted;
+  smooth(repaired, surface, sweeps);
+  const QuadScore score{task, surface};
+  untangle(repaired, score, options.min_scaled_jacobian + 0.02, options.repair_rounds);
   try {
-    check_submesh_quads(task, *repaired, options.min_scaled_jacobian);
-  } catch (const Error&) {
-    repaired.reset();
+    check_submesh_quads(task, repaired, options.min_scaled_jacobian);
+    r.quads = std::move(repaired);
+  } catch (const Error& e) {
+    try {
+      check_submesh_quads(task, lifted, options.min_scaled_jacobian);
+    } catch (const Error&) {
+      throw Error(e.kind(), std::string(e.what()) + worst_place(repaired, score, own_turn, n));
+    }
+    r.quads = lifted;
   }
-  if (repaired) q = std::move(*repaired);
-  else check_submesh_quads(task, q, options.min_scaled_jacobian);
-  r.rsd = angle_rsd(q);
+  r.rsd = angle_rsd(r.quads);
   r.singularities = layout.singularities;
   return r;
 }
@@ -611,7 +775,8 @@ Lifted lift(const SubmeshTask& task, const WaveOutputBoundary& out, const std::v
 SubmeshQuads quadrangulate_wave_pattern(const SubmeshTask& task, const WavePatternOptions& options) {
   if (!(options.corner_angle_deg >= 0 && options.corner_angle_deg < 180) || options.max_star_corners < 3 ||
       !(options.ring_inner_fraction > 0 && options.ring_inner_fraction < 1) || options.corner_window < 1 || options.smoothing_iterations < 0 || options.repair_rounds < 0 ||
-      !(options.min_scaled_jacobian >= -1 && options.min_scaled_jacobian < 1))
+      !(options.min_scaled_jacobian >= -1 && options.min_scaled_jacobian < 1) ||
+      options.retry_smoothing < 0 || !(options.spike_angle_deg >= 0 && options.spike_angle_deg <= 180) || !(options.reflex_angle_deg >= 180 && options.reflex_angle_deg <= 360))
     invalid("pattern options out of range");
   if (task.loops.size() != 1 || task.midpoints.size() != 1)
     throw Error(ErrorKind::kSolver, "wave: a disc with one boundary loop is needed, the task has " + std::to_string(task.loops.size()));
@@ -631,12 +796,26 @@ SubmeshQuads quadrangulate_wave_pattern(const SubmeshTask& task, const WavePatte
   const WaveOutputBoundary out = wave_output_boundary(task, loop, vertex_arc, length);
   const std::size_t n = out.points.size();
   // The candidates: star-c (c = 3..max_star_corners) on the corners of the polygon's own turn and
-  // on those of the smoothed loop's turn (corner_window), each plain and padded; then the ring.
+  // on those of the smoothed loop's turn (corner_window), each plain, padded, and padded with the
+  // spikes' and reflex vertices' own kinds; then the ring, plain and inside such a padding row.
   std::vector<Layout> layouts;
+  std::string reasons;
+  auto add_layout = [&](const std::string& name, auto&& make) {
+    if (!options.only.empty() && ("pattern:" + name).rfind(options.only, 0) != 0) return;
+    try {
+      layouts.push_back(make());
+    } catch (const Error& e) {  // a candidate that cannot be laid out (kSolver; kInternal would be a bug here, named in the reason)
+      if (e.kind() == ErrorKind::kInvalidInput) throw;
+      reasons += (reasons.empty() ? "" : "; ") + std::string("pattern:") + name + ": " + e.what();
+    }
+  };
+  const std::vector<double> own_turn = boundary_turns(task, loop, out, vertex_arc, 1);
+  const std::vector<int> plain_row(n, kSide);
+  const std::vector<int> spike_row = padding_kinds(own_turn, {}, options.spike_angle_deg, options.reflex_angle_deg);
   std::vector<std::pair<std::vector<long>, long>> seen;  // (spokes, first corner) of the stars made
   for (const int window : {1, options.corner_window}) {
     if (window == 1 && options.corner_window == 1 && !seen.empty()) break;
-    const std::vector<double> turn = boundary_turns(task, loop, out, vertex_arc, window);
+    const std::vector<double> turn = window == 1 ? own_turn : boundary_turns(task, loop, out, vertex_arc, window);
     const std::vector<std::size_t> found = corner_candidates(turn, options.corner_angle_deg * kPi / 180);
     for (std::size_t c = 3; c <= static_cast<std::size_t>(options.max_star_corners); ++c) {
       const auto counts = best_star(found, turn, c, 0.5 * options.corner_angle_deg * kPi / 180, kMaxCandidates);
@@ -644,9 +823,15 @@ SubmeshQuads quadrangulate_wave_pattern(const SubmeshTask& task, const WavePatte
       const std::pair<std::vector<long>, long> key{counts->s, wrap(counts->first, n)};
       if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
       seen.push_back(key);
-      layouts.push_back(star_layout(*counts, n, false));
-      if (options.padding == PatternPadding::kTry && *std::min_element(counts->s.begin(), counts->s.end()) >= 2)
-        layouts.push_back(star_layout(*counts, n, true));
+      const std::string name = "star-" + std::to_string(c);
+      add_layout(name, [&] { return star_layout(*counts, n, {}); });
+      if (options.padding == PatternPadding::kTry && *std::min_element(counts->s.begin(), counts->s.end()) >= 2) {
+        const std::vector<long> corners = star_corners(*counts);
+        const std::vector<int> plain = padding_kinds(std::vector<double>(n, 0.0), corners, 0, 360);
+        const std::vector<int> spiky = padding_kinds(own_turn, corners, options.spike_angle_deg, options.reflex_angle_deg);
+        add_layout("padded-" + name, [&] { return star_layout(*counts, n, plain); });
+        if (spiky != plain) add_layout("spike-padded-" + name, [&] { return star_layout(*counts, n, spiky); });
+      }
     }
     if (options.corner_window == 1) break;
   }
@@ -656,19 +841,46 @@ SubmeshQuads quadrangulate_wave_pattern(const SubmeshTask& task, const WavePatte
     const auto& p = task.surface.points;
     area += 0.5 * (p[v[1]] - p[v[0]]).cross(p[v[2]] - p[v[0]]).norm();
   }
-  if (n >= 4) layouts.push_back(ring_layout(n, options.ring_inner_fraction, area / (out.mean_chord * out.mean_chord)));
+  const double area_quads = area / (out.mean_chord * out.mean_chord);
+  if (n >= 4) {
+    add_layout("ring", [&] { return ring_layout(n, options.ring_inner_fraction, area_quads, {}); });
+    if (options.padding == PatternPadding::kTry && spike_row != plain_row)
+      add_layout("padded-ring", [&] { return ring_layout(n, options.ring_inner_fraction, area_quads, spike_row); });
+  }
 
   const TriangleBVH surface(task.surface);
   std::optional<Lifted> best;
-  std::string reasons;
-  for (const Layout& layout : layouts) {
+  // Pass 1: every candidate smoothed by smoothing_iterations sweeps and repaired; pass 2, only
+  // when none is valid: every candidate again from its lifted layout with retry_smoothing, then
+  // 3 x retry_smoothing sweeps (smoothing first can move a tangle out of the repair's local optimum).
+  auto better = [](const Lifted& r, const std::optional<Lifted>& b) {
+    return !b || r.rsd < b->rsd - 1e-12 || (std::abs(r.rsd - b->rsd) <= 1e-12 && r.singularities < b->singularities);
+  };
+  std::vector<std::optional<SubmeshQuads>> lifted(layouts.size());
+  for (std::size_t i = 0; i < layouts.size(); ++i) {
     try {
-      Lifted r = lift(task, out, loop, vertex_arc, layout, surface, options);
-      if (!best || r.rsd < best->rsd - 1e-12 || (std::abs(r.rsd - best->rsd) <= 1e-12 && r.singularities < best->singularities))
-        best = std::move(r);
+      lifted[i] = lift(task, out, loop, vertex_arc, layouts[i]);
+      Lifted r = finish(task, *lifted[i], layouts[i], surface, options, own_turn, options.smoothing_iterations);
+      if (better(r, best)) best = std::move(r);
     } catch (const Error& e) {
-      reasons += (reasons.empty() ? "" : "; ") + layout.name + ": " + e.what();
+      reasons += (reasons.empty() ? "" : "; ") + layouts[i].name + ": " + e.what();
     }
+  }
+  if (!best && options.retry_smoothing > 0) {
+    std::string retried;
+    for (std::size_t i = 0; i < layouts.size(); ++i) {
+      if (!lifted[i]) continue;
+      for (const int sweeps : {options.retry_smoothing, 3 * options.retry_smoothing}) {
+        try {
+          Lifted r = finish(task, *lifted[i], layouts[i], surface, options, own_turn, sweeps);
+          if (better(r, best)) best = std::move(r);
+          break;
+        } catch (const Error& e) {
+          if (sweeps != options.retry_smoothing) retried += (retried.empty() ? "" : "; ") + layouts[i].name + ": " + e.what();
+        }
+      }
+    }
+    if (!best) reasons += "; smoothed " + std::to_string(options.retry_smoothing) + " / " + std::to_string(3 * options.retry_smoothing) + " sweeps: " + retried;
   }
   if (!best)
     throw Error(ErrorKind::kSolver, "wave: no pattern gives a valid mesh (" + (reasons.empty() ? std::string("no candidate") : reasons) + ")");

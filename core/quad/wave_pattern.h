@@ -19,8 +19,16 @@
 //       along the output boundary (one quad over the two boundary edges at each corner, one
 //       quad per boundary edge elsewhere), every spoke one edge shorter; the layer absorbs a
 //       jagged output boundary (zig-zag triangle-edge curves of organic meshes).
+//     - spike-padded star-c: the padding row also takes the output boundary's own spikes (polygon
+//       interior angle below spike_angle_deg: one quad of the row, the vertex keeps valence 1, as
+//       at the pattern's corners) and reflex vertices (above reflex_angle_deg: three quads, a
+//       concave corner of valence 3); two quads of the row at such a vertex would each get about
+//       half of a near-0 or near-360 degree angle (a scaled Jacobian near 0). The star inside
+//       gets its counts anew on the changed inner loop (a few valence 3 / 5 vertices next to the
+//       row where the inner loop turns without a pattern corner).
 //     - ring: a rectangle of a x b quads inside a ring of depth t (the 5-patch disc; 4 valence-3
-//       singularities), for discs with fewer than 3 corners; always tried.
+//       singularities), for discs with fewer than 3 corners; always tried; also inside a padding
+//       row of the spikes' and reflex vertices' kinds (padded-ring) when there are any.
 //  3. The submesh is mapped onto a convex planar domain (the polygon of the pattern's corners
 //     inscribed in the unit circle at the output vertices' arc fractions, or the circle) by a
 //     harmonic map with mean-value weights (parameterize_disc: bijective), the pattern's grids are
@@ -33,6 +41,11 @@
 //     only when the result is valid, else the lifted layout is checked as it is.
 //  5. Every candidate is checked by check_submesh_quads (core/quad/wave_quad.h); the valid one with
 //     the lowest angle RSD (std / mean of the quad corner angles) wins, ties to fewer singularities.
+//     When none is valid, every candidate is tried once more from its lifted layout with
+//     retry_smoothing, then 3 x retry_smoothing sweeps of smoothing before the repair (smoothing
+//     can move a tangle out of the repair's local optimum; it can also crowd reflex corners,
+//     hence not by default). A refusal names, per candidate, the repaired result's first problem
+//     and the output vertex (with its interior angle) of its worst quad.
 // A pure, serial function of the task and options: deterministic, re-entrant, no global state.
 
 #include <string>
@@ -46,7 +59,7 @@ namespace dcquad {
 // takes the jagged output boundary, so the pattern's own quads meet a smoother loop.
 enum class PatternPadding {
   kOff,  // plain patterns only
-  kTry,  // plain and padded patterns (the padded star needs every spoke >= 2 edges)
+  kTry,  // plain and padded patterns (the padded star needs every spoke >= 2 edges), also with spike / reflex padding
 };
 
 struct WavePatternOptions {
@@ -55,15 +68,19 @@ struct WavePatternOptions {
   int max_star_corners = 8;           // largest star pattern tried (>= 3)
   double ring_inner_fraction = 0.55;  // ring: the inner rectangle's circumradius / the domain circle's (0..1)
   int smoothing_iterations = 0;       // projected Laplacian sweeps of the interior vertices before the repair (>= 0)
+  int retry_smoothing = 3;            // when no candidate is valid: all again with this many, then 3x this many smoothing sweeps first (>= 0; 0: no retry)
   int repair_rounds = 30;             // rounds of the local repair of quads near the validity bounds (>= 0)
   double min_scaled_jacobian = 0.05;  // the validity check's bound on every quad's scaled Jacobian (-1..1)
   PatternPadding padding = PatternPadding::kTry;  // padded star candidates too
+  double spike_angle_deg = 45;        // padding: an output vertex whose polygon interior angle is below this gets 1 quad of the row (degrees, 0..180; 0: none)
+  double reflex_angle_deg = 300;      // padding: one whose interior angle is above this gets 3 quads (degrees, 180..360; 360: none)
+  std::string only;                   // when not empty: only the candidates whose placement starts with this (e.g. "pattern:spike-padded-star"), for tests and benches
 };
 
 // \pre task.surface is an all-triangle disc with one boundary loop; task.loops[0] (>= 2 samples)
 //      and task.midpoints[0] as in core/quad/submesh_task.h.
-// \return all quads, method "wave", placement "pattern:star-<c>", "pattern:padded-star-<c>" or
-//         "pattern:ring"; boundary vertices exactly the task's samples and midpoints (global ids), interior vertices on the
+// \return all quads, method "wave", placement "pattern:star-<c>", "pattern:padded-star-<c>",
+//         "pattern:spike-padded-star-<c>", "pattern:ring" or "pattern:padded-ring"; boundary vertices exactly the task's samples and midpoints (global ids), interior vertices on the
 //         input surface; it passed check_submesh_quads(task, result, min_scaled_jacobian).
 // \throw Error(kInvalidInput) on a malformed task or options; Error(kSolver) when no candidate
 //        pattern gives a valid mesh (the message names each candidate's reason).
