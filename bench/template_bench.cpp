@@ -4,6 +4,11 @@
 // (square patch, curved rectangle, disc cap, open cylinder wall; several sizes): time per output
 // quad (median of R runs each), their ratio, and the quality of both results (min scaled
 // Jacobian, interior irregular vertices). Single-threaded; the figures depend on the machine.
+// build/bin/dcquad-template-bench --mesh FILE [--mesh FILE...]: the same comparison on the real
+// matched submeshes of a model: remesh() with templates on and off (1 thread, no cache), and for
+// every submesh that took a template with templates on, the same submesh (same id and input faces)
+// in the run with templates off; time per quad from the job report (`ms`: a template's time
+// includes its computation before the parallel loop) in each run, and their ratio.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -18,6 +23,8 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/mesh/io.h"
+#include "core/pipeline/remesh.h"
 #include "core/geometry/quad_shape.h"
 #include "core/quad/boundary_sampling.h"
 #include "core/quad/quadrangulate_submesh.h"
@@ -192,10 +199,106 @@ double median_ms(int repeats, F&& run, dcquad::SubmeshQuads& result) {
   return ms[ms.size() / 2];
 }
 
+// --mesh: templated submeshes of one model against the same submeshes on the general path.
+// Returns the smallest ratio (general / template time per quad) over them; prints one row each.
+struct MeshComparison {
+  std::size_t pairs = 0;
+  double template_ms = 0, template_quads = 0, general_ms = 0, general_quads = 0;
+  std::vector<double> ratios;
+};
+// The report of `repeats` runs, each submesh's ms replaced by its median over the runs (the
+// runs are deterministic: the same submeshes, methods and quads each time).
+dcquad::RemeshReport median_report(const IndexedMesh& input, const dcquad::RemeshOptions& options, int repeats) {
+  dcquad::RemeshReport first = dcquad::remesh(input, options).report;
+  std::vector<std::vector<double>> ms(first.submeshes.size());
+  for (std::size_t s = 0; s < ms.size(); ++s) ms[s].push_back(first.submeshes[s].ms);
+  for (int r = 1; r < repeats; ++r) {
+    const dcquad::RemeshReport again = dcquad::remesh(input, options).report;
+    for (std::size_t s = 0; s < ms.size() && s < again.submeshes.size(); ++s) ms[s].push_back(again.submeshes[s].ms);
+  }
+  for (std::size_t s = 0; s < ms.size(); ++s) {
+    std::sort(ms[s].begin(), ms[s].end());
+    first.submeshes[s].ms = ms[s][ms[s].size() / 2];
+  }
+  return first;
+}
+
+MeshComparison compare_on_mesh(const std::string& path, int repeats) {
+  const IndexedMesh input = dcquad::read_mesh(path);
+  dcquad::RemeshOptions options;
+  options.threads = 1;
+  options.templates = dcquad::TemplateMode::kOn;
+  dcquad::RemeshResult on, off;
+  on.report = median_report(input, options, repeats);
+  options.templates = dcquad::TemplateMode::kOff;
+  off.report = median_report(input, options, repeats);
+  MeshComparison out;
+  std::printf("%s\n%-6s %-20s %7s %8s %10s | %8s %10s %8s\n", path.c_str(), "id", "method", "faces", "quads",
+              "tmpl_us/q", "quads", "gen_us/q", "ratio");
+  for (const auto& t : on.report.submeshes) {
+    if (t.method.rfind("template", 0) != 0 || t.quads == 0) continue;
+    const auto g = std::find_if(off.report.submeshes.begin(), off.report.submeshes.end(),
+                                [&](const dcquad::SubmeshReport& r) { return r.id == t.id && r.faces == t.faces; });
+    if (g == off.report.submeshes.end() || g->quads == 0) {
+      std::printf("%-6d %-20s %7zu %8zu  (no same submesh with templates off)\n", t.id, t.method.c_str(), t.faces, t.quads);
+      continue;
+    }
+    const double tpq = 1e3 * t.ms / static_cast<double>(t.quads), gpq = 1e3 * g->ms / static_cast<double>(g->quads);
+    std::printf("%-6d %-20s %7zu %8zu %10.2f | %8zu %10.2f %7.1fx\n", t.id, t.method.c_str(), t.faces, t.quads, tpq,
+                g->quads, gpq, gpq / tpq);
+    ++out.pairs;
+    out.template_ms += t.ms;
+    out.template_quads += static_cast<double>(t.quads);
+    out.general_ms += g->ms;
+    out.general_quads += static_cast<double>(g->quads);
+    out.ratios.push_back(gpq / tpq);
+  }
+  return out;
+}
+
+int run_on_meshes(const std::vector<std::string>& meshes, int repeats) {
+  MeshComparison all;
+  for (const std::string& path : meshes) {
+    MeshComparison m;
+    try {
+      m = compare_on_mesh(path, repeats);
+    } catch (const dcquad::Error& e) {
+      std::printf("%s failed: %s\n", path.c_str(), e.what());
+      return 1;
+    }
+    if (m.pairs == 0) continue;
+    std::sort(m.ratios.begin(), m.ratios.end());
+    std::printf("%s: %zu templated submeshes; per quad: template %.2f us, general %.2f us (x%.1f over the sum); "
+                "per submesh: smallest x%.1f, median x%.1f\n",
+                path.c_str(), m.pairs, 1e3 * m.template_ms / m.template_quads, 1e3 * m.general_ms / m.general_quads,
+                (m.general_ms / m.general_quads) / (m.template_ms / m.template_quads), m.ratios.front(),
+                m.ratios[m.ratios.size() / 2]);
+    all.pairs += m.pairs;
+    all.template_ms += m.template_ms;
+    all.template_quads += m.template_quads;
+    all.general_ms += m.general_ms;
+    all.general_quads += m.general_quads;
+    all.ratios.insert(all.ratios.end(), m.ratios.begin(), m.ratios.end());
+  }
+  if (all.pairs == 0) return 0;
+  std::sort(all.ratios.begin(), all.ratios.end());
+  const auto below = std::count_if(all.ratios.begin(), all.ratios.end(), [](double r) { return r < 10; });
+  std::printf("all: %zu templated submeshes, x%.1f per quad over the sum, smallest x%.1f, median x%.1f, %td below x10\n",
+              all.pairs, (all.general_ms / all.general_quads) / (all.template_ms / all.template_quads), all.ratios.front(),
+              all.ratios[all.ratios.size() / 2], below);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::vector<std::string> meshes;  // --mesh FILE: real matched submeshes instead of the procedural cases
   int repeats = 5;
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::strcmp(argv[i], "--mesh") == 0) meshes.push_back(argv[++i]);
+    else if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::max(1, std::atoi(argv[i + 1]));
+  }
+  if (!meshes.empty()) return run_on_meshes(meshes, repeats);
   std::string only;             // --only SUBSTRING: the cases whose name contains it
   bool template_only = false;   // --template-only: skip the general path (for profiling the template path)
   for (int i = 1; i < argc; ++i) {

@@ -264,20 +264,25 @@ std::size_t split_shared_chords(std::vector<SubmeshQuads>& parts) {
 // gap, between shared points) and that stays within the task's deviation from the surface.
 // \throw Error(kInternal) naming what is wrong (the caller falls back to the general path).
 void check_template_result(const SubmeshQuads& q, const SubmeshTask& task) {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;  // every quad edge, (min, max), with repeats
+  edges.reserve(4 * q.quads.size());
   for (const auto& f : q.quads)
     for (int k = 0; k < 4; ++k) {
       const std::uint32_t a = f[k], b = f[(k + 1) % 4];
-      ++uses[{std::min(a, b), std::max(a, b)}];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
     }
+  std::sort(edges.begin(), edges.end());
   std::size_t open = 0, expected = 0;
-  for (const auto& [edge, n] : uses) {
-    if (n > 2) throw Error(ErrorKind::kInternal, "template result has a non-manifold edge");
-    if (n == 1) {
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i > 2) throw Error(ErrorKind::kInternal, "template result has a non-manifold edge");
+    if (j - i == 1) {
       ++open;
-      if (q.global_id[edge.first] < 0 || q.global_id[edge.second] < 0)
+      if (q.global_id[edges[i].first] < 0 || q.global_id[edges[i].second] < 0)
         throw Error(ErrorKind::kInternal, "template result has an open edge inside the submesh (a crack)");
     }
+    i = j;
   }
   for (const auto& loop : task.loops) expected += 2 * loop.size();
   if (open != expected)
@@ -285,19 +290,32 @@ void check_template_result(const SubmeshQuads& q, const SubmeshTask& task) {
                                           std::to_string(expected));
   // Within the allowed deviation: every quad's centre and edge midpoints close to the input surface
   // (a template's quads are as large as its side counts make them, whatever the curvature inside).
+  // A point passes as soon as one triangle is near enough: the triangle of the previous query
+  // (template quads come in layout order, so it is usually the right one) is tried first, and the
+  // tree is searched only when that one is too far; the decision is the exact one either way.
   if (task.max_deviation > 0) {
     const TriangleBVH surface(task.surface);
+    const double limit2 = task.max_deviation * task.max_deviation;
+    std::optional<std::uint32_t> hint;
+    const auto distance2 = [&](const Vec3& p) {
+      if (hint && task.surface.face_degree(surface.triangle_to_face(*hint)) == 3) {
+        const std::uint32_t* t = task.surface.face_begin(surface.triangle_to_face(*hint));
+        const ClosestPoint near =
+            closest_point_on_triangle(p, task.surface.points[t[0]], task.surface.points[t[1]], task.surface.points[t[2]]);
+        if (near.squared_distance <= limit2) return near.squared_distance;
+      }
+      const ClosestPoint c = surface.closest_point(p, hint);
+      hint = c.triangle;
+      return c.squared_distance;
+    };
     for (std::size_t f = 0; f < q.quads.size(); ++f) {
       const auto& quad = q.quads[f];
       Vec3 centre = Vec3::Zero();
       for (int k = 0; k < 4; ++k) centre += 0.25 * q.points[quad[k]];
-      double worst = (surface.closest_point(centre).point - centre).norm();
-      for (int k = 0; k < 4; ++k) {
-        const Vec3 mid = 0.5 * (q.points[quad[k]] + q.points[quad[(k + 1) % 4]]);
-        worst = std::max(worst, (surface.closest_point(mid).point - mid).norm());
-      }
-      if (worst > task.max_deviation)
-        throw Error(ErrorKind::kInternal, "template quad " + std::to_string(f) + " lies " + std::to_string(worst) +
+      double worst = distance2(centre);
+      for (int k = 0; k < 4; ++k) worst = std::max(worst, distance2(0.5 * (q.points[quad[k]] + q.points[quad[(k + 1) % 4]])));
+      if (worst > limit2)
+        throw Error(ErrorKind::kInternal, "template quad " + std::to_string(f) + " lies " + std::to_string(std::sqrt(worst)) +
                                               " from the surface (allowed " + std::to_string(task.max_deviation) + ")");
     }
   }
@@ -1293,12 +1311,14 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   // takes. A refused disc has no rows: it takes the general path there.
   std::vector<std::optional<SubmeshQuads>> template_quads(n_sub);
   std::vector<std::string> template_refusal(n_sub);
+  std::vector<double> template_ms(n_sub, 0.0);  // the last round's time per template (the report's ms)
   for (int round = 0; options.templates == TemplateMode::kOn; ++round) {
     std::fill(template_quads.begin(), template_quads.end(), std::nullopt);
     std::fill(template_refusal.begin(), template_refusal.end(), std::string());
     arena.execute([&] {
       tbb::parallel_for(std::size_t{0}, n_sub, [&](std::size_t s) {
         if (!specs[s] || transferred[s] || context.cancelled()) return;
+        const auto start = Clock::now();
         try {
           SubmeshQuads q = quadrangulate_template(tasks[s], *specs[s]);
           check_template_result(q, tasks[s]);
@@ -1306,6 +1326,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
         } catch (const Error& e) {
           template_refusal[s] = e.what();
         }
+        template_ms[s] = ms_since(start);
       });
     });
     check_cancelled(context);
@@ -1484,7 +1505,7 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
         sr.unmatched_triangles = parts[s].unmatched_triangles;
         sr.inserted_for_deviation = parts[s].inserted_for_deviation;
         sr.forced_collapses = parts[s].forced_collapses;
-        sr.ms = ms_since(start);
+        sr.ms = ms_since(start) + template_ms[s];  // a template computed before the loop counts here
         context.report("quadrangulate", static_cast<double>(++done) / static_cast<double>(n_sub));
       }
     }, tbb::simple_partitioner());
