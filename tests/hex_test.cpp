@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
@@ -612,6 +613,7 @@ TEST(HexMesh, FittedLatticeMeshesAPlateWithHexahedra) {
 // A coarse CAD tessellation (t13_data: long thin triangles, concave edges) lost 21.8 % of its
 // volume when tetrahedra were kept by their centroid; the recovered boundary keeps all of it.
 TEST(HexMesh, CoarseCadTessellationKeepsItsVolume) {
+  if (!std::filesystem::exists(std::string(DCQUAD_MESH_DIR) + "/t13_data.stl")) GTEST_SKIP() << "t13_data.stl not available";
   const IndexedMesh mesh = read_mesh(std::string(DCQUAD_MESH_DIR) + "/t13_data.stl");
   HexMeshOptions options;
   options.size = 4.0;

@@ -132,6 +132,7 @@ TEST(Pipeline, RepairsOfTheTeapotAreReported) {
 
 TEST(Pipeline, OutputDoesNotDependOnThreadCount) {
   for (const char* name : {"fandisk.off", "bunny.off"}) {
+    if (!testing::mesh_exists(name)) continue;  // bunny: ../shared only (fandisk is in data/ too)
     const IndexedMesh input = read_mesh(testing::mesh_path(name));
     RemeshOptions one, two;
     one.threads = 1;
@@ -371,6 +372,7 @@ TEST(Cli, BadInputsFailWithAClearMessage) {
 }
 
 TEST(Cli, MetricsJsonUsesTheReportNames) {
+  if (!testing::mesh_exists("bunny.off")) GTEST_SKIP() << "bunny.off not available";
   const auto r = run("metrics " + testing::mesh_path("bunny.off") + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);

@@ -289,6 +289,7 @@ void wait_for_stage(RemoteClient& client, const std::string& id, const std::vect
 }
 
 TEST_F(ServiceTest, CancelStopsARunningJobPromptly) {
+  if (!testing::mesh_exists("amo.off")) GTEST_SKIP() << "amo.off not available (the long job)";
   start();
   const std::string id = client_->submit(long_job());
   wait_for_stage(*client_, id, {"quadrangulate"});
@@ -303,6 +304,7 @@ TEST_F(ServiceTest, CancelStopsARunningJobPromptly) {
 }
 
 TEST_F(ServiceTest, JobTimeoutStopsItPromptly) {
+  if (!testing::mesh_exists("amo.off")) GTEST_SKIP() << "amo.off not available (the long job)";
   start();
   remote::JobRequest job = long_job();
   job.timeout_seconds = 0.5;  // amo at 60K quads runs several seconds on one thread (not scaled: slower
@@ -326,6 +328,7 @@ TEST_F(ServiceTest, JobTimeoutStopsItPromptly) {
 }
 
 TEST_F(ServiceTest, CallDeadlineEndsTheCallNotTheJob) {
+  if (!testing::mesh_exists("amo.off")) GTEST_SKIP() << "amo.off not available (the long job)";
   start();
   const std::string id = client_->submit(long_job());
   remote::ConnectOptions impatient = connect_to(*server_);
