@@ -58,6 +58,22 @@ TEST(BlossomQuad, OddTriangleCountLeavesOneTriangle) {
   EXPECT_EQ(r.triangles, 1u);
 }
 
+// Area, projected on z, of a polygon (triangle or quad of vertex ids of `mesh`) and of the whole mesh.
+double projected_area(const TriMesh& mesh, const std::vector<std::uint32_t>& p) {
+  auto pt = [&](std::uint32_t v) { return to_eigen(mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)))); };
+  if (p.size() == 4) return 0.5 * (pt(p[2]) - pt(p[0])).cross(pt(p[3]) - pt(p[1])).z();
+  return 0.5 * (pt(p[1]) - pt(p[0])).cross(pt(p[2]) - pt(p[0])).z();
+}
+double projected_area(const TriMesh& mesh) {
+  double area = 0;
+  for (auto f : mesh.faces()) {
+    std::vector<std::uint32_t> t;
+    for (auto v : mesh.fv_range(f)) t.push_back(static_cast<std::uint32_t>(v.idx()));
+    area += projected_area(mesh, t);
+  }
+  return area;
+}
+
 // The invariants of any recombination of `mesh` (whose edges it may have flipped): the polygons
 // tile its surface (same area projected on z, for meshes over the xy plane; no directed edge twice; its boundary edges each used once, in
 // its direction), quads are convex, the counts add up, and no interior vertex is left with fewer
@@ -82,17 +98,10 @@ void expect_valid_recombination(const TriMesh& mesh, const BlossomQuadResult& r)
     auto pt = [&](std::uint32_t v) { return to_eigen(mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)))); };
     if (p.size() == 4) {
       EXPECT_GT(quad_quality(pt(p[0]), pt(p[1]), pt(p[2]), pt(p[3])), 0.0) << "a non-convex quad";
-      area += 0.5 * (pt(p[2]) - pt(p[0])).cross(pt(p[3]) - pt(p[1])).z();
-    } else {
-      area += 0.5 * (pt(p[1]) - pt(p[0])).cross(pt(p[2]) - pt(p[0])).z();
     }
+    area += projected_area(mesh, p);
   }
-  double mesh_area = 0;
-  for (auto f : mesh.faces()) {
-    std::vector<Vec3> t;
-    for (auto v : mesh.fv_range(f)) t.push_back(to_eigen(mesh.point(v)));
-    mesh_area += 0.5 * (t[1] - t[0]).cross(t[2] - t[0]).z();
-  }
+  const double mesh_area = projected_area(mesh);
   EXPECT_NEAR(area, mesh_area, 1e-9 * mesh_area);
   for (auto h : mesh.halfedges()) {
     if (!mesh.is_boundary(mesh.opposite_halfedge_handle(h))) continue;  // h has a face, its twin none
@@ -259,21 +268,12 @@ TEST(BlossomQuad, RegionsWithoutNewVertexKeepTheTiling) {
     for (const auto& p : r.polygons) {
       for (std::size_t k = 0; k < p.size(); ++k) EXPECT_EQ(++used[std::make_pair(p[k], p[(k + 1) % p.size()])], 1);
       auto pt = [&](std::uint32_t v) { return to_eigen(mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)))); };
-      if (p.size() == 4) {
-        if (!matched.count(canonical(p))) {
-          EXPECT_GE(quad_quality(pt(p[0]), pt(p[1]), pt(p[2]), pt(p[3])), 0.05);
-        }
-        area += 0.5 * (pt(p[2]) - pt(p[0])).cross(pt(p[3]) - pt(p[1])).z();
-      } else {
-        area += 0.5 * (pt(p[1]) - pt(p[0])).cross(pt(p[2]) - pt(p[0])).z();
+      if (p.size() == 4 && !matched.count(canonical(p))) {
+        EXPECT_GE(quad_quality(pt(p[0]), pt(p[1]), pt(p[2]), pt(p[3])), 0.05);
       }
+      area += projected_area(mesh, p);
     }
-    double mesh_area = 0;
-    for (auto f : mesh.faces()) {
-      std::vector<Vec3> t;
-      for (auto v : mesh.fv_range(f)) t.push_back(to_eigen(mesh.point(v)));
-      mesh_area += 0.5 * (t[1] - t[0]).cross(t[2] - t[0]).z();
-    }
+    const double mesh_area = projected_area(mesh);
     EXPECT_NEAR(area, mesh_area, 1e-9 * mesh_area);
     regions += r.region_pairs;
   }

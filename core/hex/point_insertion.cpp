@@ -16,23 +16,25 @@
 namespace dcquad {
 namespace {
 
-// Points bucketed on a uniform grid in frame coordinates, cell = the exclusion half-width.
-class LinfGrid {
+// Points bucketed on a uniform grid of cubic cells (hashed integer cell coordinates).
+class CellBuckets {
  public:
-  explicit LinfGrid(double cell) : cell_(cell) {}
-  bool any_within(const Vec3& u, double r) const {
-    const std::int64_t cx = coord(u.x()), cy = coord(u.y()), cz = coord(u.z());
+  explicit CellBuckets(double cell) : cell_(cell) {}
+  void add(const Vec3& p) { cells_[key(coord(p.x()), coord(p.y()), coord(p.z()))].push_back(p); }
+  // True if near(q) holds for a point q in the 27 cells around p's cell.
+  template <class Near>
+  bool any_around(const Vec3& p, Near&& near) const {
+    const std::int64_t cx = coord(p.x()), cy = coord(p.y()), cz = coord(p.z());
     for (std::int64_t dz = -1; dz <= 1; ++dz)
       for (std::int64_t dy = -1; dy <= 1; ++dy)
         for (std::int64_t dx = -1; dx <= 1; ++dx) {
           const auto it = cells_.find(key(cx + dx, cy + dy, cz + dz));
           if (it == cells_.end()) continue;
           for (const Vec3& q : it->second)
-            if ((q - u).cwiseAbs().maxCoeff() < r) return true;
+            if (near(q)) return true;
         }
     return false;
   }
-  void add(const Vec3& u) { cells_[key(coord(u.x()), coord(u.y()), coord(u.z()))].push_back(u); }
 
  private:
   std::int64_t coord(double x) const { return static_cast<std::int64_t>(std::floor(x / cell_)); }
@@ -44,35 +46,34 @@ class LinfGrid {
   std::unordered_map<std::uint64_t, std::vector<Vec3>> cells_;
 };
 
+// Points bucketed on a uniform grid in frame coordinates, cell = the exclusion half-width.
+class LinfGrid {
+ public:
+  explicit LinfGrid(double cell) : cells_(cell) {}
+  bool any_within(const Vec3& u, double r) const {
+    return cells_.any_around(u, [&](const Vec3& q) { return (q - u).cwiseAbs().maxCoeff() < r; });
+  }
+  void add(const Vec3& u) { cells_.add(u); }
+
+ private:
+  CellBuckets cells_;
+};
+
 // Points bucketed on a uniform Euclidean grid of cell sqrt(3) x the half-width r, so that an
 // L-inf box of half-width r in any frame (inside the ball of radius sqrt(3) r) lies within the
 // 27 cells around its centre's cell.
 class FrameBoxGrid {
  public:
-  explicit FrameBoxGrid(double r) : r_(r), cell_(r * std::sqrt(3.0)) {}
+  explicit FrameBoxGrid(double r) : r_(r), cells_(r * std::sqrt(3.0)) {}
   // True if a point q has |frame^T (q - c)|_inf < r.
   bool any_within(const Vec3& c, const Eigen::Matrix3d& frame) const {
-    const std::int64_t cx = coord(c.x()), cy = coord(c.y()), cz = coord(c.z());
-    for (std::int64_t dz = -1; dz <= 1; ++dz)
-      for (std::int64_t dy = -1; dy <= 1; ++dy)
-        for (std::int64_t dx = -1; dx <= 1; ++dx) {
-          const auto it = cells_.find(key(cx + dx, cy + dy, cz + dz));
-          if (it == cells_.end()) continue;
-          for (const Vec3& q : it->second)
-            if ((frame.transpose() * (q - c)).cwiseAbs().maxCoeff() < r_) return true;
-        }
-    return false;
+    return cells_.any_around(c, [&](const Vec3& q) { return (frame.transpose() * (q - c)).cwiseAbs().maxCoeff() < r_; });
   }
-  void add(const Vec3& p) { cells_[key(coord(p.x()), coord(p.y()), coord(p.z()))].push_back(p); }
+  void add(const Vec3& p) { cells_.add(p); }
 
  private:
-  std::int64_t coord(double x) const { return static_cast<std::int64_t>(std::floor(x / cell_)); }
-  static std::uint64_t key(std::int64_t x, std::int64_t y, std::int64_t z) {
-    const auto m = [](std::int64_t v) { return static_cast<std::uint64_t>(v + (1 << 20)) & 0x1FFFFF; };
-    return m(x) | (m(y) << 21) | (m(z) << 42);
-  }
-  double r_, cell_;
-  std::unordered_map<std::uint64_t, std::vector<Vec3>> cells_;
+  double r_;
+  CellBuckets cells_;
 };
 
 // The boundary pass's edge rule: a closest point within `margin` of an edge of its triangle is
