@@ -667,6 +667,11 @@ TEST_P(QuadDominant, OutputIsConformingClosedAndMostlyQuads) {
     EXPECT_FALSE(s.reused);
   }
   EXPECT_GT(q.scaled_jacobian.min, 0.0) << "a folded quad";
+  // Templates were asked for (the default) and not used: the report says so, the full run does not.
+  EXPECT_TRUE(full.report.overridden.empty());
+  ASSERT_EQ(dominant.report.overridden.size(), 1u);
+  EXPECT_NE(dominant.report.overridden[0].find("templates"), std::string::npos);
+  EXPECT_EQ(report_to_json(dominant.report)["overridden"].size(), 1u);
 }
 
 INSTANTIATE_TEST_SUITE_P(CadAndOrganic, QuadDominant, ::testing::Values("fandisk.off", "bunny.off"),

@@ -511,8 +511,15 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
     all_blossom.templates = TemplateMode::kOff;
     all_blossom.cache = nullptr;
     all_blossom.reuse = std::nullopt;
-    context.message(LogLevel::kInfo, "quad-dominant: templates, repeated-submesh transfer, the result cache and reuse are off");
-    return remesh(input, all_blossom, context);
+    std::vector<std::string> overridden;
+    const std::string why = ": quad-dominant output has one edge per sample gap on every curve (Blossom path only)";
+    if (options.templates != TemplateMode::kOff) overridden.push_back("templates and repeated-submesh transfer off" + why);
+    if (options.cache) overridden.push_back("result cache off" + why);
+    if (options.reuse) overridden.push_back("reuse of the previous run off" + why);
+    for (const std::string& o : overridden) context.message(LogLevel::kInfo, o);
+    RemeshResult result = remesh(input, all_blossom, context);
+    result.report.overridden.insert(result.report.overridden.begin(), overridden.begin(), overridden.end());
+    return result;
   }
   const auto t_total = Clock::now();
   RemeshResult result;

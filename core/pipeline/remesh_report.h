@@ -114,6 +114,9 @@ struct RemeshReport {
   StitchingReport stitching;
   StageTimings timings_ms;
   unsigned threads = 1;
+  // Options the run did not follow as asked, each with the reason (e.g. "templates off:
+  // --quad-dominant gives one edge per sample gap on every curve, which the templates do not").
+  std::vector<std::string> overridden;
   double target_edge_length = 0;
   std::size_t target_quads = 0;
   FieldReport fields;

@@ -74,6 +74,7 @@ nlohmann::json report_to_json(const RemeshReport& r) {
                      {"patch", t.patch},
                      {"total", t.total}};
   j["threads"] = r.threads;
+  j["overridden"] = r.overridden;
   if (r.symmetry) {
     const SymmetryReport& m = *r.symmetry;
     j["symmetry"] = {{"source", m.source},
