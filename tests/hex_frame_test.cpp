@@ -220,7 +220,15 @@ TEST(HexMeshAlongField, CubeWithADividingSizeIsTheRegularGrid) {
     EXPECT_NEAR(r.by_type[static_cast<std::size_t>(ElementType::kHexahedron)].min_scaled_jacobian, 1.0, 1e-9);
     EXPECT_EQ(r.inverted.count, 0u);
     EXPECT_LT(r.volume_error, 1e-9);
+    // The report carries the field's figures (null for a global frame).
+    const auto j = hex_mesh_report_json(r);
+    ASSERT_TRUE(j["frame_field"].is_object());
+    EXPECT_GT(j["frame_field"]["active_nodes"].get<std::size_t>(), 0u);
+    EXPECT_LE(j["frame_field"]["roughness_rad"].get<double>(), 1e-9);  // the axes everywhere
   }
+  HexMeshOptions global;
+  global.size = 0.25;
+  EXPECT_TRUE(hex_mesh_report_json(hex_dominant_mesh(cube, global))["frame_field"].is_null());
 }
 
 // The front along the field follows a rotated box; the points are a grid in the box's frame

@@ -251,6 +251,7 @@ void append_body(HexMeshResult& all, HexMeshResult&& body) {
     all.frame = body.frame;
     all.lattice_step = body.lattice_step;
     all.hex_selection = body.hex_selection;
+    all.frame_field = body.frame_field;
     all.hex_selection_optimal = true;
   }
   all.hex_selection_optimal = all.hex_selection_optimal && body.hex_selection_optimal;
@@ -417,6 +418,7 @@ HexMeshResult mesh_one_body(const IndexedMesh& boundary, double h, const HexMesh
   out.interior_points = points.interior_end - points.surface_points;
   out.boundary_points = points.points.size() - points.interior_end;
   out.lattice_step = points.lattice_step;
+  out.frame_field = points.field_stats;
   out.axis_plane_area = points.axis_plane_area;
   out.fitted_plane_area = points.fitted_plane_area;
   out.timings_ms.points = ms_since(t0);
@@ -544,6 +546,16 @@ nlohmann::json hex_mesh_report_json(const HexMeshResult& r) {
                             {"removed_points", r.removed_points}, {"rounds", r.recovery_rounds},
                             {"missing_triangles", r.missing_boundary_triangles}};
   j["candidates"] = {{"hexahedra", r.hex_candidates}, {"prisms", r.prism_candidates}, {"pyramids", r.pyramid_candidates}};
+  if (r.frame_field) {
+    const VolumeFrameField::Stats& f = *r.frame_field;
+    j["frame_field"] = {{"active_nodes", f.active}, {"fixed_nodes", f.fixed}, {"inside_nodes", f.inside},
+                        {"iterations", f.iterations}, {"last_change_rad", f.last_change},
+                        {"initial_roughness_rad", f.initial_roughness}, {"roughness_rad", f.roughness},
+                        {"degenerate_updates", f.degenerate}, {"snapped_faces", f.snapped_faces},
+                        {"cross_field_ms", f.cross_field_ms}, {"nodes_ms", f.nodes_ms}, {"smoothing_ms", f.smoothing_ms}};
+  } else {
+    j["frame_field"] = nullptr;
+  }
   if (r.hex_selection == HexSelection::kExact)  // recombine_exact.h
     j["hex_selection"] = {{"method", "exact"}, {"proven_optimal", r.hex_selection_optimal},
                           {"hex_volume_bound", r.hex_volume_bound}};

@@ -132,6 +132,8 @@ struct HexMeshResult {
   std::size_t hex_candidates = 0, prism_candidates = 0, pyramid_candidates = 0;
   // recombine.hex_selection = kExact: whether Cbc proved every solid's hexahedra volume optimal,
   // and its bound on that volume (summed over the solids; = the hexahedra's volume when proven).
+  // frame = kField: the volume frame field's figures (the first solid's; core/hex/volume_frame.h).
+  std::optional<VolumeFrameField::Stats> frame_field;
   HexSelection hex_selection = HexSelection::kGreedy;
   bool hex_selection_optimal = false;
   double hex_volume_bound = 0;
