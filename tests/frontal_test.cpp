@@ -89,6 +89,24 @@ void expect_regular_grid(const FrontalPlacementResult& r, const SubmeshTask& tas
     EXPECT_EQ(r.vertex_global_id[v], v < 24 ? static_cast<std::int64_t>(task.loops[0][v].point.global_id) : -1);
 }
 
+// The full-quad result of a one-loop task: every output edge in one or two quads, the open ones
+// on the task's boundary points, two output edges per sample gap.
+void expect_two_edges_per_gap(const SubmeshQuads& q, const SubmeshTask& task) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+  for (const auto& quad : q.quads)
+    for (int k = 0; k < 4; ++k) ++uses[{std::min(quad[k], quad[(k + 1) % 4]), std::max(quad[k], quad[(k + 1) % 4])}];
+  std::size_t boundary_edges = 0;
+  for (const auto& [edge, count] : uses) {
+    EXPECT_LE(count, 2);
+    if (count == 1) {
+      ++boundary_edges;
+      EXPECT_GE(q.global_id[edge.first], 0);
+      EXPECT_GE(q.global_id[edge.second], 0);
+    }
+  }
+  EXPECT_EQ(boundary_edges, 2 * task.loops[0].size());
+}
+
 TEST(FrontalPlacement, SquareWithConstantFieldGivesGridOfRightTriangles) {
   const SubmeshTask task = task_from_disc(square(), 2);
   ASSERT_EQ(task.loops[0].size(), 24u);
@@ -340,21 +358,7 @@ TEST(IsotropicPlacement, SplitsBesideTheBoundaryLeaveFewerTriangles) {
       const SubmeshQuads q = quadrangulate_submesh(task, options);
       EXPECT_LE(q.unmatched_triangles, alone);
       EXPECT_EQ(q.unmatched_triangles % 2, q.coarse_triangles % 2);
-      // Two output edges per sample gap, every output edge in one or two quads.
-      std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
-      for (const auto& quad : q.quads)
-        for (int k = 0; k < 4; ++k)
-          ++uses[{std::min(quad[k], quad[(k + 1) % 4]), std::max(quad[k], quad[(k + 1) % 4])}];
-      std::size_t boundary_edges = 0;
-      for (const auto& [edge, n] : uses) {
-        EXPECT_LE(n, 2);
-        if (n == 1) {
-          ++boundary_edges;
-          EXPECT_GE(q.global_id[edge.first], 0);
-          EXPECT_GE(q.global_id[edge.second], 0);
-        }
-      }
-      EXPECT_EQ(boundary_edges, 2 * task.loops[0].size());
+      expect_two_edges_per_gap(q, task);  // every output edge in one or two quads
       direct += alone;
       with_splits += q.unmatched_triangles;
       ++tasks;
@@ -405,19 +409,7 @@ TEST(IsotropicPlacement, RegionsAndOtherCoarseSizesLeaveFewerTriangles) {
     left_before += old_way.unmatched_triangles;
     left_regions += with_regions.unmatched_triangles;
     left_sizes += q.unmatched_triangles;
-    std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
-    for (const auto& quad : q.quads)
-      for (int k = 0; k < 4; ++k) ++uses[{std::min(quad[k], quad[(k + 1) % 4]), std::max(quad[k], quad[(k + 1) % 4])}];
-    std::size_t boundary_edges = 0;
-    for (const auto& [edge, count] : uses) {
-      EXPECT_LE(count, 2);
-      if (count == 1) {
-        ++boundary_edges;
-        EXPECT_GE(q.global_id[edge.first], 0);
-        EXPECT_GE(q.global_id[edge.second], 0);
-      }
-    }
-    EXPECT_EQ(boundary_edges, 2 * tasks[t].loops[0].size());
+    expect_two_edges_per_gap(q, tasks[t]);
   }
   EXPECT_LT(left_regions, left_before) << "triangles left: " << left_before << " -> " << left_regions;
   EXPECT_LT(left_sizes, left_regions) << "triangles left: " << left_regions << " -> " << left_sizes;
