@@ -107,6 +107,15 @@ dcquad::BoundarySamplingResult sample(const IndexedMesh& m, const std::vector<dc
 // (r = 1: input triangles ~ 2 x output quads; r = 4: ~ 32 x).
 std::vector<Case> cases() {
   std::vector<Case> out;
+  // Tiny rectangles of 2 input triangles (most of cheese's matched submeshes: 2-20 input faces,
+  // 4-16 quads), where fixed costs per submesh dominate both paths.
+  for (const auto& [a, b] : std::vector<std::pair<int, int>>{{2, 1}, {2, 2}}) {
+    const IndexedMesh m = grid(1, 1, [](double x, double y) { return Vec3(2 * x, y, 0); });
+    const auto s = sample(m, {{0, a}, {1, b}, {3, a}, {2, b}}, 0.5);
+    dcquad::TemplateSpec spec;
+    spec.corners = s.curve_first_sample;
+    out.push_back({"tiny-rectangle/" + std::to_string(a) + "x" + std::to_string(b), s.task, spec});
+  }
   for (int r : {1, 4}) {
     for (int k : {1, 2, 4}) {
       const int n = 8 * k * r;  // input segments per side
@@ -336,6 +345,11 @@ int main(int argc, char** argv) {
                 c.task.surface.num_faces(), t_ms, tpq, tmpl.quads.size(), qt.min_sj, qt.irregular, "", general.quads.size(),
                 g_ms, gpq, qg.min_sj, qg.irregular, gpq / tpq);
   }
-  if (!template_only) std::printf("smallest speed-up per quad (general / template): x%.1f\n", worst_ratio);
+  if (template_only) return 0;
+  if (worst_ratio == 1e300) {
+    std::printf("no case compared\n");
+    return 1;
+  }
+  std::printf("smallest speed-up per quad (general / template): x%.1f\n", worst_ratio);
   return 0;
 }

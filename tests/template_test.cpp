@@ -52,7 +52,12 @@ BoundarySamplingResult sample(const IndexedMesh& surface, const std::vector<Curv
   input.global_id = [&ids](const Vec3& p) { return ids(p); };
   input.edge_length = edge_length;
   input.max_deviation = 0.01;
-  return sample_task_boundary(input);
+  BoundarySamplingResult result = sample_task_boundary(input);
+  // These tests look at the templates' shape with coarse counts on curved patches, whose chords
+  // lie farther than 0.01 from the surface: the template's deviation check has its own test
+  // (DeviationCheckTakesTheExactDecision) and stays off here.
+  result.task.max_deviation = 0;
+  return result;
 }
 
 IndexedMesh to_mesh(const SubmeshQuads& q) {
@@ -391,6 +396,68 @@ TEST(TemplateQuad, OpenCylinderWallIsARingGrid) {
     EXPECT_EQ(quality.boundary_loops, 2u);
     EXPECT_EQ(quality.euler_characteristic, 0);
     EXPECT_EQ(quality.singularities, 0u);
+  }
+}
+
+// The largest distance from a quad's centre or edge midpoint to the surface, by the tree.
+double worst_deviation(const SubmeshQuads& q, const IndexedMesh& surface) {
+  const TriangleBVH tree(surface);
+  double worst = 0;
+  for (const auto& f : q.quads) {
+    Vec3 centre = Vec3::Zero();
+    for (int k = 0; k < 4; ++k) centre += 0.25 * q.points[f[k]];
+    worst = std::max(worst, tree.closest_point(centre).squared_distance);
+    for (int k = 0; k < 4; ++k)
+      worst = std::max(worst, tree.closest_point(0.5 * (q.points[f[k]] + q.points[f[(k + 1) % 4]])).squared_distance);
+  }
+  return std::sqrt(worst);
+}
+
+// The template's deviation check (centre and edge midpoints within task.max_deviation, decided on
+// the lifted triangles first) takes exactly the decision of a search over the whole surface: just
+// above the worst distance the quads are accepted unchanged, just below refused, naming it. On a
+// half cylinder with coarse quads (chords well off the surface) and on a cylinder wall (midpoints
+// across the periodic seam).
+TEST(TemplateQuad, DeviationCheckTakesTheExactDecision) {
+  struct Case {
+    IndexedMesh mesh;
+    SubmeshTask task;
+    TemplateSpec spec;
+  };
+  std::vector<Case> cases;
+  {
+    const IndexedMesh m = make_patch(24, 6, true, kPi);
+    SharedIds ids;
+    const Vec3 end(-1, 0, 0);
+    const auto s = sample(m, rectangle_curves(m, {Vec3(1, 0, 0), end, end + Vec3(0, 0, 1), Vec3(1, 0, 1)}, 3, 2), ids, 0.3);
+    cases.push_back({m, s.task, rectangle_spec(s)});
+  }
+  {
+    const IndexedMesh m = testing::make_open_cylinder(40, 10, 1.0);
+    SharedIds ids;
+    const auto s = sample(m, {{vertex_near(m, Vec3(1, 0, 0)), 4}, {vertex_near(m, Vec3(0, 1, 1.0)), 4}}, ids, 0.8);
+    TemplateSpec spec;
+    spec.kind = QuadTemplate::kOpenCylinder;
+    cases.push_back({m, s.task, spec});
+  }
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    SubmeshTask task = cases[c].task;
+    task.max_deviation = 0;  // no check
+    const SubmeshQuads free = quadrangulate_template(task, cases[c].spec);
+    const double worst = worst_deviation(free, cases[c].mesh);
+    ASSERT_GT(worst, 1e-3) << "case " << c << ": the chords must leave the surface for the test to mean anything";
+    task.max_deviation = 1.001 * worst;
+    const SubmeshQuads accepted = quadrangulate_template(task, cases[c].spec);
+    EXPECT_EQ(accepted.quads, free.quads) << "case " << c;
+    EXPECT_EQ(accepted.points, free.points) << "case " << c;
+    task.max_deviation = 0.999 * worst;
+    try {
+      quadrangulate_template(task, cases[c].spec);
+      ADD_FAILURE() << "case " << c << ": accepted at 0.999 x its worst deviation";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kSolver);
+      EXPECT_NE(std::string(e.what()).find("from the surface"), std::string::npos) << e.what();
+    }
   }
 }
 

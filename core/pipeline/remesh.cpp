@@ -261,7 +261,7 @@ std::size_t split_shared_chords(std::vector<SubmeshQuads>& parts) {
 }
 
 // A template result must be a patch whose only open edges are the task's boundary (2 per sample
-// gap, between shared points) and that stays within the task's deviation from the surface.
+// gap, between shared points). (Its distance to the surface is checked by quadrangulate_template.)
 // \throw Error(kInternal) naming what is wrong (the caller falls back to the general path).
 void check_template_result(const SubmeshQuads& q, const SubmeshTask& task) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;  // every quad edge, (min, max), with repeats
@@ -288,37 +288,6 @@ void check_template_result(const SubmeshQuads& q, const SubmeshTask& task) {
   if (open != expected)
     throw Error(ErrorKind::kInternal, "template result has " + std::to_string(open) + " open edges, the boundary " +
                                           std::to_string(expected));
-  // Within the allowed deviation: every quad's centre and edge midpoints close to the input surface
-  // (a template's quads are as large as its side counts make them, whatever the curvature inside).
-  // A point passes as soon as one triangle is near enough: the triangle of the previous query
-  // (template quads come in layout order, so it is usually the right one) is tried first, and the
-  // tree is searched only when that one is too far; the decision is the exact one either way.
-  if (task.max_deviation > 0) {
-    const TriangleBVH surface(task.surface);
-    const double limit2 = task.max_deviation * task.max_deviation;
-    std::optional<std::uint32_t> hint;
-    const auto distance2 = [&](const Vec3& p) {
-      if (hint && task.surface.face_degree(surface.triangle_to_face(*hint)) == 3) {
-        const std::uint32_t* t = task.surface.face_begin(surface.triangle_to_face(*hint));
-        const ClosestPoint near =
-            closest_point_on_triangle(p, task.surface.points[t[0]], task.surface.points[t[1]], task.surface.points[t[2]]);
-        if (near.squared_distance <= limit2) return near.squared_distance;
-      }
-      const ClosestPoint c = surface.closest_point(p, hint);
-      hint = c.triangle;
-      return c.squared_distance;
-    };
-    for (std::size_t f = 0; f < q.quads.size(); ++f) {
-      const auto& quad = q.quads[f];
-      Vec3 centre = Vec3::Zero();
-      for (int k = 0; k < 4; ++k) centre += 0.25 * q.points[quad[k]];
-      double worst = distance2(centre);
-      for (int k = 0; k < 4; ++k) worst = std::max(worst, distance2(0.5 * (q.points[quad[k]] + q.points[quad[(k + 1) % 4]])));
-      if (worst > limit2)
-        throw Error(ErrorKind::kInternal, "template quad " + std::to_string(f) + " lies " + std::to_string(std::sqrt(worst)) +
-                                              " from the surface (allowed " + std::to_string(task.max_deviation) + ")");
-    }
-  }
 }
 
 double surface_area(const IndexedMesh& m) {

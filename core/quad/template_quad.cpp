@@ -15,6 +15,7 @@
 
 #include "core/error.h"
 #include "core/geometry/quad_shape.h"
+#include "core/geometry/triangle_bvh.h"
 #include "core/param/harmonic_map.h"
 
 namespace dcquad {
@@ -349,6 +350,7 @@ struct Layout {
   std::vector<std::int64_t> boundary;           // per vertex: flat output boundary index, or -1
   std::vector<std::array<std::uint32_t, 4>> quads;
   std::vector<Vec2> quad_uv;                    // per quad: centroid in uv (unwrapped)
+  std::vector<std::array<Vec2, 4>> corner_uv;   // per quad: its corners' uv as seen from its patch
 
   std::uint32_t add(const Vec2& p, std::int64_t b = -1) {
     uv.push_back(p);
@@ -420,7 +422,9 @@ void add_patch(Layout& layout, const Side& bottom, const Side& right, const Side
   for (std::size_t j = 0; j < nv; ++j) {
     for (std::size_t i = 0; i < nu; ++i) {
       layout.quads.push_back({id[at(i, j)], id[at(i + 1, j)], id[at(i + 1, j + 1)], id[at(i, j + 1)]});
-      layout.quad_uv.push_back(0.25 * (uv[at(i, j)] + uv[at(i + 1, j)] + uv[at(i + 1, j + 1)] + uv[at(i, j + 1)]));
+      const std::array<Vec2, 4> corners{uv[at(i, j)], uv[at(i + 1, j)], uv[at(i + 1, j + 1)], uv[at(i, j + 1)]};
+      layout.quad_uv.push_back(0.25 * (corners[0] + corners[1] + corners[2] + corners[3]));
+      layout.corner_uv.push_back(corners);
     }
   }
 }
@@ -585,7 +589,8 @@ class Domain {
 
   struct Lifted {
     Vec3 point;
-    Vec3 normal;  // of the input triangle it lies on (unit)
+    Vec3 normal;         // of the input triangle it lies on (unit)
+    std::uint32_t face;  // that triangle
   };
   Lifted lift(Vec2 p) const {
     if (periodic_) p.x() = wrap(p.x(), width_);
@@ -614,7 +619,13 @@ class Domain {
     const std::uint32_t* t = mesh_.face_begin(location->face);
     const Vec3 &a = mesh_.points[t[0]], &b = mesh_.points[t[1]], &c = mesh_.points[t[2]];
     const Eigen::Vector3d& w = location->barycentric;
-    return {w[0] * a + w[1] * b + w[2] * c, (b - a).cross(c - a).normalized()};
+    return {w[0] * a + w[1] * b + w[2] * c, (b - a).cross(c - a).normalized(), location->face};
+  }
+  // Squared distance from p to triangle `face` of the mapped surface: an upper bound of its
+  // distance to the surface (the mapped triangles are the input's, or parts of them).
+  double squared_distance_to(const Vec3& p, std::uint32_t face) const {
+    const std::uint32_t* t = mesh_.face_begin(face);
+    return closest_point_on_triangle(p, mesh_.points[t[0]], mesh_.points[t[1]], mesh_.points[t[2]]).squared_distance;
   }
   // 3D length of the lifted segment a -> b (sampled).
   double lifted_length(const Vec2& a, const Vec2& b, int samples = 16) const {
@@ -1086,9 +1097,66 @@ Mapped layout_cylinder(const SubmeshTask& task, const TemplateSpec& spec, const 
   return mapped;
 }
 
+// The deviation check of quad q (task.max_deviation > 0): its centre and edge midpoints within
+// the allowed distance of the surface. The distance from a point to any one triangle of the
+// surface bounds its distance to the surface from above, so a point within the limit of one
+// triangle is within it. Tried in turn: the triangle that last passed (quads come in layout
+// order, neighbours share triangles), then the triangle the point's uv lifts to (the facing
+// check's centroid for the centre, the edge's uv midpoint as seen from the quad's patch for a
+// midpoint); only a point within neither is measured exactly, with a tree over the task's
+// surface built at the first such point. The decision is the exact one; the tree is rarely
+// built (a surface that bends away between a template's vertices).
+class DeviationCheck {
+ public:
+  DeviationCheck(const SubmeshTask& task, const Domain& domain)
+      : task_(task), domain_(domain), limit2_(task.max_deviation * task.max_deviation) {}
+  // The worst squared distance over quad q's five points (exact when above the limit).
+  double worst(const std::array<Vec3, 4>& corner, const std::array<Vec2, 4>& corner_uv, std::uint32_t centre_face) {
+    const Vec3 centre = 0.25 * (corner[0] + corner[1] + corner[2] + corner[3]);
+    double worst = measure(centre, [&] { return centre_face; });
+    for (int k = 0; k < 4; ++k) {
+      const int n = (k + 1) % 4;
+      const Vec3 mid = 0.5 * (corner[k] + corner[n]);
+      worst = std::max(worst, measure(mid, [&] { return domain_.lift(0.5 * (corner_uv[k] + corner_uv[n])).face; }));
+    }
+    return worst;
+  }
+  double limit2() const { return limit2_; }
+
+ private:
+  template <class LiftedFace>
+  double measure(const Vec3& p, LiftedFace&& lifted_face) {
+    double bound = std::numeric_limits<double>::infinity();
+    if (last_ != kNone) {
+      bound = domain_.squared_distance_to(p, last_);
+      if (bound <= limit2_) return bound;
+    }
+    const std::uint32_t face = lifted_face();
+    if (face != last_) {
+      bound = std::min(bound, domain_.squared_distance_to(p, face));
+      if (bound <= limit2_) {
+        last_ = face;
+        return bound;
+      }
+    }
+    if (!tree_) tree_.emplace(task_.surface);
+    const ClosestPoint c = tree_->closest_point(p, hint_);
+    hint_ = c.triangle;
+    return std::min(bound, c.squared_distance);
+  }
+
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  const SubmeshTask& task_;
+  const Domain& domain_;
+  double limit2_;
+  std::uint32_t last_ = kNone;  // the mapped surface's triangle that last passed
+  std::optional<TriangleBVH> tree_;
+  std::optional<std::uint32_t> hint_;
+};
+
 // Template vertices lifted to the surface (boundary vertices: the task's points exactly), and
 // the validity check of every quad.
-SubmeshQuads lift_and_check(Mapped& mapped, QuadTemplate kind, const TemplateOptions& options) {
+SubmeshQuads lift_and_check(const SubmeshTask& task, Mapped& mapped, QuadTemplate kind, const TemplateOptions& options) {
   Layout& layout = mapped.layout;
   std::vector<std::size_t> offset{0};
   for (const auto& o : mapped.outs) offset.push_back(offset.back() + o.size());
@@ -1108,6 +1176,8 @@ SubmeshQuads lift_and_check(Mapped& mapped, QuadTemplate kind, const TemplateOpt
     result.global_id[v] = mapped.outs[l].global_id[k];
   }
   result.quads = std::move(layout.quads);
+  std::optional<DeviationCheck> deviation;
+  if (task.max_deviation > 0) deviation.emplace(task, *mapped.domain);
   for (std::size_t q = 0; q < result.quads.size(); ++q) {
     const auto& f = result.quads[q];
     const Vec3 &a = result.points[f[0]], &b = result.points[f[1]], &c = result.points[f[2]], &d = result.points[f[3]];
@@ -1116,9 +1186,17 @@ SubmeshQuads lift_and_check(Mapped& mapped, QuadTemplate kind, const TemplateOpt
       fail(ErrorKind::kSolver, std::string(kind_name(kind)) + " template: quad " + std::to_string(q) +
                                    " has scaled Jacobian " + std::to_string(sj) + " (at most " +
                                    std::to_string(options.min_scaled_jacobian) + ")");
-    if ((c - a).cross(d - b).dot(mapped.domain->lift(layout.quad_uv[q]).normal) <= 0)
+    const Domain::Lifted centre = mapped.domain->lift(layout.quad_uv[q]);
+    if ((c - a).cross(d - b).dot(centre.normal) <= 0)
       fail(ErrorKind::kSolver, std::string(kind_name(kind)) + " template: quad " + std::to_string(q) +
                                    " faces against the surface");
+    if (deviation) {
+      const double worst = deviation->worst({a, b, c, d}, layout.corner_uv[q], centre.face);
+      if (worst > deviation->limit2())
+        fail(ErrorKind::kSolver, std::string(kind_name(kind)) + " template: quad " + std::to_string(q) + " lies " +
+                                     std::to_string(std::sqrt(worst)) + " from the surface (allowed " +
+                                     std::to_string(task.max_deviation) + ")");
+    }
   }
   if (options.max_angle_rsd) {
     double sum = 0, sum2 = 0;
@@ -1198,7 +1276,7 @@ SubmeshQuads quadrangulate_template(const SubmeshTask& task, const TemplateSpec&
   if (options.max_angle_rsd && !(*options.max_angle_rsd > 0)) fail(ErrorKind::kInvalidInput, "max_angle_rsd must be > 0");
   Mapped mapped = spec.kind == QuadTemplate::kOpenCylinder ? layout_cylinder(task, spec, options)
                                                              : layout_rectangle_or_disc(task, spec, options);
-  return lift_and_check(mapped, spec.kind, options);
+  return lift_and_check(task, mapped, spec.kind, options);
 }
 
 }  // namespace dcquad

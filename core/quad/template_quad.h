@@ -99,9 +99,10 @@ struct TemplateOptions {
 //        order, counts that template_strips() refuses, two corners inside one input edge);
 //        Error(kTopology) if the surface is not a disc (rectangle, disc) or an annulus (cylinder);
 //        Error(kSolver) if the validity check fails: a quad at or below min_scaled_jacobian, a
-//        quad facing against the surface, a point that cannot be lifted, or the corner angles'
-//        RSD above max_angle_rsd. The caller falls
-//        back to the general path and reports it.
+//        quad facing against the surface, a quad whose centre or an edge midpoint lies farther
+//        than task.max_deviation from the surface (when > 0), a point that cannot be lifted, or
+//        the corner angles' RSD above max_angle_rsd. The caller falls back to the general path
+//        and reports it.
 SubmeshQuads quadrangulate_template(const SubmeshTask& task, const TemplateSpec& spec,
                                     const TemplateOptions& options = {});
 
