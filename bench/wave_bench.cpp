@@ -7,13 +7,14 @@
 // of both results (core/metrics/quality.h definitions, per submesh). The pipeline itself carries
 // on with the Blossom result. Prints one line per submesh, then totals and the reasons.
 // --synthetic: the same comparison on procedural 4-sided patches (planar, sphere) instead.
-// --pattern-smoothing K, --repair-rounds K: WavePatternOptions::smoothing_iterations,
-// repair_rounds; --no-pattern: the single-chart
+// --pattern-smoothing K, --repair-rounds K, --untangle-sweeps K: WavePatternOptions::smoothing_iterations,
+// repair_rounds, untangle_sweeps; --only PREFIX (with --load): WavePatternOptions::only; --no-pattern: the single-chart
 // slice only (WaveSingular::kRefuse), for comparison.
 // --dump DIR: every task the wave refuses is written to DIR/<mesh>-<id>.task (text: the task's
 // surface, field, samples and midpoints); --load FILE... (last option): re-runs the wave on dumped
 // tasks and prints the result or the reason, for looking at refusals one by one; with --obj DIR
-// the valid results are written as DIR/<id>.obj.
+// the valid results are written as DIR/<id>.obj. --dump-all DIR: every unmatched task is written
+// (taken or not, for --load), the wave and the comparison are skipped.
 
 #include <algorithm>
 #include <array>
@@ -165,15 +166,17 @@ int load(const std::vector<std::string>& files, const WaveOptions& options, cons
   std::size_t ok = 0;
   for (const std::string& file : files) {
     const SubmeshTask task = read_task(file);
+    const auto start = std::chrono::steady_clock::now();
+    auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     try {
       const SubmeshQuads q = quadrangulate_wave(task, options);
       const Shape s = shape_of(q, 0);
       ++ok;
-      std::printf("%s: ok %s quads %zu sing %zu rsd %.3f minSJ %.3f\n", file.c_str(), q.placement.c_str(), s.quads,
-                  s.singularities, s.rsd, s.min_sj);
+      std::printf("%s: ok %s quads %zu sing %zu rsd %.3f minSJ %.3f (%.1f s)\n", file.c_str(), q.placement.c_str(), s.quads,
+                  s.singularities, s.rsd, s.min_sj, seconds());
       if (!obj_dir.empty()) write_obj(q, obj_dir + "/" + std::to_string(task.id) + ".obj");
     } catch (const Error& e) {
-      std::printf("%s: refused: %s\n", file.c_str(), e.what());
+      std::printf("%s: refused (%.1f s): %s\n", file.c_str(), seconds(), e.what());
     }
   }
   std::printf("wave succeeded on %zu of %zu tasks\n", ok, files.size());
@@ -217,9 +220,10 @@ int synthetic() {
 int main(int argc, char** argv) {
   unsigned threads = 1;
   std::optional<std::size_t> target_quads;
-  std::optional<int> pattern_smoothing, repair_rounds;
+  std::optional<int> pattern_smoothing, repair_rounds, untangle_sweeps;
+  std::string only;
   bool pattern_off = false;
-  std::string dump_dir, obj_dir;
+  std::string dump_dir, dump_all_dir, obj_dir;
   std::vector<std::string> loads;
   std::vector<std::string> meshes;
   for (int i = 1; i < argc; ++i) {
@@ -228,9 +232,12 @@ int main(int argc, char** argv) {
     else if (a == "--target-quads" && i + 1 < argc) target_quads = static_cast<std::size_t>(std::atoll(argv[++i]));
     else if (a == "--pattern-smoothing" && i + 1 < argc) pattern_smoothing = std::atoi(argv[++i]);
     else if (a == "--repair-rounds" && i + 1 < argc) repair_rounds = std::atoi(argv[++i]);
+    else if (a == "--untangle-sweeps" && i + 1 < argc) untangle_sweeps = std::atoi(argv[++i]);
+    else if (a == "--only" && i + 1 < argc) only = argv[++i];
     else if (a == "--no-pattern") pattern_off = true;
     else if (a == "--synthetic") return synthetic();
     else if (a == "--dump" && i + 1 < argc) dump_dir = argv[++i];
+    else if (a == "--dump-all" && i + 1 < argc) dump_all_dir = argv[++i];
     else if (a == "--obj" && i + 1 < argc) obj_dir = argv[++i];
     else if (a == "--load") {
       while (i + 1 < argc) loads.push_back(argv[++i]);
@@ -241,11 +248,13 @@ int main(int argc, char** argv) {
     WaveOptions wave_options;
     if (pattern_smoothing) wave_options.pattern.smoothing_iterations = *pattern_smoothing;
     if (repair_rounds) wave_options.pattern.repair_rounds = *repair_rounds;
+    if (untangle_sweeps) wave_options.pattern.untangle_sweeps = *untangle_sweeps;
+    wave_options.pattern.only = only;
     if (pattern_off) wave_options.singular = WaveSingular::kRefuse;
     return load(loads, wave_options, obj_dir);
   }
   if (meshes.empty()) {
-    std::fprintf(stderr, "usage: dcquad-wave-bench [--threads T] [--target-quads N] [--pattern-smoothing K] [--repair-rounds K] [--no-pattern] [--dump DIR] MESH... | --synthetic | [--obj DIR] --load TASK...\n");
+    std::fprintf(stderr, "usage: dcquad-wave-bench [--threads T] [--target-quads N] [--pattern-smoothing K] [--repair-rounds K] [--untangle-sweeps K] [--no-pattern] [--dump DIR | --dump-all DIR] MESH... | --synthetic | [--obj DIR] --load TASK...\n");
     return 1;
   }
   // Totals per mesh and over all meshes (the last entry), over the submeshes the wave took.
@@ -266,8 +275,18 @@ int main(int argc, char** argv) {
     options.threads = threads;
     options.target_quads = target_quads;
     options.compute_quality = false;
+    std::size_t dumped = 0;
     options.submesh_executor = [&](const SubmeshTask& task, const SubmeshQuadOptions& quad_options) {
       using Clock = std::chrono::steady_clock;
+      if (!dump_all_dir.empty()) {  // every task written, Blossom only (no comparison)
+        const std::size_t slash = path.find_last_of('/');
+        write_task(task, dump_all_dir + "/" + path.substr(slash == std::string::npos ? 0 : slash + 1) + "-" + std::to_string(task.id) + ".task");
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          ++dumped;
+        }
+        return quadrangulate_submesh(task, quad_options);
+      }
       Row row;
       row.id = task.id;
       row.faces = task.surface.num_faces();
@@ -279,6 +298,7 @@ int main(int argc, char** argv) {
         WaveOptions wave_options = quad_options.wave;
         if (pattern_smoothing) wave_options.pattern.smoothing_iterations = *pattern_smoothing;
         if (repair_rounds) wave_options.pattern.repair_rounds = *repair_rounds;
+        if (untangle_sweeps) wave_options.pattern.untangle_sweeps = *untangle_sweeps;
         if (pattern_off) wave_options.singular = WaveSingular::kRefuse;
         const SubmeshQuads wave = quadrangulate_wave(task, wave_options);
         row.wave = shape_of(wave, std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
@@ -316,6 +336,10 @@ int main(int argc, char** argv) {
       (void)remesh(read_mesh(path), options);
     } catch (const Error& e) {
       std::printf("%s: remesh failed: %s\n", path.c_str(), e.what());
+      continue;
+    }
+    if (!dump_all_dir.empty()) {
+      std::printf("%s: %zu tasks written to %s\n", path.c_str(), dumped, dump_all_dir.c_str());
       continue;
     }
     std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.id < b.id; });

@@ -38,6 +38,7 @@ add_library(dcquad_core STATIC
   quad/wave_quad.cpp
   quad/wave_boundary.cpp
   quad/wave_pattern.cpp
+  quad/wave_untangle.cpp
   quad/boundary_sampling.cpp
   quad/template_quad.cpp
   quad/transfer.cpp

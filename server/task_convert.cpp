@@ -105,6 +105,7 @@ v1::SubmeshTaskRequest to_wire(const SubmeshTask& task, const SubmeshQuadOptions
   pattern->set_padding(options.wave.pattern.padding == PatternPadding::kTry ? v1::TASK_PATTERN_PADDING_TRY
                                                                              : v1::TASK_PATTERN_PADDING_OFF);
   pattern->set_retry_smoothing(options.wave.pattern.retry_smoothing);
+  pattern->set_untangle_sweeps(options.wave.pattern.untangle_sweeps);
   pattern->set_spike_angle_deg(options.wave.pattern.spike_angle_deg);
   pattern->set_reflex_angle_deg(options.wave.pattern.reflex_angle_deg);
   pattern->set_only(options.wave.pattern.only);
@@ -214,6 +215,7 @@ WireTask from_wire(const v1::SubmeshTaskRequest& in) {
         default: throw invalid("options.wave.pattern.padding is unknown");
       }
       if (p.has_retry_smoothing()) out.options.wave.pattern.retry_smoothing = p.retry_smoothing();
+      if (p.has_untangle_sweeps()) out.options.wave.pattern.untangle_sweeps = p.untangle_sweeps();
       if (p.has_spike_angle_deg()) out.options.wave.pattern.spike_angle_deg = p.spike_angle_deg();
       if (p.has_reflex_angle_deg()) out.options.wave.pattern.reflex_angle_deg = p.reflex_angle_deg();
       out.options.wave.pattern.only = p.only();

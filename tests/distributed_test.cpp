@@ -308,6 +308,7 @@ TEST(TaskOnTheWire, MalformedRequestsAndResultsAreRefusedNamingTheField) {
   odd.wave.pattern.corner_window = 3;
   odd.wave.pattern.padding = PatternPadding::kOff;
   odd.wave.pattern.retry_smoothing = 0;
+  odd.wave.pattern.untangle_sweeps = 7;
   odd.wave.pattern.spike_angle_deg = 12.5;
   odd.wave.pattern.reflex_angle_deg = 321.5;
   odd.wave.pattern.only = "pattern:ring";
@@ -339,6 +340,7 @@ TEST(TaskOnTheWire, MalformedRequestsAndResultsAreRefusedNamingTheField) {
   EXPECT_EQ(back.wave.pattern.repair_rounds, 7);
   EXPECT_EQ(back.wave.pattern.min_scaled_jacobian, 0.09375);
   EXPECT_EQ(back.wave.pattern.retry_smoothing, 0);
+  EXPECT_EQ(back.wave.pattern.untangle_sweeps, 7);
   EXPECT_EQ(back.wave.pattern.spike_angle_deg, 12.5);
   EXPECT_EQ(back.wave.pattern.reflex_angle_deg, 321.5);
   EXPECT_EQ(back.wave.pattern.only, "pattern:ring");
@@ -375,7 +377,7 @@ struct MirrorPattern {
   double a;
   int w, b;
   double c;
-  int d, retry, e;
+  int d, retry, untangle, e;
   double f;
   PatternPadding p;
   double spike, reflex;

@@ -22,6 +22,7 @@
 #include "core/quad/boundary_sampling.h"
 #include "core/quad/quadrangulate_submesh.h"
 #include "core/quad/wave_quad.h"
+#include "core/quad/wave_untangle.h"
 #include "test_util.h"
 
 namespace dcquad {
@@ -731,19 +732,182 @@ TEST(WavePattern, OptionsOutOfRangeAreInvalidInput) {
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::kInvalidInput);
   }
-  for (int which = 0; which < 4; ++which) {
+  for (int which = 0; which < 5; ++which) {
     WavePatternOptions o;
     if (which == 0) o.spike_angle_deg = -1;
     if (which == 1) o.reflex_angle_deg = 170;
     if (which == 2) o.reflex_angle_deg = 361;
     if (which == 3) o.retry_smoothing = -1;
+    if (which == 4) o.untangle_sweeps = -1;
     try {
       (void)quadrangulate_wave_pattern(task, o);
-      ADD_FAILURE() << "accepted bad padding / retry option " << which;
+      ADD_FAILURE() << "accepted bad padding / retry / untangle option " << which;
     } catch (const Error& e) {
       EXPECT_EQ(e.kind(), ErrorKind::kInvalidInput) << which;
     }
   }
+}
+
+// ---- the global untangling (core/quad/wave_untangle.h) -----------------------------------------
+
+// An n x n grid of quads over the surface's square [0, n]^2 (boundary points with ids, interior
+// ones -1), its interior points jittered by `jitter` cells (deterministically), each point the
+// closest on the surface to (x, y, height(x, y)).
+SubmeshQuads jittered_quads(int n, double jitter, const TriangleBVH& surface, double (*height)(double, double)) {
+  SubmeshQuads q;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const bool inner = i > 0 && j > 0 && i < n && j < n;
+      const double v = static_cast<double>(j * (n + 1) + i);
+      Vec3 p(i + (inner ? jitter * std::sin(7.3 * v) : 0.0), j + (inner ? jitter * std::cos(4.1 * v) : 0.0), 0);
+      p.z() = height(p.x(), p.y());
+      q.points.push_back(surface.closest_point(p).point);
+      q.global_id.push_back(inner ? -1 : static_cast<std::int64_t>(q.points.size()));
+    }
+  auto id = [n](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) q.quads.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+  return q;
+}
+
+double min_scaled_jacobian(const SubmeshQuads& q) {
+  double m = 1;
+  for (const auto& f : q.quads) m = std::min(m, quad_scaled_jacobian(q.points[f[0]], q.points[f[1]], q.points[f[2]], q.points[f[3]]));
+  return m;
+}
+
+TEST(WaveUntangle, UnfoldsAJitteredGridOnAPlane) {
+  // Interior points jittered by up to 0.9 cells: many folded corners. The untangling leaves the
+  // boundary where it is and every point on the plane, and the grid near-regular.
+  const int n = 8;
+  const IndexedMesh plate = make_plate(16, 16, 0.5, 0.5);  // [0, 8]^2
+  const TriangleBVH bvh(plate);
+  SubmeshQuads q = jittered_quads(n, 0.9, bvh, [](double, double) { return 0.0; });
+  const SubmeshQuads before = q;
+  ASSERT_LT(min_scaled_jacobian(q), 0.0);
+  const WaveUntangleResult r = untangle_wave_quads(q, plate, bvh);
+  EXPECT_GT(r.folded_before, 0u);
+  EXPECT_EQ(r.folded_after, 0u);
+  EXPECT_LT(r.energy_after, r.energy_before);
+  EXPECT_GT(r.moves, 0u);
+  EXPECT_GT(min_scaled_jacobian(q), 0.8);
+  for (std::size_t v = 0; v < q.points.size(); ++v) {
+    if (q.global_id[v] >= 0) {
+      EXPECT_EQ(q.points[v], before.points[v]) << v;
+    }
+    EXPECT_NEAR(q.points[v].z(), 0.0, 1e-12) << v;
+  }
+  EXPECT_EQ(q.quads, before.quads);
+}
+
+TEST(WaveUntangle, KeepsThePointsOnACurvedSurfaceAndIsDeterministic) {
+  // A bumpy height field: every moved point is on the surface (closest point at distance 0), no
+  // corner is folded against the surface's normal, and a second run gives the same points.
+  double (*height)(double, double) = [](double x, double y) { return 0.6 * std::sin(0.8 * x) * std::cos(0.6 * y); };
+  IndexedMesh bumpy = make_plate(24, 24, 1.0 / 3, 1.0 / 3);  // [0, 8]^2
+  for (Vec3& p : bumpy.points) p.z() = height(p.x(), p.y());
+  const TriangleBVH bvh(bumpy);
+  SubmeshQuads a = jittered_quads(8, 0.8, bvh, height), b = a;
+  const WaveUntangleResult r = untangle_wave_quads(a, bumpy, bvh);
+  EXPECT_GT(r.folded_before, 0u);
+  EXPECT_EQ(r.folded_after, 0u);
+  EXPECT_GT(min_scaled_jacobian(a), 0.5);
+  for (const Vec3& p : a.points) EXPECT_LT(bvh.closest_point(p).squared_distance, 1e-20);
+  (void)untangle_wave_quads(b, bumpy, bvh);
+  EXPECT_EQ(a.points, b.points);
+  // max_sweeps 0 moves nothing; options out of range are invalid input.
+  SubmeshQuads c = jittered_quads(8, 0.8, bvh, height);
+  const SubmeshQuads c0 = c;
+  WaveUntangleOptions none;
+  none.max_sweeps = 0;
+  EXPECT_EQ(untangle_wave_quads(c, bumpy, bvh, none).moves, 0u);
+  EXPECT_EQ(c.points, c0.points);
+  for (int which = 0; which < 3; ++which) {
+    WaveUntangleOptions bad;
+    if (which == 0) bad.max_sweeps = -1;
+    if (which == 1) bad.newton_steps = 0;
+    if (which == 2) bad.epsilon = 0;
+    try {
+      (void)untangle_wave_quads(c, bumpy, bvh, bad);
+      ADD_FAILURE() << "accepted bad option " << which;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::kInvalidInput) << which;
+    }
+  }
+}
+
+// A comb: a base of b x (fingers * w + (fingers - 1) * s) output edges with `fingers` fingers of
+// w x d output edges, slots s wide between them; k x k cells of 2 triangles per output edge,
+// z = bump sin(0.7 x) sin(0.5 y). The slots' bottoms are reflex corners of 270 degrees.
+struct Comb {
+  IndexedMesh surface;
+  std::vector<std::array<int, 2>> corners;  // counter-clockwise, in output edges
+  int k = 1;
+};
+
+Comb make_comb(int fingers, int w, int s, int d, int b, int k, double bump) {
+  Comb c;
+  c.k = k;
+  const int W = fingers * w + (fingers - 1) * s, H = b + d;
+  std::map<std::pair<int, int>, std::uint32_t> id;
+  auto vertex = [&](int i, int j) {
+    const auto [it, added] = id.emplace(std::make_pair(i, j), static_cast<std::uint32_t>(c.surface.points.size()));
+    if (added) {
+      const double x = static_cast<double>(i) / k, y = static_cast<double>(j) / k;
+      c.surface.points.emplace_back(x, y, bump * std::sin(0.7 * x) * std::sin(0.5 * y));
+    }
+    return it->second;
+  };
+  for (int j = 0; j < H * k; ++j)
+    for (int i = 0; i < W * k; ++i) {
+      if (j / k >= b && (i / k) % (w + s) >= w) continue;  // a slot
+      if ((i + j) % 2 == 0) {
+        c.surface.add_face({vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1)});
+        c.surface.add_face({vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1)});
+      } else {
+        c.surface.add_face({vertex(i, j), vertex(i + 1, j), vertex(i, j + 1)});
+        c.surface.add_face({vertex(i + 1, j), vertex(i + 1, j + 1), vertex(i, j + 1)});
+      }
+    }
+  c.corners = {{0, 0}, {W, 0}};
+  for (int f = fingers - 1; f >= 0; --f) {
+    const int x0 = f * (w + s);
+    c.corners.push_back({x0 + w, H});
+    c.corners.push_back({x0, H});
+    if (f > 0) {
+      c.corners.push_back({x0, b});
+      c.corners.push_back({x0 - s, b});
+    }
+  }
+  return c;
+}
+
+TEST(WavePattern, ACombWithDeepSlotsIsTakenAfterTheGlobalUntangle) {
+  // The former refusal: the harmonic map onto the convex domain squeezes the comb's fingers, so
+  // the lifted pattern crowds its points next to the slots' reflex corners, and the local repair
+  // (also after 3 and 9 smoothing sweeps) leaves a folded or degenerate quad in every candidate.
+  // The global untangling unfolds the lifted layout on the surface first: a valid pattern.
+  const Comb comb = make_comb(3, 2, 2, 6, 2, 2, 0.3);
+  std::vector<CurveStart> curves;
+  for (std::size_t i = 0; i < comb.corners.size(); ++i) {
+    const auto& a = comb.corners[i];
+    const auto& e = comb.corners[(i + 1) % comb.corners.size()];
+    const int length = std::abs(a[0] - e[0]) + std::abs(a[1] - e[1]);
+    curves.push_back({vertex_near(comb.surface, Vec3(a[0], a[1], 0.3 * std::sin(0.7 * a[0]) * std::sin(0.5 * a[1]))), std::max(1, length / 2)});
+  }
+  const SubmeshTask task = make_task(comb.surface, curves, 1.0, 0.3);
+  WavePatternOptions former;
+  former.untangle_sweeps = 0;
+  EXPECT_THROW(quadrangulate_wave_pattern(task, former), Error);
+  const SubmeshQuads q = quadrangulate_wave_pattern(task);
+  EXPECT_EQ(q.method, "wave");
+  EXPECT_EQ(q.placement.rfind("pattern:", 0), 0u) << q.placement;
+  EXPECT_NO_THROW(check_submesh_quads(task, q, WavePatternOptions{}.min_scaled_jacobian));
+  expect_exact_boundary(q, task);
+  // The dispatch takes it too (the single chart refuses or is valid; either way no fallback).
+  const SubmeshQuads w = quadrangulate_wave(task);
+  EXPECT_EQ(w.method, "wave");
+  EXPECT_NO_THROW(check_submesh_quads(task, w, WaveOptions{}.min_scaled_jacobian));
 }
 
 }  // namespace

@@ -128,8 +128,10 @@ std::string hash_submesh_options(const SubmeshResultOptions& o) {
   // v2: smoothing untangles; v3: Blossom-Quad flips and re-matches, templates on chained sides,
   // repeated transfer (cached quads of older builds differ, so they must not be served); v5:
   // Blossom-Quad pairs first and splits beside the boundary, wave pattern layouts; v6: region
-  // re-tiling of the triangles left (recombine_regions), spike / reflex padding of wave patterns.
-  h.add(std::string("submesh-options-v6"));
+  // re-tiling of the triangles left (recombine_regions), spike / reflex padding of wave patterns;
+  // v7: the global untangling of wave patterns, polygon re-tiling of coarse meshes without
+  // interior vertex (retile_polygon), the developed map and chord seeds of the frontal placement.
+  h.add(std::string("submesh-options-v7"));
   h.add(static_cast<std::uint64_t>(o.quad.remesh_iterations));
   h.add(static_cast<std::uint64_t>(o.quad.blossom.pair_weight));
   h.add(static_cast<std::uint64_t>(o.quad.blossom.quality_weight));
@@ -154,6 +156,7 @@ std::string hash_submesh_options(const SubmeshResultOptions& o) {
   h.add(static_cast<std::uint64_t>(o.quad.wave.pattern.corner_window));
   h.add(static_cast<std::uint64_t>(o.quad.wave.pattern.padding));
   h.add(static_cast<std::uint64_t>(o.quad.wave.pattern.retry_smoothing));
+  h.add(static_cast<std::uint64_t>(o.quad.wave.pattern.untangle_sweeps));
   h.add(o.quad.wave.pattern.spike_angle_deg);
   h.add(o.quad.wave.pattern.reflex_angle_deg);
   h.add(o.quad.wave.pattern.only);

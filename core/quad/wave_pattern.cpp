@@ -18,6 +18,7 @@
 #include "core/param/harmonic_map.h"
 #include "core/quad/wave_boundary.h"
 #include "core/quad/wave_quad.h"
+#include "core/quad/wave_untangle.h"
 
 namespace dcquad {
 namespace {
@@ -749,22 +750,49 @@ SubmeshQuads lift(const SubmeshTask& task, const WaveOutputBoundary& out, const 
 Lifted finish(const SubmeshTask& task, const SubmeshQuads& lifted, const Layout& layout, const TriangleBVH& surface,
               const WavePatternOptions& options, const std::vector<double>& own_turn, int sweeps) {
   const std::size_t n = 2 * task.loops[0].size();
-  Lifted r;
-  SubmeshQuads repaired = lifted;
-  smooth(repaired, surface, sweeps);
+  SubmeshQuads smoothed = lifted;
+  smooth(smoothed, surface, sweeps);
   const QuadScore score{task, surface};
+  // The global untangling first (core/quad/wave_untangle.h), then the local repair.
+  SubmeshQuads repaired = smoothed;
+  if (options.untangle_sweeps > 0) {
+    WaveUntangleOptions global;
+    global.max_sweeps = options.untangle_sweeps;
+    (void)untangle_wave_quads(repaired, task.surface, surface, global);
+  }
   untangle(repaired, score, options.min_scaled_jacobian + 0.02, options.repair_rounds);
+  std::optional<SubmeshQuads> best;
+  std::optional<Error> problem;
   try {
     check_submesh_quads(task, repaired, options.min_scaled_jacobian);
-    r.quads = std::move(repaired);
+    best = std::move(repaired);
   } catch (const Error& e) {
+    problem = Error(e.kind(), std::string(e.what()) + worst_place(repaired, score, own_turn, n));
+  }
+  // A layout that lifts without a fold may keep its lifted shape better with the local repair
+  // alone (the untangling squares the quads, which can cost angle RSD where the pattern's patches
+  // are meant to be skewed): that too, and the lower angle RSD of the valid ones wins.
+  bool unfolded = options.untangle_sweeps > 0;
+  for (const auto& f : smoothed.quads)
+    if (unfolded && !(quad_scaled_jacobian(smoothed.points[f[0]], smoothed.points[f[1]], smoothed.points[f[2]], smoothed.points[f[3]]) > 0)) unfolded = false;
+  if (unfolded) {
+    untangle(smoothed, score, options.min_scaled_jacobian + 0.02, options.repair_rounds);
+    try {
+      check_submesh_quads(task, smoothed, options.min_scaled_jacobian);
+      if (!best || angle_rsd(smoothed) < angle_rsd(*best) - 1e-12) best = std::move(smoothed);
+    } catch (const Error&) {
+    }
+  }
+  if (!best) {
     try {
       check_submesh_quads(task, lifted, options.min_scaled_jacobian);
+      best = lifted;
     } catch (const Error&) {
-      throw Error(e.kind(), std::string(e.what()) + worst_place(repaired, score, own_turn, n));
+      throw *problem;
     }
-    r.quads = lifted;
   }
+  Lifted r;
+  r.quads = std::move(*best);
   r.rsd = angle_rsd(r.quads);
   r.singularities = layout.singularities;
   return r;
@@ -774,7 +802,7 @@ Lifted finish(const SubmeshTask& task, const SubmeshQuads& lifted, const Layout&
 
 SubmeshQuads quadrangulate_wave_pattern(const SubmeshTask& task, const WavePatternOptions& options) {
   if (!(options.corner_angle_deg >= 0 && options.corner_angle_deg < 180) || options.max_star_corners < 3 ||
-      !(options.ring_inner_fraction > 0 && options.ring_inner_fraction < 1) || options.corner_window < 1 || options.smoothing_iterations < 0 || options.repair_rounds < 0 ||
+      !(options.ring_inner_fraction > 0 && options.ring_inner_fraction < 1) || options.corner_window < 1 || options.smoothing_iterations < 0 || options.repair_rounds < 0 || options.untangle_sweeps < 0 ||
       !(options.min_scaled_jacobian >= -1 && options.min_scaled_jacobian < 1) ||
       options.retry_smoothing < 0 || !(options.spike_angle_deg >= 0 && options.spike_angle_deg <= 180) || !(options.reflex_angle_deg >= 180 && options.reflex_angle_deg <= 360))
     invalid("pattern options out of range");

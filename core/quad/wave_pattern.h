@@ -34,11 +34,17 @@
 //     harmonic map with mean-value weights (parameterize_disc: bijective), the pattern's grids are
 //     laid out in the domain by Coons interpolation of their sides and lifted to the surface.
 //  4. smoothing_iterations sweeps of Laplacian smoothing of the interior vertices, projected back
-//     onto the input surface, then up to repair_rounds rounds of local repair: every interior
+//     onto the input surface, then the global untangling of core/quad/wave_untangle.h (up to
+//     untangle_sweeps Gauss-Seidel sweeps of Newton steps on the regularised condition number of
+//     every quad corner, every interior vertex free, boundary fixed, each move projected onto the
+//     surface; the harmonic map's lift crowds points next to reflex corners, which this unfolds),
+//     then up to repair_rounds rounds of local repair: every interior
 //     vertex of a quad near the validity bounds (scaled Jacobian, facing, deviation), and from the
 //     second round on those of the quads around it, moves, on the surface, to where the worst of
-//     its quads is best (a derivative-free pattern search). Kept
-//     only when the result is valid, else the lifted layout is checked as it is.
+//     its quads is best (a derivative-free pattern search). A layout whose smoothed lift has no
+//     fold is also repaired without the untangling (which squares the quads, and can cost angle
+//     RSD where a pattern's patches are meant to be skewed); the valid one of lower angle RSD is
+//     kept, else the lifted layout is checked as it is.
 //  5. Every candidate is checked by check_submesh_quads (core/quad/wave_quad.h); the valid one with
 //     the lowest angle RSD (std / mean of the quad corner angles) wins, ties to fewer singularities.
 //     When none is valid, every candidate is tried once more from its lifted layout with
@@ -69,6 +75,7 @@ struct WavePatternOptions {
   double ring_inner_fraction = 0.55;  // ring: the inner rectangle's circumradius / the domain circle's (0..1)
   int smoothing_iterations = 0;       // projected Laplacian sweeps of the interior vertices before the repair (>= 0)
   int retry_smoothing = 3;            // when no candidate is valid: all again with this many, then 3x this many smoothing sweeps first (>= 0; 0: no retry)
+  int untangle_sweeps = 60;           // sweeps of the global untangling of core/quad/wave_untangle.h before the local repair (>= 0; 0: off)
   int repair_rounds = 30;             // rounds of the local repair of quads near the validity bounds (>= 0)
   double min_scaled_jacobian = 0.05;  // the validity check's bound on every quad's scaled Jacobian (-1..1)
   PatternPadding padding = PatternPadding::kTry;  // padded star candidates too
