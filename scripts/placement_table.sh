@@ -6,8 +6,10 @@
 # Blossom-Quad before the full-quad split, over all submeshes, as a fraction of the recombined
 # polygons (unmatched / (matched pairs + unmatched)) and of the coarse triangles (unmatched /
 # coarse triangles), the submeshes that kept the frontal placement, and the Hausdorff distance.
-# Then a summary: the meshes under 5 % triangles of the coarse triangles, per placement, and on
-# how many linf has fewer vertices, a lower angle RSD and fewer N_sp than isotropic.
+# Then a summary: the meshes under 5 % triangles of the coarse triangles, per placement, the
+# reasons the linf runs' submeshes gave for leaving the frontal placement (or its developed map),
+# by count over all meshes, and on how many linf has fewer vertices, a lower angle RSD and fewer
+# N_sp than isotropic.
 # Runs with --no-cache: the result cache would return results of an older build.
 # Usage: scripts/placement_table.sh [MESH_DIR] [-- extra dcquad remesh flags]
 #   DCQUAD=path/to/dcquad overrides build/bin/dcquad; TIMEOUT=seconds per run (default 600).
@@ -58,6 +60,16 @@ row += ["%d/%d" % (linf, len(subs)), str(q.get("vertices", "—")), str(q.get("q
         "%.2f" % (100.0 * tris / coarse) if coarse else "—",
         "%.5f" % h if h is not None else "—"]
 print("| " + " | ".join(row) + " |")
+# Why linf submeshes did not keep the frontal placement (or kept it on the unit-circle map):
+# the report's fallback text from "linf placement", digits dropped, for the summary below.
+if placement == "linf":
+    import re
+    with open(path + ".reasons", "w") as out:
+        for s in subs:
+            why = s.get("fallback") or ""
+            at = why.find("linf placement")
+            if at >= 0:
+                out.write(re.sub(r"[0-9]+", "N", why[at:].split(";")[0]) + "\n")
 PY
   done
 done | tee "${tmp}/rows.md"
@@ -84,6 +96,12 @@ for placement in ("isotropic", "linf"):
 iso_v, linf_v = num("isotropic", 5), num("linf", 5)
 ratios = sorted(linf_v[m] / iso_v[m] for m in both)
 wins = lambda col: sum(1 for m in both if num("linf", col)[m] < num("isotropic", col)[m])
+import collections, glob
+reasons = collections.Counter()
+for path in glob.glob(sys.argv[1].rsplit("/", 1)[0] + "/*.linf.json.reasons"):
+    reasons.update(line.strip() for line in open(path) if line.strip())
+for why, count in reasons.most_common():
+    print("linf fallback x %d: %s" % (count, why[:160]))
 print("linf vs isotropic: fewer vertices on %d/%d (ratio %.2f-%.2f; the slides predict 0.87), "
       "lower angle RSD on %d/%d, fewer N_sp on %d/%d" % (wins(5), n, ratios[0], ratios[-1], wins(7), n, wins(8), n))
 PY

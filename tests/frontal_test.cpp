@@ -123,6 +123,98 @@ TEST(FrontalPlacement, SquareWithConstantFieldGivesGridOfRightTriangles) {
   EXPECT_LT(r.max_vertex_deviation, 1e-9);  // planar: the input lies on the result
 }
 
+// The L-shaped plate [0, 6]^2 minus (cut, 6]^2, meshed by 0.5-triangles (a CAD face with a
+// reflex corner), compact vertex ids.
+IndexedMesh l_shape(double cut) {
+  const IndexedMesh grid = square();
+  IndexedMesh m;
+  std::vector<std::int64_t> id(grid.points.size(), -1);
+  for (std::size_t f = 0; f < grid.num_faces(); ++f) {
+    const std::uint32_t* v = grid.face_begin(f);
+    const Vec3 c = (grid.points[v[0]] + grid.points[v[1]] + grid.points[v[2]]) / 3;
+    if (c.x() > cut && c.y() > cut) continue;
+    std::array<std::uint32_t, 3> t{};
+    for (int k = 0; k < 3; ++k) {
+      if (id[v[k]] < 0) {
+        id[v[k]] = static_cast<std::int64_t>(m.points.size());
+        m.points.push_back(grid.points[v[k]]);
+      }
+      t[k] = static_cast<std::uint32_t>(id[v[k]]);
+    }
+    m.add_face(t.begin(), t.end());
+  }
+  return m;
+}
+
+// On the unit circle the L's reflex corner becomes convex, and the uv Delaunay triangles between
+// the samples beside it fold on the plate; the developed boundary is the L itself (planar: the
+// map is an isometry), so the placement succeeds and is the grid again.
+TEST(FrontalPlacement, LShapedPlateUsesTheDevelopedMap) {
+  const SubmeshTask task = task_from_disc(l_shape(3), 2);
+  ASSERT_EQ(task.loops[0].size(), 24u);
+  FrontalPlacementOptions options;
+  options.spacing = 2 * task.edge_length;
+  const FrontalPlacementResult r = place_frontal(task, options);
+  EXPECT_FALSE(r.map_fallback.has_value()) << *r.map_fallback;
+  // The lattice {1..5}^2 minus the removed quadrant's 4 points and its 2 x 2 border points
+  // (3, 4), (3, 5), (4, 3), (5, 3) on the boundary: 25 - 4 - 4 - 1 (the corner (3, 3)) = 16.
+  EXPECT_EQ(r.interior_points, 16u);
+  for (auto f : r.mesh.faces()) {
+    std::vector<Vec3> p;
+    for (auto v : r.mesh.fv_range(f)) p.push_back(to_eigen(r.mesh.point(v)));
+    EXPECT_GT((p[1] - p[0]).cross(p[2] - p[0]).z(), 1e-9);  // none folded
+    const Vec3 c = (p[0] + p[1] + p[2]) / 3;
+    EXPECT_FALSE(c.x() > 3 && c.y() > 3);  // none across the reflex corner
+    const auto a = angles(p[0], p[1], p[2]);
+    EXPECT_NEAR(a[2], 90, 1e-3);
+  }
+  // A thin L (arms 1 = h wide: no interior point) on the unit circle: the samples' Delaunay
+  // triangles across the reflex corner fold, and nothing can be removed to mend them.
+  const SubmeshTask thin = task_from_disc(l_shape(1), 2);
+  options.spacing = 2 * thin.edge_length;
+  const FrontalPlacementResult t = place_frontal(thin, options);
+  EXPECT_FALSE(t.map_fallback.has_value()) << *t.map_fallback;
+  EXPECT_EQ(t.interior_points, 0u);
+  for (auto f : t.mesh.faces()) {
+    std::vector<Vec3> p;
+    for (auto v : t.mesh.fv_range(f)) p.push_back(to_eigen(t.mesh.point(v)));
+    EXPECT_GT((p[1] - p[0]).cross(p[2] - p[0]).z(), 1e-9);
+  }
+  options.developed_map = false;  // the unit circle alone
+  EXPECT_THROW(place_frontal(thin, options), Error);
+}
+
+// The first row follows the samples, not the field: on the square with the field turned 30
+// degrees from its sides (a field that does not follow the boundary, as on an organic input whose
+// curves zigzag along its edges), every sample off the corners has an interior point at h along
+// its inward normal; stepping along the field instead, none has.
+TEST(FrontalPlacement, FirstRowRunsParallelToTheSamples) {
+  SubmeshTask task = task_from_disc(square(), 2);
+  task.face_direction.assign(task.surface.num_faces(), Vec3(std::cos(kPi / 6), std::sin(kPi / 6), 0));
+  FrontalPlacementOptions options;
+  options.spacing = 2 * task.edge_length;
+  options.max_deviation = 1;
+  auto first_row = [&](const FrontalPlacementResult& r) {
+    std::size_t found = 0;
+    for (const auto& sample : task.loops[0]) {
+      const Vec3& p = sample.point.position;
+      const bool corner = (p.x() < 0.5 || p.x() > 5.5) && (p.y() < 0.5 || p.y() > 5.5);
+      if (corner) continue;
+      const Vec3 inward = p.x() < 0.5 ? Vec3(1, 0, 0) : p.x() > 5.5 ? Vec3(-1, 0, 0) : p.y() < 0.5 ? Vec3(0, 1, 0) : Vec3(0, -1, 0);
+      const Vec3 target = p + options.spacing * inward;
+      for (auto v : r.mesh.vertices())
+        if (r.vertex_global_id[v.idx()] < 0 && (to_eigen(r.mesh.point(v)) - target).norm() < 1e-6) {
+          ++found;
+          break;
+        }
+    }
+    return found;
+  };
+  EXPECT_EQ(first_row(place_frontal(task, options)), 20u);
+  options.chord_seeds = false;
+  EXPECT_EQ(first_row(place_frontal(task, options)), 0u);
+}
+
 TEST(FrontalPlacement, RigidMotionOfTheSquareGivesTheSameGrid) {
   const Eigen::Matrix3d rotation =
       (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()) * Eigen::AngleAxisd(0.3, Vec3::UnitZ())).toRotationMatrix();

@@ -280,6 +280,86 @@ TEST(BlossomQuad, RegionsWithoutNewVertexKeepTheTiling) {
   EXPECT_GT(regions, 0u);  // the seeds leave triangles that a re-tiling removes
 }
 
+// A one-row strip of parallelogram cells (corners 63 and 117 degrees, eta 0.70) triangulated
+// along alternating diagonals: a coarse mesh without interior vertex, as on counter's thread
+// flanks. With min_quality 0.9 the matching pairs nothing; retile_polygon() (issue 7) tiles the
+// boundary polygon with its own vertices, here one quad per cell.
+TriMesh parallelogram_strip(int cells) {
+  IndexedMesh soup;
+  for (int i = 0; i <= cells; ++i) soup.points.emplace_back(i, 0, 0);        // bottom: 0 .. cells
+  for (int i = 0; i <= cells; ++i) soup.points.emplace_back(i + 0.5, 1, 0);  // top: cells + 1 ..
+  const auto top = [&](int i) { return static_cast<std::uint32_t>(cells + 1 + i); };
+  for (int i = 0; i < cells; ++i) {
+    const auto b0 = static_cast<std::uint32_t>(i), b1 = b0 + 1;
+    if (i % 2 == 0) {
+      soup.add_face({b0, b1, top(i + 1)});
+      soup.add_face({b0, top(i + 1), top(i)});
+    } else {
+      soup.add_face({b0, b1, top(i)});
+      soup.add_face({b1, top(i + 1), top(i)});
+    }
+  }
+  return to_trimesh(soup);
+}
+
+SurfaceQuery plane_z0(double lift = 0) {
+  return [lift](const Vec3& p) { return SurfaceSample{Vec3(p.x(), p.y(), lift), Vec3(0, 0, 1)}; };
+}
+
+TEST(BlossomQuad, StripWithoutInteriorVertexIsRetiledByItsBoundaryPolygon) {
+  const TriMesh mesh = parallelogram_strip(6);
+  BlossomQuadOptions strict;
+  strict.min_quality = 0.9;
+  BlossomQuadResult r = blossom_quad(mesh, strict);
+  ASSERT_EQ(r.triangles, 12u);  // no candidate pair
+  BlossomQuadOptions options;   // region_min_quality 0.3
+  // A cell's quality: corners of atan(2) = 63.4 and 116.6 degrees.
+  const double kCell = 1.0 - (90.0 - std::atan(2.0) * 180.0 / 3.14159265358979323846) / 90.0;
+  ASSERT_TRUE(retile_polygon(mesh, r, options, plane_z0(), 1e-6));
+  EXPECT_EQ(r.triangles, 0u);
+  EXPECT_EQ(r.quads, 6u);
+  EXPECT_EQ(r.polygon_pairs, 6u);
+  expect_valid_recombination(mesh, r);
+  std::vector<int> polygons_at(mesh.n_vertices(), 0);
+  for (const auto& q : r.polygons) {
+    auto pt = [&](std::uint32_t v) { return to_eigen(mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)))); };
+    EXPECT_NEAR(quad_quality(pt(q[0]), pt(q[1]), pt(q[2]), pt(q[3])), kCell, 1e-9);
+    for (const auto v : q) ++polygons_at[v];
+  }
+  // The straight sides' inner vertices (180 degrees: they need two polygons) have two.
+  for (int i = 1; i < 6; ++i) {
+    EXPECT_EQ(polygons_at[static_cast<std::size_t>(i)], 2) << "bottom " << i;
+    EXPECT_EQ(polygons_at[static_cast<std::size_t>(7 + i)], 2) << "top " << i;
+  }
+  EXPECT_NEAR(r.mean_quad_quality, kCell, 1e-9);
+}
+
+// New chords and faces must stay within max_deviation of the surface: with the surface lifted
+// off the strip, only the coarse mesh's own edges and triangles are allowed, so no tiling
+// improves on the matching and the result is left as it was. A mesh with an interior vertex
+// is not a polygon: nothing happens either.
+TEST(BlossomQuad, PolygonRetilingKeepsToTheSurfaceAndToPolygons) {
+  const TriMesh mesh = parallelogram_strip(6);
+  BlossomQuadOptions strict;
+  strict.min_quality = 0.9;
+  const BlossomQuadResult before = blossom_quad(mesh, strict);
+  BlossomQuadResult r = before;
+  EXPECT_FALSE(retile_polygon(mesh, r, {}, plane_z0(/*lift=*/1.0), 0.1));
+  EXPECT_EQ(r.triangles, before.triangles);
+  EXPECT_EQ(r.polygons, before.polygons);
+  EXPECT_TRUE(retile_polygon(mesh, r, {}, plane_z0(/*lift=*/0.05), 0.1));  // within the deviation
+  EXPECT_EQ(r.triangles, 0u);
+  EXPECT_FALSE(retile_polygon(mesh, r, {}, plane_z0(), 0.1));  // nothing left to improve
+  EXPECT_FALSE(retile_polygon(mesh, r, {}, SurfaceQuery(), 0.1));  // no surface
+
+  const TriMesh grid = jittered_triangulation(1);  // interior vertices
+  BlossomQuadResult g = blossom_quad(grid, strict);
+  ASSERT_GT(g.triangles, 0u);
+  const auto polygons = g.polygons;
+  EXPECT_FALSE(retile_polygon(grid, g, {}, plane_z0(), 0.1));
+  EXPECT_EQ(g.polygons, polygons);
+}
+
 TEST(RefineToQuads, SplitsQuadsIntoFourAndTrianglesIntoThree) {
   IndexedMesh soup;
   soup.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};

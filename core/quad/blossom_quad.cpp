@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
+#include <optional>
 #include <unordered_map>
 
 #include <lemon/list_graph.h>
@@ -672,6 +674,239 @@ std::vector<Vec3> recombine_regions(const TriMesh& mesh, BlossomQuadResult& reco
   }
   recombined.mean_quad_quality = recombined.quads ? quality_sum / static_cast<double>(recombined.quads) : 0;
   return added;
+}
+
+}  // namespace dcquad
+
+namespace dcquad {
+namespace {
+
+// The tiling program of retile_polygon() over the polygon p (face order, indices mod n), per
+// sub-polygon i, i+1, ..., i+len closed by the chord (i, i+len): the fewest triangles, then the
+// highest quality sum.
+class PolygonTiler {
+ public:
+  PolygonTiler(const TriMesh& mesh, const std::vector<VH>& loop, const std::vector<int>& required,
+               const BlossomQuadOptions& options, const SurfaceQuery& surface, double max_deviation,
+               double max_chord_factor)
+      : mesh_(mesh), loop_(loop), required_(required), options_(options), surface_(surface),
+        max_deviation_(max_deviation), n_(static_cast<int>(loop.size())) {
+    for (const VH v : loop) p_.push_back(point(mesh, v));
+    for (const Vec3& x : p_) corner_normal_.push_back(surface_(x).normal);
+    double longest = 0;
+    for (auto e : mesh.edges()) longest = std::max(longest, static_cast<double>(mesh.calc_edge_length(e)));
+    max_chord_ = max_chord_factor * longest;
+    valid_.assign(static_cast<std::size_t>(n_) * n_, 0);
+    for (int i = 0; i < n_; ++i)
+      for (int j = i + 1; j < n_; ++j) valid_[index(i, j)] = valid_[index(j, i)] = chord_valid(i, j);
+    solve();
+  }
+
+  struct Tiling {
+    std::vector<std::vector<std::uint32_t>> polygons;  // quads, then triangles
+    std::size_t triangles = 0;
+  };
+
+  // The best tiling without a new vertex, or nothing if there is none.
+  std::optional<Tiling> plain() const {
+    const Score& all = best_[index(0, n_ - 1)];
+    if (!all.tiled()) return std::nullopt;
+    Tiling t;
+    std::vector<std::vector<std::uint32_t>> tris;
+    collect(0, n_ - 1, t.polygons, tris);
+    finish(t, tris);
+    return t;
+  }
+
+ private:
+  struct Score {
+    int triangles = -1;  // -1: no tiling
+    double quality = 0;
+    int a = -1, b = -1;  // offsets of the face on the chord: triangle (i, a, j) or quad (i, a, b, j)
+    bool tiled() const { return triangles >= 0; }
+    void offer(int t, double q, int a_, int b_) {
+      if (!tiled() || t < triangles || (t == triangles && q > quality + 1e-12)) *this = {t, q, a_, b_};
+    }
+  };
+
+  std::size_t index(int i, int j) const { return static_cast<std::size_t>(i) * static_cast<std::size_t>(n_) + j; }
+  std::uint32_t id(int k) const { return static_cast<std::uint32_t>(loop_[static_cast<std::size_t>(k)].idx()); }
+
+  // best_[index(i, len)] for len in [1, n - 1].
+  void solve() {
+    best_.assign(static_cast<std::size_t>(n_) * n_, Score{});
+    for (int i = 0; i < n_; ++i) best_[index(i, 1)] = {0, 0, -1, -1};
+    for (int len = 2; len < n_; ++len)
+      for (int i = 0; i < n_; ++i) {
+        const int j = (i + len) % n_;
+        if (!valid_[index(i, j)]) continue;
+        Score& s = best_[index(i, len)];
+        for (int a = 1; a < len; ++a) {
+          const Score& left = best_[index(i, a)];
+          if (!left.tiled()) continue;
+          const int va = (i + a) % n_;
+          const Score& right = best_[index(va, len - a)];
+          if (right.tiled() && triangle_ok(i, va, j))
+            s.offer(left.triangles + right.triangles + 1, left.quality + right.quality, a, -1);
+          for (int b = a + 1; b < len; ++b) {
+            const int vb = (i + b) % n_;
+            const Score& middle = best_[index(va, b - a)];
+            const Score& last = best_[index(vb, len - b)];
+            if (!middle.tiled() || !last.tiled()) continue;
+            const int t = left.triangles + middle.triangles + last.triangles;
+            if (s.tiled() && t > s.triangles) continue;
+            const double eta = quad_eta(i, va, vb, j);
+            if (eta <= 0) continue;
+            s.offer(t, left.quality + middle.quality + last.quality + eta, a, b);
+          }
+        }
+      }
+  }
+
+  void collect(int i, int len, std::vector<std::vector<std::uint32_t>>& quads,
+               std::vector<std::vector<std::uint32_t>>& tris) const {
+    std::vector<std::pair<int, int>> stack{{i, len}};
+    while (!stack.empty()) {
+      const auto [u, l] = stack.back();
+      stack.pop_back();
+      if (l == 1) continue;
+      const Score& s = best_[index(u, l)];
+      const int va = (u + s.a) % n_, j = (u + l) % n_;
+      if (s.b < 0) {
+        tris.push_back({id(u), id(va), id(j)});
+        stack.push_back({u, s.a});
+        stack.push_back({va, l - s.a});
+      } else {
+        const int vb = (u + s.b) % n_;
+        quads.push_back({id(u), id(va), id(vb), id(j)});
+        stack.push_back({u, s.a});
+        stack.push_back({va, s.b - s.a});
+        stack.push_back({vb, l - s.b});
+      }
+    }
+  }
+
+  static void finish(Tiling& t, std::vector<std::vector<std::uint32_t>>& tris) {
+    t.triangles = tris.size();
+    for (auto& tri : tris) t.polygons.push_back(std::move(tri));
+  }
+
+  bool segment_valid(const Vec3& a, const Vec3& b) const {
+    if ((b - a).norm() > max_chord_) return false;
+    for (const double t : {0.25, 0.5, 0.75}) {
+      const Vec3 x = (1 - t) * a + t * b;
+      if ((surface_(x).point - x).norm() > max_deviation_) return false;
+    }
+    return true;
+  }
+
+  bool chord_valid(int i, int j) const {
+    if (j == i + 1 || (i == 0 && j == n_ - 1)) return true;  // a boundary edge
+    if (mesh_.find_halfedge(loop_[static_cast<std::size_t>(i)], loop_[static_cast<std::size_t>(j)]).is_valid())
+      return true;  // an edge of the coarse triangulation
+    return segment_valid(p_[i], p_[j]);
+  }
+
+  // Would a face with these polygon vertices in order leave a vertex that needs two
+  // polygons alone (both of its boundary edges in this face)?
+  bool starves(std::initializer_list<int> face) const {
+    const std::vector<int> f(face);
+    const int m = static_cast<int>(f.size());
+    for (int k = 0; k < m; ++k) {
+      const int v = f[k], prev = f[(k + m - 1) % m], next = f[(k + 1) % m];
+      if (prev == (v + n_ - 1) % n_ && next == (v + 1) % n_ &&
+          required_[loop_[static_cast<std::size_t>(v)].idx()] >= 2)
+        return true;
+    }
+    return false;
+  }
+
+  // Does a new face with normal `normal` and centroid `centre` face the surface, close to it?
+  bool on_surface(const Vec3& normal, const Vec3& centre) const {
+    const SurfaceSample at = surface_(centre);
+    return normal.dot(at.normal) > 0 && (at.point - centre).norm() <= max_deviation_;
+  }
+
+  bool triangle_ok(int i, int a, int j) const {
+    if (starves({i, a, j})) return false;
+    const HH h = mesh_.find_halfedge(loop_[static_cast<std::size_t>(i)], loop_[static_cast<std::size_t>(a)]);
+    if (h.is_valid() && !mesh_.is_boundary(h) &&
+        mesh_.to_vertex_handle(mesh_.next_halfedge_handle(h)) == loop_[static_cast<std::size_t>(j)])
+      return true;  // a triangle of the coarse mesh
+    return on_surface((p_[a] - p_[i]).cross(p_[j] - p_[i]), (p_[i] + p_[a] + p_[j]) / 3.0);
+  }
+
+  // eta of the quad (q0, q1, q2, q3) if acceptable (region_min_quality, facing the normals at its
+  // corners and centroid), else 0.
+  double accept(const Vec3 (&q)[4], const Vec3* (&normals)[4]) const {
+    const double eta = quad_quality(q[0], q[1], q[2], q[3]);
+    if (eta <= 0 || eta < options_.region_min_quality) return 0;
+    const Vec3 normal = (q[2] - q[0]).cross(q[3] - q[1]);
+    for (const Vec3* n : normals)
+      if (normal.dot(*n) <= 0) return 0;
+    return on_surface(normal, (q[0] + q[1] + q[2] + q[3]) / 4.0) ? eta : 0;
+  }
+
+  double quad_eta(int i, int a, int b, int j) const {
+    if (starves({i, a, b, j})) return 0;
+    const Vec3 q[4] = {p_[i], p_[a], p_[b], p_[j]};
+    const Vec3* normals[4] = {&corner_normal_[i], &corner_normal_[a], &corner_normal_[b], &corner_normal_[j]};
+    return accept(q, normals);
+  }
+
+  const TriMesh& mesh_;
+  const std::vector<VH>& loop_;
+  const std::vector<int>& required_;
+  const BlossomQuadOptions& options_;
+  const SurfaceQuery& surface_;
+  const double max_deviation_;
+  const int n_;
+  double max_chord_ = 0;
+  std::vector<Vec3> p_;              // per polygon vertex: position
+  std::vector<Vec3> corner_normal_;  // per polygon vertex: the surface normal there
+  std::vector<char> valid_;          // per chord (i, j): may be an edge of the tiling
+  std::vector<Score> best_;          // per (i, len)
+};
+
+}  // namespace
+
+bool retile_polygon(const TriMesh& mesh, BlossomQuadResult& recombined, const BlossomQuadOptions& options,
+                    const SurfaceQuery& surface, double max_deviation, double max_chord_factor) {
+  if (!surface || recombined.triangles <= mesh.n_faces() % 2) return false;
+  const std::size_t n = mesh.n_vertices();
+  if (n < 4 || n > kMaxTilingPolygon) return false;
+  HH start;
+  for (auto h : mesh.halfedges())
+    if (mesh.is_boundary(h)) {
+      start = h;
+      break;
+    }
+  if (!start.is_valid()) return false;
+  // The boundary halfedges run against the faces: walked backwards, the loop is in face order.
+  std::vector<VH> loop;
+  for (HH h = start; loop.size() <= n;) {
+    loop.push_back(mesh.from_vertex_handle(h));
+    h = mesh.prev_halfedge_handle(h);
+    if (h == start) break;
+  }
+  if (loop.size() != n) return false;  // an interior vertex, or several loops
+  std::size_t boundary_halfedges = 0;
+  for (auto h : mesh.halfedges()) boundary_halfedges += mesh.is_boundary(h);
+  if (boundary_halfedges != n) return false;
+  const std::vector<int> required = required_polygons(mesh, options);
+  PolygonTiler tiler(mesh, loop, required, options, surface, max_deviation, max_chord_factor);
+  std::optional<PolygonTiler::Tiling> best = tiler.plain();
+  if (!best || best->triangles >= recombined.triangles) return false;
+  recombined.polygon_pairs += (recombined.triangles - best->triangles) / 2;
+  recombined.polygons = std::move(best->polygons);
+  recombined.triangles = best->triangles;
+  recombined.quads = recombined.polygons.size() - best->triangles;
+  double quality_sum = 0;
+  auto at = [&](std::uint32_t v) { return point(mesh, VH(static_cast<int>(v))); };
+  for (const auto& p : recombined.polygons)
+    if (p.size() == 4) quality_sum += quad_quality(at(p[0]), at(p[1]), at(p[2]), at(p[3]));
+  recombined.mean_quad_quality = recombined.quads ? quality_sum / static_cast<double>(recombined.quads) : 0;
+  return true;
 }
 
 }  // namespace dcquad

@@ -64,6 +64,7 @@ struct BlossomQuadResult {
   std::size_t forbidden_pairs = 0;  // pairs refused after they starved a vertex (matched again)
   std::size_t split_back = 0;       // pairs split back after the last matching
   std::size_t region_pairs = 0;     // pairs of triangles removed by recombine_regions()
+  std::size_t polygon_pairs = 0;    // pairs of triangles removed by retile_polygon()
 };
 
 // Quality eta in [0, 1] of the quad (a, b, c, d); 0 for a non-convex or degenerate quad.
@@ -90,5 +91,34 @@ using ProjectToSurface = std::function<Vec3(const Vec3&)>;
 // Deterministic (polygon order).
 std::vector<Vec3> recombine_regions(const TriMesh& mesh, BlossomQuadResult& recombined,
                                     const BlossomQuadOptions& options, const ProjectToSurface& project);
+
+// The surface near a point: its closest point and the (not necessarily unit) normal there.
+struct SurfaceSample {
+  Vec3 point;
+  Vec3 normal;
+};
+using SurfaceQuery = std::function<SurfaceSample(const Vec3&)>;
+
+// Re-tiling of a coarse mesh without interior vertex (issue 7: the strips of counter's helical
+// thread flanks, whose zig-zag triangulation between two sides of different spacing pairs into
+// twisted quads). Such a mesh is a triangulation of its boundary polygon by diagonals, and every
+// tiling of that polygon by quads and triangles over its own vertices is a re-triangulation plus
+// a pairing: a dynamic program over the polygon's chords (O(n^4) in the worst case, pruned by the
+// valid chords) finds the one with the fewest triangles, then the highest quality sum. A chord is
+// valid when it is an edge of `mesh`, or it is at most max_chord_factor x the longest edge of
+// `mesh` long and its quarter points lie within max_deviation of the surface; a new triangle must
+// face the surface normal at its centroid, a quad have eta >= region_min_quality and face the
+// surface normals at its centroid and corners, both with the centroid within max_deviation; a
+// boundary vertex that needs two polygons (wider than min_corner_split_deg) is never left with
+// one. Runs when `mesh` is a disc whose vertices all lie on its one boundary loop of at most
+// kMaxTilingPolygon vertices and `recombined` (its blossom_quad() result) leaves more triangles
+// than the parity asks; when the tiling leaves fewer triangles it replaces `recombined` (polygons
+// over the same vertices: quads, then triangles; counts; polygon_pairs; mean quality) and returns
+// true; otherwise recombined is unchanged. (A variant with one new vertex at the polygon's
+// centroid, spokes and one face per sector, left the tray's tiny CAD faces as they were after
+// recombine_regions(): removed.) Deterministic; re-entrant.
+constexpr std::size_t kMaxTilingPolygon = 160;
+bool retile_polygon(const TriMesh& mesh, BlossomQuadResult& recombined, const BlossomQuadOptions& options,
+                    const SurfaceQuery& surface, double max_deviation, double max_chord_factor = 1.5);
 
 }  // namespace dcquad

@@ -61,16 +61,90 @@ struct Placed {
   std::uint32_t face;  // input face whose frame the point uses
 };
 
+// Does the closed polygon have no two non-adjacent edges that touch or cross? (A developed
+// boundary that overlaps itself, a helical strip's, would give a map that covers part of the
+// plane twice: triangles all positive, yet overlapping.) Sorted by x, sweep over the edges.
+bool simple_polygon(const std::vector<Vec2>& p) {
+  const std::size_t n = p.size();
+  auto orient2 = [](const Vec2& a, const Vec2& b, const Vec2& c) {
+    return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+  };
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  auto lo = [&](std::size_t i) { return std::min(p[i].x(), p[(i + 1) % n].x()); };
+  auto hi = [&](std::size_t i) { return std::max(p[i].x(), p[(i + 1) % n].x()); };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return lo(a) < lo(b) || (lo(a) == lo(b) && a < b); });
+  for (std::size_t ia = 0; ia < n; ++ia) {
+    const std::size_t a = order[ia];
+    for (std::size_t ib = ia + 1; ib < n && lo(order[ib]) <= hi(a); ++ib) {
+      const std::size_t b = order[ib];
+      if ((a + 1) % n == b || (b + 1) % n == a) continue;  // adjacent edges share a vertex
+      const Vec2 &a0 = p[a], &a1 = p[(a + 1) % n], &b0 = p[b], &b1 = p[(b + 1) % n];
+      if (std::max(a0.y(), a1.y()) < std::min(b0.y(), b1.y()) || std::max(b0.y(), b1.y()) < std::min(a0.y(), a1.y())) continue;
+      const double d1 = orient2(a0, a1, b0), d2 = orient2(a0, a1, b1);
+      const double d3 = orient2(b0, b1, a0), d4 = orient2(b0, b1, a1);
+      if (((d1 > 0) != (d2 > 0) || d1 == 0 || d2 == 0) && ((d3 > 0) != (d4 > 0) || d3 == 0 || d4 == 0)) return false;
+    }
+  }
+  return true;
+}
+
+// The boundary of a disc developed into the plane, for the map's boundary (an isometry of a
+// planar disc; near one for a developable one): edge lengths from the surface, the turn at each
+// boundary vertex pi minus its angle sum, the total turn made 2 pi by spreading the interior
+// Gaussian curvature (Gauss-Bonnet) along the boundary by length, and the polygon closed by
+// removing its gap in proportion to edge length. Positions in the order of disc_boundary_loop().
+// Nothing when the boundary has a zero-length edge or the polygon is not simple.
+std::optional<std::vector<Vec2>> developed_boundary(const IndexedMesh& m) {
+  const std::vector<std::uint32_t> loop = disc_boundary_loop(m);
+  const std::size_t n = loop.size();
+  std::vector<double> angle_sum(m.num_vertices(), 0.0);
+  for (std::size_t f = 0; f < m.num_faces(); ++f) {
+    const std::uint32_t* v = m.face_begin(f);
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 a = m.points[v[(k + 1) % 3]] - m.points[v[k]];
+      const Vec3 b = m.points[v[(k + 2) % 3]] - m.points[v[k]];
+      angle_sum[v[k]] += std::atan2(a.cross(b).norm(), a.dot(b));
+    }
+  }
+  std::vector<double> length(n);
+  double total = 0, turn = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    length[i] = (m.points[loop[(i + 1) % n]] - m.points[loop[i]]).norm();
+    if (!(length[i] > 0)) return std::nullopt;
+    total += length[i];
+    turn += kPi - angle_sum[loop[i]];
+  }
+  const double deficit = 2 * kPi - turn;  // the interior Gaussian curvature
+  std::vector<Vec2> edge(n);
+  double direction = 0;
+  Vec2 gap = Vec2::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0)
+      direction += kPi - angle_sum[loop[i]] + deficit * 0.5 * (length[i - 1] + length[i]) / total;
+    edge[i] = length[i] * Vec2(std::cos(direction), std::sin(direction));
+    gap += edge[i];
+  }
+  std::vector<Vec2> uv(n);
+  Vec2 p = Vec2::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    uv[i] = p;
+    p += edge[i] - gap * (length[i] / total);
+  }
+  if (!simple_polygon(uv)) return std::nullopt;
+  return uv;
+}
+
 class FrontalPlacer {
  public:
-  FrontalPlacer(const SubmeshTask& task, const FrontalPlacementOptions& options)
-      : task_(task), options_(options), h_(options.spacing) {}
+  FrontalPlacer(const SubmeshTask& task, const FrontalPlacementOptions& options, const DiscParamOptions& map)
+      : task_(task), options_(options), h_(options.spacing), map_(map) {}
 
   FrontalPlacementResult run() {
     if (!(h_ > 0) || !std::isfinite(h_)) throw Error(ErrorKind::kInvalidInput, "frontal placement: spacing must be positive");
     if (task_.loops.size() != 1) fail(task_, "needs exactly one boundary loop");
     if (task_.loops[0].size() < 3) fail(task_, "needs at least 3 boundary samples");
-    param_ = parameterize_disc(task_.surface);
+    param_ = parameterize_disc(task_.surface, map_);
     if (param_.flipped_triangles > 0) fail(task_, std::to_string(param_.flipped_triangles) + " folded uv triangles");
     locator_.emplace(task_.surface, param_.uv);
     build_frames();
@@ -158,6 +232,13 @@ class FrontalPlacer {
       polygon_.push_back(p.uv);
     }
     boundary_count_ = points_.size();
+    double area = 0;  // the sample polygon, counter-clockwise in uv as the loop is on the surface
+    for (std::size_t k = 0; k < polygon_.size(); ++k) {
+      const Vec2& a = polygon_[k];
+      const Vec2& b = polygon_[(k + 1) % polygon_.size()];
+      area += a.x() * b.y() - a.y() * b.x();
+    }
+    if (!(area > 0)) fail(task_, "the samples run clockwise in the map");
   }
 
   void add_point(const Placed& p) {
@@ -254,11 +335,25 @@ class FrontalPlacer {
   // Runs the front from the points of `fifo` until no proposal is accepted.
   void advance_front(std::deque<std::uint32_t> fifo) {
     while (!fifo.empty()) {
-      const Placed from = points_[fifo.front()];
+      const std::uint32_t index = fifo.front();
+      const Placed from = points_[index];
       fifo.pop_front();
       const FaceFrame& fr = frames_[from.face];
       if (fr.normal.isZero()) continue;
-      const std::pair<Vec3, double> moves[4] = {{fr.d1, fr.s1}, {fr.d2, fr.s2}, {-fr.d1, fr.s1}, {-fr.d2, fr.s2}};
+      std::vector<std::pair<Vec3, double>> moves;
+      if (index < boundary_count_ && options_.chord_seeds) {
+        // A sample: one step along the inward normal of each of its two chords.
+        const std::size_t n = boundary_count_;
+        for (const std::size_t other : {(index + n - 1) % n, (index + 1) % n}) {
+          const bool next = other == (index + 1) % n;
+          Vec3 chord = next ? points_[other].position - from.position : from.position - points_[other].position;
+          chord -= chord.dot(fr.normal) * fr.normal;
+          const Vec3 inward = fr.normal.cross(chord);
+          if (inward.norm() > 0) moves.push_back({inward.normalized(), local_h(from.face)});
+        }
+      } else {
+        moves = {{fr.d1, fr.s1}, {fr.d2, fr.s2}, {-fr.d1, fr.s1}, {-fr.d2, fr.s2}};
+      }
       for (const auto& [dir, length] : moves) {
         const auto c = step(from, dir, length);
         if (!c || frames_[c->face].normal.isZero()) continue;
@@ -361,6 +456,7 @@ class FrontalPlacer {
                                         OpenMesh::VertexHandle(static_cast<int>((k + 1) % boundary_count_)));
       if (!h.is_valid() || !mesh.is_boundary(mesh.edge_handle(h)))
         fail(task_, "sample gap " + std::to_string(k) + " is not a boundary edge");
+      if (mesh.is_boundary(h)) fail(task_, "sample gap " + std::to_string(k) + " runs against the loop");
     }
     return mesh;
   }
@@ -537,6 +633,7 @@ class FrontalPlacer {
   const SubmeshTask& task_;
   const FrontalPlacementOptions& options_;
   const double h_;
+  const DiscParamOptions map_;
   DiscParameterization param_;
   std::optional<UvLocator> locator_;
   std::vector<FaceFrame> frames_;
@@ -551,7 +648,32 @@ class FrontalPlacer {
 }  // namespace
 
 FrontalPlacementResult place_frontal(const SubmeshTask& task, const FrontalPlacementOptions& options) {
-  return FrontalPlacer(task, options).run();
+  std::string refused;
+  if (task.loops.size() != 1) fail(task, "needs exactly one boundary loop");
+  if (options.developed_map) {
+    std::optional<std::vector<Vec2>> boundary;
+    try {
+      boundary = developed_boundary(task.surface);
+    } catch (const Error& e) {
+      if (e.kind() == ErrorKind::kInvalidInput) throw;
+      fail(task, e.what());  // not a disc: the unit circle cannot map it either
+    }
+    if (boundary) {
+      DiscParamOptions map;
+      map.boundary_uv = std::move(*boundary);
+      try {
+        return FrontalPlacer(task, options, map).run();
+      } catch (const Error& e) {
+        if (e.kind() == ErrorKind::kInvalidInput) throw;
+        refused = e.what();
+      }
+    } else {
+      refused = "a zero-length boundary edge, or the developed boundary crosses itself";
+    }
+  }
+  FrontalPlacementResult result = FrontalPlacer(task, options, DiscParamOptions{}).run();
+  if (options.developed_map) result.map_fallback = "developed map refused, unit-circle map used: " + refused;
+  return result;
 }
 
 }  // namespace dcquad

@@ -37,6 +37,7 @@ Coarse coarse_triangulation(const SubmeshTask& task, const TriangleBVH& surface,
       coarse.vertex_global_id = std::move(placed.vertex_global_id);
       coarse.inserted_for_deviation = placed.inserted_for_deviation;
       coarse.placement = "linf";
+      if (placed.map_fallback) coarse.fallback = "linf placement: " + *placed.map_fallback;
       return coarse;
     } catch (const Error& e) {
       coarse.fallback = std::string("linf placement fell back to isotropic: ") + e.what();
@@ -166,9 +167,10 @@ constexpr int kBoundaryRoomRounds = 2;
 // Submeshes of at most this many coarse triangles that leave triangles are triangulated again at
 // these multiples of the coarse size, in this order; a later one is kept only if it leaves fewer
 // triangles still. Larger sizes first: in the order 0.9, 1.1, 0.8, 1.25 the same triangles were
-// left but flange's angle RSD rose by 0.005 (0.2377 -> 0.2429; 0.2384 in this order).
+// left but flange's angle RSD rose by 0.005 (0.2377 -> 0.2429; 0.2384 in this order). The six
+// after the first four (issue 7, with the option on): tray 6.36 -> 5.20 %, cheese 5.81 -> 4.05 %.
 constexpr std::size_t kRetryMaxCoarseTriangles = 200;
-constexpr double kRetrySizes[] = {1.1, 1.25, 0.9, 0.8};
+constexpr double kRetrySizes[] = {1.1, 1.25, 0.9, 0.8, 1.4, 0.7, 1.05, 0.95, 1.15, 0.85};
 
 struct Recombination {
   Coarse coarse;
@@ -182,6 +184,18 @@ Recombination recombine(const SubmeshTask& task, const TriangleBVH& surface, con
   Coarse& coarse = out.coarse;
   auto& recombined = out.recombined;
   recombined = blossom_quad(coarse.mesh, options.blossom);
+  // A coarse mesh without interior vertex (a strip) that keeps triangles: the best tiling of its
+  // boundary polygon, if it leaves fewer (retile_polygon() in blossom_quad.h; normals from the
+  // task's surface, a BVH built only when the tiler asks).
+  std::optional<TriangleBVH> on_task;
+  retile_polygon(coarse.mesh, recombined, options.blossom, [&](const Vec3& p) {
+    if (!on_task) on_task.emplace(task.surface);
+    const ClosestPoint c = on_task->closest_point(p);
+    const std::uint32_t* v = task.surface.face_begin(on_task->triangle_to_face(c.triangle));
+    const Vec3& a = task.surface.points[v[0]];
+    return SurfaceSample{surface.closest_point(p).point,
+                         (task.surface.points[v[1]] - a).cross(task.surface.points[v[2]] - a)};
+  }, task.max_deviation);
   for (int round = 0; round < kBoundaryRoomRounds && recombined.triangles > coarse.mesh.n_faces() % 2; ++round) {
     std::vector<OpenMesh::FaceHandle> unpaired;
     TriMesh trial = recombined_triangulation(coarse.mesh, recombined, unpaired);

@@ -56,11 +56,15 @@ struct SubmeshQuadOptions {
   UnmatchedMethod unmatched = UnmatchedMethod::kBlossom;
   WaveOptions wave;  // the wave path's options (unmatched == kWave)
   // A small submesh (at most 200 coarse triangles) whose recombination leaves triangles is
-  // triangulated again at 1.1, 1.25, 0.9 and 0.8 x the coarse size (its boundary samples kept),
-  // and the triangulation that leaves the fewest triangles is kept, the first of equals (issue 7).
-  // Off by default: on it took the tray 10.5 -> 6.4 % and cheese 10.0 -> 5.8 % of the coarse
-  // triangles left (with the regions), but Incremental.TheTrayEditKeepsTheSegmentationAndReMeshes-
-  // OnlyNearTheEdit then finds a reused submesh's quads changed (not traced yet).
+  // triangulated again at ten other coarse sizes (kRetrySizes in the .cpp; its boundary samples
+  // kept), and the triangulation that leaves the fewest triangles is kept, the first of equals
+  // (issue 7): tray 8.96 -> 5.20 %, cheese 8.58 -> 4.05 % of the coarse triangles left. A pure
+  // function of the task. Off by default: on, Incremental.TheTrayEditKeepsTheSegmentationAnd-
+  // ReMeshesOnlyNearTheEdit fails. With four sizes a reused submesh's quads differed from the
+  // full run's by one shared curve point (a corner where the reused submesh meets two re-meshed
+  // ones) moved by 2e-4 between the runs: the point's position is set outside the quadrangulation
+  // (merge / smoothing), the retry only changed the neighbours' quads. With ten, that check passes
+  // but the edit re-meshed 53 of 113 submeshes (at most a quarter allowed); not traced.
   bool retry_coarse_sizes = false;
 };
 
