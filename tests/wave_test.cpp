@@ -385,6 +385,36 @@ TEST(WaveQuad, ASphereSplitIntoDiscsStitchesWhateverEachDiscTook) {
   EXPECT_EQ(quality.euler_characteristic, 2);
 }
 
+// The wave stage runs in the pipeline's parallel loop over submeshes: its output must not depend
+// on the thread count (the cube with templates off: its six faces all take the wave).
+TEST(WaveQuad, ThePipelineWithTheWaveDoesNotDependOnTheThreadCount) {
+  {
+    const IndexedMesh input = testing::make_cube(8, true);
+    RemeshOptions options;
+    options.templates = TemplateMode::kOff;
+    options.quad.unmatched = UnmatchedMethod::kWave;
+    options.compute_quality = false;
+    options.threads = 1;
+    const RemeshResult one = remesh(input, options);
+    options.threads = 2;
+    const RemeshResult two = remesh(input, options);
+    EXPECT_EQ(one.mesh.points, two.mesh.points);
+    ASSERT_EQ(one.mesh.num_faces(), two.mesh.num_faces());
+    for (std::size_t f = 0; f < one.mesh.num_faces(); ++f)
+      ASSERT_TRUE(std::equal(one.mesh.face_begin(f), one.mesh.face_begin(f) + one.mesh.face_degree(f),
+                             two.mesh.face_begin(f), two.mesh.face_begin(f) + two.mesh.face_degree(f)))
+          << "face " << f;
+    ASSERT_EQ(one.report.submeshes.size(), two.report.submeshes.size());
+    std::size_t wave = 0;
+    for (const auto& sub : one.report.submeshes) wave += sub.method == "wave";
+    EXPECT_EQ(wave, one.report.submeshes.size()) << "the test is about the wave stage";
+    for (std::size_t s = 0; s < one.report.submeshes.size(); ++s) {
+      EXPECT_EQ(one.report.submeshes[s].method, two.report.submeshes[s].method) << "submesh " << s;
+      EXPECT_EQ(one.report.submeshes[s].placement, two.report.submeshes[s].placement) << "submesh " << s;
+    }
+  }
+}
+
 TEST(WaveQuad, TheWaveIsDeterministic) {
   const IndexedMesh patch = make_sphere_square(12);
   std::vector<CurveStart> curves;
