@@ -123,27 +123,31 @@ TEST(FrontalPlacement, SquareWithConstantFieldGivesGridOfRightTriangles) {
   EXPECT_LT(r.max_vertex_deviation, 1e-9);  // planar: the input lies on the result
 }
 
-// The L-shaped plate [0, 6]^2 minus (cut, 6]^2, meshed by 0.5-triangles (a CAD face with a
-// reflex corner), compact vertex ids.
-IndexedMesh l_shape(double cut) {
-  const IndexedMesh grid = square();
+// The triangles of `mesh` whose centroid passes `keep`, with compact vertex ids (first use order).
+template <class Keep>
+IndexedMesh keep_faces(const IndexedMesh& mesh, Keep&& keep) {
   IndexedMesh m;
-  std::vector<std::int64_t> id(grid.points.size(), -1);
-  for (std::size_t f = 0; f < grid.num_faces(); ++f) {
-    const std::uint32_t* v = grid.face_begin(f);
-    const Vec3 c = (grid.points[v[0]] + grid.points[v[1]] + grid.points[v[2]]) / 3;
-    if (c.x() > cut && c.y() > cut) continue;
+  std::vector<std::int64_t> id(mesh.points.size(), -1);
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const std::uint32_t* v = mesh.face_begin(f);
+    if (!keep(Vec3((mesh.points[v[0]] + mesh.points[v[1]] + mesh.points[v[2]]) / 3))) continue;
     std::array<std::uint32_t, 3> t{};
     for (int k = 0; k < 3; ++k) {
       if (id[v[k]] < 0) {
         id[v[k]] = static_cast<std::int64_t>(m.points.size());
-        m.points.push_back(grid.points[v[k]]);
+        m.points.push_back(mesh.points[v[k]]);
       }
       t[k] = static_cast<std::uint32_t>(id[v[k]]);
     }
     m.add_face(t.begin(), t.end());
   }
   return m;
+}
+
+// The L-shaped plate [0, 6]^2 minus (cut, 6]^2, meshed by 0.5-triangles (a CAD face with a
+// reflex corner), compact vertex ids.
+IndexedMesh l_shape(double cut) {
+  return keep_faces(square(), [cut](const Vec3& c) { return !(c.x() > cut && c.y() > cut); });
 }
 
 // On the unit circle the L's reflex corner becomes convex, and the uv Delaunay triangles between
@@ -293,23 +297,7 @@ TEST(FrontalPlacement, QuadDominantSkipsTheSplit) {
 
 // A spherical cap (z > 0.35 of an icosphere): curved, irregular boundary.
 IndexedMesh sphere_cap() {
-  const IndexedMesh sphere = testing::make_icosphere(4);
-  IndexedMesh cap;
-  std::vector<std::int64_t> id(sphere.num_vertices(), -1);
-  for (std::size_t f = 0; f < sphere.num_faces(); ++f) {
-    const std::uint32_t* v = sphere.face_begin(f);
-    if ((sphere.points[v[0]] + sphere.points[v[1]] + sphere.points[v[2]]).z() / 3 < 0.35) continue;
-    std::array<std::uint32_t, 3> t{};
-    for (int k = 0; k < 3; ++k) {
-      if (id[v[k]] < 0) {
-        id[v[k]] = static_cast<std::int64_t>(cap.points.size());
-        cap.points.push_back(sphere.points[v[k]]);
-      }
-      t[k] = static_cast<std::uint32_t>(id[v[k]]);
-    }
-    cap.add_face(t.begin(), t.end());
-  }
-  return cap;
+  return keep_faces(testing::make_icosphere(4), [](const Vec3& c) { return c.z() >= 0.35; });
 }
 
 TEST(FrontalPlacement, SphereCapKeepsBoundaryOrientationAndSpacing) {
