@@ -150,6 +150,14 @@ IndexedMesh l_shape(double cut) {
   return keep_faces(square(), [cut](const Vec3& c) { return !(c.x() > cut && c.y() > cut); });
 }
 
+// The corners of face f of a placement's mesh.
+template <class Mesh, class Face>
+std::vector<Vec3> face_points(const Mesh& mesh, Face f) {
+  std::vector<Vec3> p;
+  for (auto v : mesh.fv_range(f)) p.push_back(to_eigen(mesh.point(v)));
+  return p;
+}
+
 // On the unit circle the L's reflex corner becomes convex, and the uv Delaunay triangles between
 // the samples beside it fold on the plate; the developed boundary is the L itself (planar: the
 // map is an isometry), so the placement succeeds and is the grid again.
@@ -157,15 +165,19 @@ TEST(FrontalPlacement, LShapedPlateUsesTheDevelopedMap) {
   const SubmeshTask task = task_from_disc(l_shape(3), 2);
   ASSERT_EQ(task.loops[0].size(), 24u);
   FrontalPlacementOptions options;
-  options.spacing = 2 * task.edge_length;
-  const FrontalPlacementResult r = place_frontal(task, options);
-  EXPECT_FALSE(r.map_fallback.has_value()) << *r.map_fallback;
+  // Placed at twice the sample gap on the developed map (no fallback to the circle).
+  const auto place_developed = [&options](const SubmeshTask& t) {
+    options.spacing = 2 * t.edge_length;
+    FrontalPlacementResult result = place_frontal(t, options);
+    EXPECT_FALSE(result.map_fallback.has_value()) << *result.map_fallback;
+    return result;
+  };
+  const FrontalPlacementResult r = place_developed(task);
   // The lattice {1..5}^2 minus the removed quadrant's 4 points and its 2 x 2 border points
   // (3, 4), (3, 5), (4, 3), (5, 3) on the boundary: 25 - 4 - 4 - 1 (the corner (3, 3)) = 16.
   EXPECT_EQ(r.interior_points, 16u);
   for (auto f : r.mesh.faces()) {
-    std::vector<Vec3> p;
-    for (auto v : r.mesh.fv_range(f)) p.push_back(to_eigen(r.mesh.point(v)));
+    const std::vector<Vec3> p = face_points(r.mesh, f);
     EXPECT_GT((p[1] - p[0]).cross(p[2] - p[0]).z(), 1e-9);  // none folded
     const Vec3 c = (p[0] + p[1] + p[2]) / 3;
     EXPECT_FALSE(c.x() > 3 && c.y() > 3);  // none across the reflex corner
@@ -175,13 +187,10 @@ TEST(FrontalPlacement, LShapedPlateUsesTheDevelopedMap) {
   // A thin L (arms 1 = h wide: no interior point) on the unit circle: the samples' Delaunay
   // triangles across the reflex corner fold, and nothing can be removed to mend them.
   const SubmeshTask thin = task_from_disc(l_shape(1), 2);
-  options.spacing = 2 * thin.edge_length;
-  const FrontalPlacementResult t = place_frontal(thin, options);
-  EXPECT_FALSE(t.map_fallback.has_value()) << *t.map_fallback;
+  const FrontalPlacementResult t = place_developed(thin);
   EXPECT_EQ(t.interior_points, 0u);
   for (auto f : t.mesh.faces()) {
-    std::vector<Vec3> p;
-    for (auto v : t.mesh.fv_range(f)) p.push_back(to_eigen(t.mesh.point(v)));
+    const std::vector<Vec3> p = face_points(t.mesh, f);
     EXPECT_GT((p[1] - p[0]).cross(p[2] - p[0]).z(), 1e-9);
   }
   options.developed_map = false;  // the unit circle alone
