@@ -959,14 +959,20 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
         if (!curve_source[hit_curve[s][j]]) curve_source[hit_curve[s][j]] = std::make_pair(s, j);
     }
   }
-  // Stitching with the reused curves' counts fixed; when that is infeasible, the reused submeshes
-  // next to re-meshed ones are released, ring by ring.
+  // Stitching with the reused curves' counts fixed; when that is infeasible, the template rows of
+  // the re-meshed submeshes on fixed curves are dropped first (they take the general path, which
+  // their report says: on the tray a changed cylinder's rows met its fixed curves infeasibly, and
+  // releasing rings freed 41 of 101 reused submeshes), then the reused submeshes next to
+  // re-meshed ones are released, ring by ring.
   StitchingResult stitching;
   std::vector<bool> fixed_curve(n_curves, false);
   // A reused submesh's quads already fit its fixed counts: its template and repeated-pair rows
   // (which the previous run may have dropped after a refusal) are not asked again.
   const std::vector<StitchingSubmesh> stitch_submeshes = stitch_input.submeshes;
   const auto stitch_repeated = stitch_input.repeated;
+  // Re-meshed template submeshes whose rows met the fixed counts infeasibly: demoted (the general
+  // path, reported) before any reused neighbour is released.
+  std::vector<std::string> demoted_for_fixed(n_sub);
   for (;;) {
     stitch_input.submeshes = stitch_submeshes;
     stitch_input.repeated.clear();
@@ -977,6 +983,12 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
         sub.loop_parity = LoopParity::kEven;
         sub.n_strips = 0;
         sub.matched_curves.clear();
+      }
+    for (std::size_t s = 0; s < n_sub; ++s)
+      if (!hits[s] && !demoted_for_fixed[s].empty()) {
+        stitch_input.submeshes[s].kind = SubmeshClass::kUnmatched;
+        stitch_input.submeshes[s].n_strips = 0;
+        stitch_input.submeshes[s].matched_curves.clear();
       }
     for (const auto& pair : stitch_repeated)
       if (!hits[pair.a] && !hits[pair.b]) stitch_input.repeated.push_back(pair);
@@ -995,6 +1007,16 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
       break;
     } catch (const Error& e) {
       if (!any || e.kind() != ErrorKind::kSolver) throw;
+      bool demoted = false;  // first the template rows of re-meshed submeshes on fixed curves
+      for (std::size_t s = 0; s < n_sub; ++s) {
+        if (hits[s] || stitch_input.submeshes[s].kind != SubmeshClass::kMatched) continue;
+        bool on_fixed = false;
+        for (auto c : submesh_curves(partition, s)) on_fixed = on_fixed || fixed_curve[c];
+        if (!on_fixed) continue;
+        demoted_for_fixed[s] = std::string("its template rows and the reused curve counts were infeasible (") + e.what() + ")";
+        demoted = true;
+      }
+      if (demoted) continue;
       // Patch candidates first: re-meshed whole, their curves free, before any reused submesh goes.
       bool released_patch = false;
       for (std::size_t s = 0; s < n_sub; ++s)
@@ -1252,6 +1274,8 @@ RemeshResult remesh(const IndexedMesh& input, const RemeshOptions& options, cons
   std::vector<std::string> demoted_reason(n_sub);
   const auto make_specs = [&] {
     std::fill(specs.begin(), specs.end(), std::nullopt);
+    for (std::size_t s = 0; s < n_sub; ++s)
+      if (demoted_reason[s].empty() && !hits[s]) demoted_reason[s] = demoted_for_fixed[s];
     for (const auto& d : stitching.demoted)
       if (demoted_reason[d.submesh].empty()) demoted_reason[d.submesh] = d.reason;
     for (std::size_t s = 0; s < n_sub && options.templates == TemplateMode::kOn; ++s) {

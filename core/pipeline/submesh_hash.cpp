@@ -131,7 +131,8 @@ std::string hash_submesh_options(const SubmeshResultOptions& o) {
   // re-tiling of the triangles left (recombine_regions), spike / reflex padding of wave patterns;
   // v7: the global untangling of wave patterns, polygon re-tiling of coarse meshes without
   // interior vertex (retile_polygon), the developed map and chord seeds of the frontal placement.
-  h.add(std::string("submesh-options-v7"));
+  // v8: retry_coarse_sizes on by default, ten retry sizes.
+  h.add(std::string("submesh-options-v8"));
   h.add(static_cast<std::uint64_t>(o.quad.remesh_iterations));
   h.add(static_cast<std::uint64_t>(o.quad.blossom.pair_weight));
   h.add(static_cast<std::uint64_t>(o.quad.blossom.quality_weight));

@@ -58,14 +58,15 @@ struct SubmeshQuadOptions {
   // A small submesh (at most 200 coarse triangles) whose recombination leaves triangles is
   // triangulated again at ten other coarse sizes (kRetrySizes in the .cpp; its boundary samples
   // kept), and the triangulation that leaves the fewest triangles is kept, the first of equals
-  // (issue 7): tray 8.96 -> 5.20 %, cheese 8.58 -> 4.05 % of the coarse triangles left. A pure
-  // function of the task. Off by default: on, Incremental.TheTrayEditKeepsTheSegmentationAnd-
-  // ReMeshesOnlyNearTheEdit fails. With four sizes a reused submesh's quads differed from the
-  // full run's by one shared curve point (a corner where the reused submesh meets two re-meshed
-  // ones) moved by 2e-4 between the runs: the point's position is set outside the quadrangulation
-  // (merge / smoothing), the retry only changed the neighbours' quads. With ten, that check passes
-  // but the edit re-meshed 53 of 113 submeshes (at most a quarter allowed); not traced.
-  bool retry_coarse_sizes = false;
+  // (issue 7): tray 8.96 -> 5.20 %, cheese 8.58 -> 4.05 %, counter 4.65 -> 3.69 % of the coarse
+  // triangles left (scripts/placement_table.sh, isotropic). A pure function of the task. It was
+  // off while Incremental.TheTrayEditKeepsTheSegmentationAndReMeshesOnlyNearTheEdit failed with
+  // it on; the retry was not the cause: it changes the submeshes' quad counts, so the test's
+  // median submesh, and so the edit, moved to where a re-meshed cylinder's template rows and the
+  // reused curve counts were infeasible (the same failure with the retry off at that edit). The
+  // stitching then released 41 reused neighbours and the template re-solve ran into Cbc's time
+  // limit; remesh() now demotes such templates first (core/pipeline/remesh.cpp).
+  bool retry_coarse_sizes = true;
 };
 
 // \throw Error(kInternal) if the boundary cannot be conformed (by the Blossom path, after any
