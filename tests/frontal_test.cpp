@@ -484,8 +484,9 @@ TEST(IsotropicPlacement, RegionsAndOtherCoarseSizesLeaveFewerTriangles) {
   SubmeshQuadOptions before;
   before.blossom.max_region_quads = 0;
   before.retry_coarse_sizes = false;
-  const SubmeshQuadOptions regions;  // the default: regions, one coarse size
-  SubmeshQuadOptions sizes = regions;
+  SubmeshQuadOptions regions;  // regions, one coarse size
+  regions.retry_coarse_sizes = false;
+  SubmeshQuadOptions sizes = regions;  // and the other coarse sizes (the default)
   sizes.retry_coarse_sizes = true;
   std::size_t left_before = 0, left_regions = 0, left_sizes = 0;
   for (std::size_t t = 0; t < tasks.size(); ++t) {
