@@ -179,21 +179,24 @@ struct Recombination {
 
 // The coarse triangulation and its recombination: Blossom-Quad, the rounds of room beside the
 // boundary, and the re-tiled regions (blossom_quad.h; star centres projected onto the surface).
-Recombination recombine(const SubmeshTask& task, const TriangleBVH& surface, const SubmeshQuadOptions& options) {
+// `task_tree`: a tree over task.surface when `surface` is one (else null: one is built if needed).
+Recombination recombine(const SubmeshTask& task, const TriangleBVH& surface, const TriangleBVH* task_tree,
+                        const SubmeshQuadOptions& options) {
   Recombination out{coarse_triangulation(task, surface, options), {}};
   Coarse& coarse = out.coarse;
   auto& recombined = out.recombined;
   recombined = blossom_quad(coarse.mesh, options.blossom);
   // A coarse mesh without interior vertex (a strip) that keeps triangles: the best tiling of its
   // boundary polygon, if it leaves fewer (retile_polygon() in blossom_quad.h; normals from the
-  // task's surface, a BVH built only when the tiler asks).
-  std::optional<TriangleBVH> on_task;
+  // task's surface: its tree when `surface` is it, else one built only when the tiler asks).
+  std::optional<TriangleBVH> own_task_tree;
   retile_polygon(coarse.mesh, recombined, options.blossom, [&](const Vec3& p) {
-    if (!on_task) on_task.emplace(task.surface);
-    const ClosestPoint c = on_task->closest_point(p);
-    const std::uint32_t* v = task.surface.face_begin(on_task->triangle_to_face(c.triangle));
+    if (!task_tree && !own_task_tree) own_task_tree.emplace(task.surface);
+    const TriangleBVH& on_task = task_tree ? *task_tree : *own_task_tree;
+    const ClosestPoint c = on_task.closest_point(p);
+    const std::uint32_t* v = task.surface.face_begin(on_task.triangle_to_face(c.triangle));
     const Vec3& a = task.surface.points[v[0]];
-    return SurfaceSample{surface.closest_point(p).point,
+    return SurfaceSample{task_tree ? c.point : surface.closest_point(p).point,
                          (task.surface.points[v[1]] - a).cross(task.surface.points[v[2]] - a)};
   }, task.max_deviation);
   for (int round = 0; round < kBoundaryRoomRounds && recombined.triangles > coarse.mesh.n_faces() % 2; ++round) {
@@ -238,7 +241,8 @@ static SubmeshQuads quadrangulate_on(const SubmeshTask& task, const SubmeshQuadO
   }
   const TriangleBVH own_surface = projection ? TriangleBVH() : TriangleBVH(task.surface);
   const TriangleBVH& surface = projection ? *projection : own_surface;
-  Recombination best = recombine(task, surface, options);
+  const TriangleBVH* task_tree = projection ? nullptr : &own_surface;
+  Recombination best = recombine(task, surface, task_tree, options);
   // A small submesh whose recombination leaves triangles is triangulated again at other coarse
   // sizes (its boundary samples stay): the one that leaves the fewest triangles is kept.
   const std::size_t parity = best.coarse.mesh.n_faces() % 2;
@@ -251,7 +255,7 @@ static SubmeshQuads quadrangulate_on(const SubmeshTask& task, const SubmeshQuadO
       for (auto& size : scaled.face_size) size = {size[0] * factor, size[1] * factor};
       std::optional<Recombination> again;
       try {
-        again = recombine(scaled, surface, options);
+        again = recombine(scaled, surface, task_tree, options);
       } catch (const Error&) {
         continue;  // that size cannot be conformed to the samples: the others are still tried
       }
